@@ -1,0 +1,166 @@
+// Plain description of a musculoskeletal model as read from an OpenSim .osim
+// file. No Simbody types: the engine assembles a Simbody system from this.
+// Units: SI (m, kg, kg·m², N, s, rad). All points/frames are expressed in the
+// frame of the named body unless stated.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sinew::models {
+
+using Vec3 = std::array<double, 3>;
+
+struct Body {
+  std::string name;
+  double mass = 0;               // [kg]
+  Vec3 com{0, 0, 0};             // [m] in body frame
+  std::array<double, 6> inertia{0, 0, 0, 0, 0, 0};  // about COM, body frame: Ixx Iyy Izz Ixy Ixz Iyz
+};
+
+// A frame fixed on a body: translation [m] and body-fixed X-Y-Z Euler angles [rad].
+struct OffsetFrame {
+  std::string name;   // OpenSim 4 name, e.g. "r_humerus_offset" (synthesized for old formats)
+  std::string body;   // body the frame is attached to
+  Vec3 translation{0, 0, 0};
+  Vec3 orientation{0, 0, 0};
+};
+
+enum class JointType { Weld, Pin, Slider };
+
+struct Coordinate {
+  std::string name;
+  bool rotational = true;        // false: translational
+  double default_value = 0;      // [rad] or [m]
+  double default_speed = 0;
+  double range_min = -1e300, range_max = 1e300;
+  bool clamped = false;
+  bool locked = false;
+};
+
+// A joint with at most one coordinate. For Pin the child rotates about `axis`
+// (unit vector, expressed in the parent offset frame; equals child offset frame
+// at q = 0); for Slider it translates along `axis`.
+struct Joint {
+  std::string name;
+  JointType type = JointType::Weld;
+  std::string source_type;       // OpenSim class name it came from (CustomJoint, PinJoint, ...)
+  OffsetFrame parent_frame;      // on parent body
+  OffsetFrame child_frame;       // on child body
+  Vec3 axis{0, 0, 1};
+  std::optional<Coordinate> coordinate;
+};
+
+enum class WrapShape { Cylinder, Sphere, Ellipsoid, Torus };
+
+struct WrapObject {
+  std::string name;
+  WrapShape shape = WrapShape::Cylinder;
+  std::string body;
+  Vec3 translation{0, 0, 0};
+  Vec3 xyz_body_rotation{0, 0, 0};   // body-fixed X-Y-Z Euler [rad]
+  double radius = 0;                 // cylinder, sphere
+  double length = 0;                 // cylinder (OpenSim only; NGV cylinders are infinite)
+  Vec3 dimensions{0, 0, 0};          // ellipsoid radii
+  double inner_radius = 0, outer_radius = 0;  // torus (OpenSim WrapTorus)
+  std::string quadrant = "all";      // "all", "x", "-x", "y", "-y", "z", "-z"
+  bool active = true;
+};
+
+struct PathPoint {
+  std::string name;
+  std::string body;
+  Vec3 location{0, 0, 0};
+};
+
+struct PathWrap {
+  std::string name;
+  std::string wrap_object;
+  std::string method = "hybrid";
+  std::array<int, 2> range{-1, -1};  // 1-based path-point indices; -1 -1 = whole path
+};
+
+enum class MuscleType { Thelen2003, Millard2012Equilibrium };
+
+// Hill muscle parameters; defaults are OpenSim 4.x class defaults
+// (MODEL_NOTES.md §4) used when the file omits a property.
+struct MuscleParams {
+  double max_isometric_force = 0;         // [N]
+  double optimal_fiber_length = 0;        // [m]
+  double tendon_slack_length = 0;         // [m]
+  double pennation_angle_at_optimal = 0;  // [rad]
+  double max_contraction_velocity = 10;   // [optimal fibre lengths / s]
+  double activation_time_constant = 0.01;   // [s]
+  double deactivation_time_constant = 0.04; // [s]
+  double FmaxTendonStrain = 0.033;
+  double FmaxMuscleStrain = 0.6;
+  double KshapeActive = 0.5;
+  double KshapePassive = 4.0;
+  double Af = 0.3;
+  double Flen = 1.8;
+  double fv_linear_extrap_threshold = 0.95;
+  double maximum_pennation_angle = 1.4706289056333368;  // acos(0.1)
+  double minimum_activation = 0.01;
+  double default_activation = 0.05;
+  double default_fiber_length = 0.1;
+  bool ignore_tendon_compliance = false;
+  bool ignore_activation_dynamics = false;
+};
+
+struct Muscle {
+  std::string name;
+  MuscleType type = MuscleType::Thelen2003;
+  MuscleParams params;
+  double min_control = 0.01;   // defaults to minimum_activation when omitted
+  double max_control = 1.0;
+  bool applies_force = true;
+  std::vector<PathPoint> path;      // ordered origin ... insertion
+  std::vector<PathWrap> wraps;      // ordered as in the file
+};
+
+struct CoordinateActuator {
+  std::string name;
+  std::string coordinate;
+  double optimal_force = 1;
+  double min_control = -1e300, max_control = 1e300;
+};
+
+struct Marker {
+  std::string name;
+  std::string body;
+  Vec3 location{0, 0, 0};
+};
+
+struct Model {
+  std::string name;
+  std::string source_file;
+  int format_version = 0;         // OpenSimDocument Version (e.g. 40000)
+  Vec3 gravity{0, -9.80665, 0};   // [m/s²] in ground
+  std::string ground_name = "ground";
+  std::vector<Body> bodies;       // excluding ground
+  std::vector<Joint> joints;      // each joint's child is a body; listed parent-before-child (tree order)
+  std::vector<Muscle> muscles;
+  std::vector<CoordinateActuator> actuators;
+  std::vector<WrapObject> wrap_objects;
+  std::vector<Marker> markers;
+  std::vector<std::string> warnings;  // what was ignored or defaulted, printed by the CLI
+
+  // Lookup helpers (nullptr if absent).
+  const Body* findBody(const std::string& name) const;
+  const WrapObject* findWrapObject(const std::string& name) const;
+  const Muscle* findMuscle(const std::string& name) const;
+  // Coordinates in multibody-tree order.
+  std::vector<const Coordinate*> coordinates() const;
+};
+
+// Reads an .osim file (format versions 10901 … 40000). Throws sinew::models::ParseError
+// naming the file and XML element path on malformed input.
+Model readOsim(const std::string& path);
+Model readOsimString(const std::string& xml, const std::string& source_name);
+
+// Reads a separate actuator file (<OpenSimDocument><ForceSet> of CoordinateActuators).
+std::vector<CoordinateActuator> readActuators(const std::string& path);
+
+}  // namespace sinew::models

@@ -1,0 +1,34 @@
+// OpenSim Storage files (.sto / .mot): a header, `endheader`, a label row
+// beginning with `time`, then numeric rows.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sinew::models {
+
+struct Storage {
+  std::string name;                  // first header line (e.g. "Coordinates")
+  std::vector<std::string> labels;   // column labels excluding "time"
+  std::vector<double> time;          // [s], strictly increasing
+  std::vector<std::vector<double>> data;  // data[row][col], col indexes `labels`
+  std::optional<bool> in_degrees;    // from the header, if it says so
+  std::vector<std::pair<std::string, std::string>> header;  // other key=value lines, in order
+
+  int columnIndex(const std::string& label) const;  // -1 if absent
+  std::vector<double> column(const std::string& label) const;  // throws if absent
+  size_t rows() const { return time.size(); }
+};
+
+// Reads either header dialect (SIMM-style nRows/nColumns/datacolumns/range, or
+// version=1 with inDegrees). Throws ParseError naming file and line.
+Storage readStorage(const std::string& path);
+Storage readStorageString(const std::string& text, const std::string& source_name);
+
+// Writes OpenSim 4 style (version=1, nRows, nColumns, inDegrees, endheader),
+// atomically (temp file then rename). Values written with 17 significant digits.
+void writeStorage(const Storage& s, const std::string& path);
+void writeCsv(const Storage& s, const std::string& path);
+
+}  // namespace sinew::models

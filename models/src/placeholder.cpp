@@ -1,0 +1,2 @@
+// placeholder so the target exists; replaced as the module grows
+namespace sinew { namespace models_detail { int placeholder() { return 0; } } }
