@@ -11,4 +11,12 @@ class ParseError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A file could not be written (cannot create, disk full, rename failed) or the
+// data to write is invalid (non-finite value, ragged rows). No partial file is
+// left behind.
+class WriteError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 }  // namespace sinew::models

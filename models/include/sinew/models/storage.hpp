@@ -15,6 +15,8 @@ struct Storage {
   std::vector<std::vector<double>> data;  // data[row][col], col indexes `labels`
   std::optional<bool> in_degrees;    // from the header, if it says so
   std::vector<std::pair<std::string, std::string>> header;  // other key=value lines, in order
+  std::vector<std::string> comments;  // free-text header lines (not key=value, not SIMM block keys)
+  std::string source_file;           // where it was read from (for error messages); may be empty
 
   int columnIndex(const std::string& label) const;  // -1 if absent
   std::vector<double> column(const std::string& label) const;  // throws if absent
@@ -30,5 +32,11 @@ Storage readStorageString(const std::string& text, const std::string& source_nam
 // atomically (temp file then rename). Values written with 17 significant digits.
 void writeStorage(const Storage& s, const std::string& path);
 void writeCsv(const Storage& s, const std::string& path);
+
+// Multiplies the named columns by pi/180 and sets in_degrees = false. Whether a
+// file is in degrees is the caller's decision (`in_degrees` as read, or an
+// override: the opensim-core test motion has no flag but is in degrees).
+// Throws ParseError naming the storage if a column is absent.
+void convertDegreesToRadians(Storage& s, const std::vector<std::string>& rotational_columns);
 
 }  // namespace sinew::models
