@@ -1,0 +1,142 @@
+// Coordinate kinematics from a motion file, reproducing OpenSim's
+// preprocessing (InverseDynamicsTool / AnalyzeTool, Storage::pad,
+// Storage::lowpassIIR, Signal::Pad, Signal::LowpassIIR, GCVSplineSet(5, ·)):
+//
+//   1. pad each column (and the time column) by n/2 samples at each end,
+//      reflected about the end point and negated (value and slope continuous);
+//   2. if the time step is not uniform, resample at the smallest step with an
+//      interpolating quintic spline;
+//   3. 3rd-order Butterworth low-pass (bilinear transform, pre-warped cutoff),
+//      run forwards then backwards (zero phase, −6 dB at the cutoff);
+//   4. degrees → radians for rotational coordinates;
+//   5. interpolating quintic spline (GCVSPL, error variance 0, Woltring 1986)
+//      per coordinate: q, q̇, q̈ at any time in the processed range.
+// Steps 1–3 are skipped when no cutoff is given (OpenSim: cutoff < 0).
+// See MODEL_NOTES §10. The splines are Simbody's GCVSPL (SimTK::GCVSPLUtil).
+//
+// Reference: H.J. Woltring, "A Fortran package for generalized,
+// cross-validatory spline smoothing and differentiation", Adv. Eng. Softw.
+// 8(2):104–113, 1986.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "sinew/models/storage.hpp"
+
+namespace sinew::engine {
+
+/// Bad kinematics input (missing column, too few rows, time outside the
+/// motion). The message names the motion file and the column or time.
+class KinematicsError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct KinematicsOptions {
+  /// Low-pass cutoff [Hz]; nullopt = no padding and no filter (raw samples are
+  /// splined). 6 Hz is the arm26 setups' value.
+  std::optional<double> lowpass_hz = 6.0;
+};
+
+// ---------------------------------------------------------------------------
+// Building blocks (each one OpenSim routine)
+// ---------------------------------------------------------------------------
+
+/// Signal::Pad: prepends x_pad' = 2x₀ − x_{pad−i} and appends 2x_{n−1} − x_{n−2−k}
+/// (k = 0 … pad−1). Requires 0 <= pad <= n − 1.
+std::vector<double> padByReflection(const std::vector<double>& x, int pad);
+
+/// Coefficients of OpenSim's 3rd-order low-pass Butterworth (Signal::LowpassIIR):
+/// bilinear transform of 1/((s+1)(s²+s+1)) with pre-warped ω_a = tan(π f_c T).
+/// y_i = Σ b_j x_{i−j} − Σ_{j≥1} a_j y_{i−j}; a[0] = 1.
+struct ButterworthCoefficients {
+  std::array<double, 4> b{};  ///< numerator (feed-forward)
+  std::array<double, 4> a{};  ///< denominator (feedback), a[0] = 1
+};
+/// If f_c ≥ f_s/2 the cutoff is lowered to 0.49 f_s (as OpenSim does).
+ButterworthCoefficients butterworth3Coefficients(double dt, double cutoff_hz);
+
+/// Signal::LowpassIIR: the filter above run forwards then backwards over x
+/// (uniform step dt [s]); the first three samples of each pass are copied
+/// through unfiltered, exactly as OpenSim does. Requires x.size() >= 4.
+std::vector<double> lowpassButterworth3(const std::vector<double>& x, double dt, double cutoff_hz);
+
+/// Interpolating natural quintic spline through (t_i, y_i) (GCVSPL with error
+/// variance 0, as OpenSim's GCVSpline(5, …)); copyable, immutable.
+class QuinticSpline {
+ public:
+  /// Requires >= 6 strictly increasing abscissae; throws KinematicsError otherwise
+  /// (`what` names the data in the message).
+  QuinticSpline(const std::vector<double>& t, const std::vector<double>& y,
+                const std::string& what = "spline");
+  /// d^order y / dt^order at t (order 0 … 5); t must lie in [t_0, t_{n−1}].
+  double eval(double t, int order = 0) const;
+  double startTime() const;
+  double endTime() const;
+
+ private:
+  struct Impl;
+  std::shared_ptr<const Impl> impl_;
+};
+
+// ---------------------------------------------------------------------------
+// The whole pipeline
+// ---------------------------------------------------------------------------
+
+/// Coordinate trajectories q(t), q̇(t), q̈(t) from a motion Storage.
+class CoordinateTrajectories {
+ public:
+  /// `coordinates`: column names to use, in the order q is returned;
+  /// `rotational[i]`: whether column i is an angle (converted if `in_degrees`);
+  /// `in_degrees`: whether the motion's angles are in degrees (the caller
+  /// decides: header flag or override). Throws KinematicsError naming the file
+  /// (Storage::source_file) and column if a column is missing, or if there are
+  /// fewer than 6 rows.
+  CoordinateTrajectories(const models::Storage& motion, const std::vector<std::string>& coordinates,
+                         const std::vector<bool>& rotational, bool in_degrees,
+                         const KinematicsOptions& options = {});
+
+  int size() const;                                  ///< number of coordinates
+  const std::vector<std::string>& names() const;     ///< coordinate names (dim size())
+  std::optional<double> lowpassHz() const;           ///< cutoff actually used (nullopt = none)
+
+  /// Time range of the motion as read (not padded) [s].
+  double startTime() const;
+  double endTime() const;
+
+  /// OpenSim's analysis frames: the processed (padded/resampled/filtered)
+  /// sample times from the last one at or before startTime() to the last one
+  /// at or before endTime() (Storage::findIndex semantics; for the arm26
+  /// motions this gives −2e-7 … 0.9999994 s, as OpenSim's output files show).
+  std::vector<double> sampleTimes() const;
+  /// As sampleTimes() within [t0, t1] ∩ [startTime(), endTime()] (OpenSim's
+  /// time_range); throws KinematicsError if the range misses the motion.
+  std::vector<double> sampleTimes(double t0, double t1) const;
+  /// All processed sample times, padding included.
+  const std::vector<double>& processedTimes() const;
+  /// Processed samples of coordinate i (radians for rotational ones), aligned
+  /// with processedTimes().
+  const std::vector<double>& processedValues(int i) const;
+
+  /// q, q̇, q̈ (dim size()) at t [s] from the quintic splines. t must lie in the
+  /// processed range (padding included); throws KinematicsError otherwise.
+  void eval(double t, Eigen::VectorXd& q, Eigen::VectorXd& qd, Eigen::VectorXd& qdd) const;
+
+ private:
+  std::vector<std::string> names_;
+  std::optional<double> lowpass_hz_;
+  std::string source_;
+  double start_time_ = 0, end_time_ = 0;
+  std::vector<double> times_;                 // processed
+  std::vector<std::vector<double>> values_;   // processed, per coordinate
+  std::vector<QuinticSpline> splines_;
+};
+
+}  // namespace sinew::engine

@@ -1,0 +1,191 @@
+// OpenSim's motion-file preprocessing (InverseDynamicsTool::run with
+// Storage::pad, Storage::lowpassIIR, Storage::resample, GCVSplineSet(5, ·)):
+// see kinematics.hpp and MODEL_NOTES §10.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "sinew/engine/kinematics.hpp"
+
+namespace sinew::engine {
+namespace {
+
+constexpr double kSimTKEps = 2.220446049250313e-16;  // SimTK::Eps (Storage::lowpassIIR test)
+constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+constexpr size_t kMaxResampleRows = 1000000;         // guard against absurd time steps
+
+std::string describe(const models::Storage& s) {
+  if (!s.source_file.empty()) return s.source_file;
+  return "motion '" + s.name + "'";
+}
+
+double minTimeStep(const std::vector<double>& t) {
+  double dt = std::numeric_limits<double>::infinity();
+  for (size_t i = 1; i < t.size(); ++i) dt = std::min(dt, t[i] - t[i - 1]);
+  return dt;
+}
+
+// Storage::findIndex: last sample at or before t (0 if t precedes all samples).
+size_t findIndex(const std::vector<double>& times, double t) {
+  size_t i = 0;
+  while (i < times.size() && !(t < times[i])) ++i;
+  return i == 0 ? 0 : i - 1;
+}
+
+}  // namespace
+
+CoordinateTrajectories::CoordinateTrajectories(const models::Storage& motion,
+                                               const std::vector<std::string>& coordinates,
+                                               const std::vector<bool>& rotational,
+                                               bool in_degrees, const KinematicsOptions& options)
+    : names_(coordinates), lowpass_hz_(options.lowpass_hz), source_(describe(motion)) {
+  if (rotational.size() != coordinates.size()) {
+    std::ostringstream msg;
+    msg << source_ << ": " << coordinates.size() << " coordinates but " << rotational.size()
+        << " rotational flags";
+    throw KinematicsError(msg.str());
+  }
+  if (lowpass_hz_ && !(*lowpass_hz_ > 0 && std::isfinite(*lowpass_hz_))) {
+    std::ostringstream msg;
+    msg << source_ << ": low-pass cutoff must be a positive frequency [Hz], got " << *lowpass_hz_;
+    throw KinematicsError(msg.str());
+  }
+  const size_t n = motion.time.size();
+  if (n < 6) {
+    std::ostringstream msg;
+    msg << source_ << ": at least 6 rows are needed for quintic splines, got " << n;
+    throw KinematicsError(msg.str());
+  }
+  for (size_t i = 1; i < n; ++i)
+    if (!(motion.time[i] > motion.time[i - 1])) {
+      std::ostringstream msg;
+      msg << source_ << ": time must increase strictly, row " << i + 1 << " has t = "
+          << motion.time[i] << " after " << motion.time[i - 1];
+      throw KinematicsError(msg.str());
+    }
+  start_time_ = motion.time.front();
+  end_time_ = motion.time.back();
+
+  // Columns by name
+  std::vector<std::vector<double>> cols;
+  for (const std::string& name : coordinates) {
+    auto it = std::find(motion.labels.begin(), motion.labels.end(), name);
+    if (it == motion.labels.end()) {
+      std::ostringstream msg;
+      msg << source_ << ": no column '" << name << "' for coordinate '" << name
+          << "' (columns:";
+      for (const auto& l : motion.labels) msg << " " << l;
+      msg << ")";
+      throw KinematicsError(msg.str());
+    }
+    const size_t c = static_cast<size_t>(it - motion.labels.begin());
+    std::vector<double> col(n);
+    for (size_t r = 0; r < n; ++r) {
+      if (c >= motion.data[r].size()) {
+        std::ostringstream msg;
+        msg << source_ << ": row " << r + 1 << " has no value for column '" << name << "'";
+        throw KinematicsError(msg.str());
+      }
+      col[r] = motion.data[r][c];
+    }
+    cols.push_back(std::move(col));
+  }
+  times_ = motion.time;
+
+  if (lowpass_hz_) {
+    // 1. Storage::pad(n/2): reflect-and-negate time and every column
+    const int pad = static_cast<int>(n / 2);
+    times_ = padByReflection(times_, pad);
+    for (auto& c : cols) c = padByReflection(c, pad);
+
+    // 2. Storage::lowpassIIR: resample at the smallest step if not uniform
+    double dt = minTimeStep(times_);
+    const double avg_dt = (times_.back() - times_.front()) / static_cast<double>(times_.size() - 1);
+    if (avg_dt - dt > kSimTKEps) {
+      if ((times_.back() - times_.front()) / dt > static_cast<double>(kMaxResampleRows)) {
+        std::ostringstream msg;
+        msg << source_ << ": smallest time step " << dt << " s would need more than "
+            << kMaxResampleRows << " resampled rows";
+        throw KinematicsError(msg.str());
+      }
+      // Storage::resample(dt, 5) → GCVSplineSet::constructStorage: x = x_min; x <= x_max; x += dt
+      std::vector<double> t_new;
+      for (double x = times_.front(); x <= times_.back(); x += dt) t_new.push_back(x);
+      for (size_t i = 0; i < cols.size(); ++i) {
+        const QuinticSpline s(times_, cols[i], source_ + " column '" + names_[i] + "' (resampling)");
+        std::vector<double> y(t_new.size());
+        for (size_t k = 0; k < t_new.size(); ++k) y[k] = s.eval(t_new[k]);
+        cols[i] = std::move(y);
+      }
+      times_ = std::move(t_new);
+    }
+    // 3. Signal::LowpassIIR forwards and backwards, per column
+    for (auto& c : cols) c = lowpassButterworth3(c, dt, *lowpass_hz_);
+  }
+
+  // 4. degrees → radians for rotational coordinates
+  if (in_degrees)
+    for (size_t i = 0; i < cols.size(); ++i)
+      if (rotational[i])
+        for (double& v : cols[i]) v *= kDegToRad;
+
+  // 5. interpolating quintic spline per coordinate
+  values_ = std::move(cols);
+  splines_.reserve(values_.size());
+  for (size_t i = 0; i < values_.size(); ++i)
+    splines_.emplace_back(times_, values_[i], source_ + " column '" + names_[i] + "'");
+}
+
+int CoordinateTrajectories::size() const { return static_cast<int>(names_.size()); }
+const std::vector<std::string>& CoordinateTrajectories::names() const { return names_; }
+std::optional<double> CoordinateTrajectories::lowpassHz() const { return lowpass_hz_; }
+double CoordinateTrajectories::startTime() const { return start_time_; }
+double CoordinateTrajectories::endTime() const { return end_time_; }
+const std::vector<double>& CoordinateTrajectories::processedTimes() const { return times_; }
+const std::vector<double>& CoordinateTrajectories::processedValues(int i) const {
+  return values_.at(static_cast<size_t>(i));
+}
+
+std::vector<double> CoordinateTrajectories::sampleTimes() const {
+  return sampleTimes(start_time_, end_time_);
+}
+
+// InverseDynamicsTool: start/final time clamped to the data, then
+// Storage::findIndex for the first and last frame.
+std::vector<double> CoordinateTrajectories::sampleTimes(double t0, double t1) const {
+  if (!(t0 <= t1) || t0 > end_time_ || t1 < start_time_) {
+    std::ostringstream msg;
+    msg << source_ << ": time range [" << t0 << ", " << t1 << "] s is outside the motion's ["
+        << start_time_ << ", " << end_time_ << "] s";
+    throw KinematicsError(msg.str());
+  }
+  const size_t i0 = findIndex(times_, std::max(t0, start_time_));
+  const size_t i1 = findIndex(times_, std::min(t1, end_time_));
+  return std::vector<double>(times_.begin() + static_cast<long>(i0),
+                             times_.begin() + static_cast<long>(i1) + 1);
+}
+
+void CoordinateTrajectories::eval(double t, Eigen::VectorXd& q, Eigen::VectorXd& qd,
+                                  Eigen::VectorXd& qdd) const {
+  const double span = times_.back() - times_.front();
+  const double tol = 1e-12 * std::max(1.0, span);
+  if (!(t >= times_.front() - tol && t <= times_.back() + tol)) {
+    std::ostringstream msg;
+    msg << source_ << ": kinematics requested at t = " << t << " s, outside the processed range ["
+        << times_.front() << ", " << times_.back() << "] s";
+    throw KinematicsError(msg.str());
+  }
+  const int nc = size();
+  q.resize(nc);
+  qd.resize(nc);
+  qdd.resize(nc);
+  for (int i = 0; i < nc; ++i) {
+    const QuinticSpline& s = splines_[static_cast<size_t>(i)];
+    q[i] = s.eval(t, 0);
+    qd[i] = s.eval(t, 1);
+    qdd[i] = s.eval(t, 2);
+  }
+}
+
+}  // namespace sinew::engine
