@@ -13,6 +13,8 @@
 // README / `sinew bench wrapping-complex`).
 #pragma once
 
+#include <sinew/wrapping/surfaces_numeric.hpp>
+
 #include <string>
 
 namespace sinew::wrapping::detail {
@@ -26,12 +28,33 @@ class OdeSystem {
   /// Right-hand side; return false if y is outside the domain (CVODE retries smaller).
   virtual bool rhs(double s, const double* y, double* dy) = 0;
   virtual void roots(double /*s*/, const double* /*y*/, double* /*g*/) {}
+  /// RkTable only: reject a step whose end state is unacceptable (too close to a chart
+  /// singularity); the step is halved.
+  virtual bool acceptStep(const double* /*y_new*/) { return true; }
+  /// RkTable only: called after each accepted step; may change y (chart switch).
+  virtual void afterStep(double /*s*/, double* /*y*/) {}
 };
+
+/// Integrator used for shooting (selected by measurement, see README):
+/// RkTable: our fixed-size adaptive embedded Runge-Kutta stepper driven by ARKODE's
+///   Fehlberg 7(8) Butcher table (no SUNDIALS per-step overhead; chart switches at step
+///   ends through OdeSystem::acceptStep / afterStep);
+/// ArkodeErk: ARKODE ERKStep with the same table; CvodeAdams: CVODE Adams + fixed point.
+enum class OdeMethod { RkTable, ArkodeErk, CvodeAdams };
+
+inline OdeMethod toOdeMethod(ShootIntegrator i) {
+  switch (i) {
+    case ShootIntegrator::CvodeAdams: return OdeMethod::CvodeAdams;
+    case ShootIntegrator::ArkodeErk: return OdeMethod::ArkodeErk;
+    default: return OdeMethod::RkTable;
+  }
+}
 
 struct OdeTolerances {
   double rel_tol = 1e-10;
   double abs_tol = 1e-12;
   long max_steps = 20000;
+  OdeMethod method = OdeMethod::RkTable;
 };
 
 /// Outcome of one call to CvodeRun::advance.
@@ -52,8 +75,16 @@ class CvodeRun {
  private:
   void* mem_ = nullptr;
   void* y_ = nullptr;  // N_Vector
+  OdeMethod method_ = OdeMethod::RkTable;
   int n_ = 0;
   std::string error_;
+  // RkTable state.
+  AdvanceStatus rkAdvance(double s_target, double* y, double& s);
+  OdeSystem* sys_ = nullptr;
+  OdeTolerances tol_;
+  double s_ = 0, s_end_ = 0, h_ = 0;
+  double y_rk_[16] = {};
+  long rk_steps_ = 0, rk_rhs_ = 0;
 };
 
 }  // namespace sinew::wrapping::detail

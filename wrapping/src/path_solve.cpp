@@ -1,11 +1,14 @@
-// Temporary: replaced by the NGV solver within the hour.
-#include <sinew/wrapping/path.hpp>
+// solvePath: NGV Newton (Scholz2015) on a changing contact set, with automatic
+// initialisation, lift-off / touch-down and a shortest-path check; outputs the
+// length (Eq. 74) and its exact rate of change (Eq. 81).
+#include "workspace.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace sinew::wrapping {
-namespace detail {
-struct Workspace {};
-void WorkspaceDeleter::operator()(Workspace* w) const { delete w; }
-}  // namespace detail
 
 const char* toString(SolveStatus s) {
   switch (s) {
@@ -16,15 +19,369 @@ const char* toString(SolveStatus s) {
   return "failed";
 }
 
-PathSolution solvePath(const PathProblem& problem, WarmStart&, const SolverOptions&) {
-  PathSolution s;
-  s.status = SolveStatus::Failed;
-  s.length = (problem.insertion_G - problem.origin_G).norm();
-  s.message = "solver not implemented yet";
+namespace {
+
+using detail::Workspace;
+
+std::string obstacleLabel(const PathProblem& pb, std::size_t i) {
+  const Obstacle& o = pb.obstacles[i];
+  std::string s = "obstacle " + std::to_string(i);
+  if (!o.name.empty()) s += " ('" + o.name + "')";
+  if (o.surface) s += " [" + o.surface->typeName() + "]";
   return s;
 }
 
-std::vector<Eigen::Vector3d> samplePath(const PathProblem& problem, const WarmStart&, int) {
-  return {problem.origin_G, problem.insertion_G};
+void validate(const PathProblem& pb) {
+  if (!pb.origin_G.allFinite() || !pb.insertion_G.allFinite())
+    throw std::invalid_argument("solvePath: origin and insertion must be finite");
+  for (std::size_t i = 0; i < pb.obstacles.size(); ++i) {
+    const Obstacle& o = pb.obstacles[i];
+    if (!o.surface) throw std::invalid_argument("solvePath: " + obstacleLabel(pb, i) + " has no surface");
+    if (!o.X_GS.matrix().allFinite())
+      throw std::invalid_argument("solvePath: " + obstacleLabel(pb, i) + " has a non-finite pose");
+    const Eigen::Isometry3d X_SG = o.X_GS.inverse();
+    if (o.surface->signedDistance(X_SG * pb.origin_G) <= 0)
+      throw std::invalid_argument("solvePath: the origin lies inside " + obstacleLabel(pb, i));
+    if (o.surface->signedDistance(X_SG * pb.insertion_G) <= 0)
+      throw std::invalid_argument("solvePath: the insertion lies inside " + obstacleLabel(pb, i));
+  }
 }
+
+void loadActive(const WarmStart& warm, Workspace& ws) {
+  ws.active.clear();
+  for (std::size_t i = 0; i < warm.in_contact.size(); ++i)
+    if (warm.in_contact[i]) {
+      ws.params[ws.active.size()] = warm.geodesics[i];
+      ws.active.push_back(int(i));
+    }
+}
+
+void storeActive(WarmStart& warm, const Workspace& ws) {
+  for (std::size_t k = 0; k < ws.active.size(); ++k)
+    warm.geodesics[std::size_t(ws.active[k])] = ws.params[k];
+}
+
+// Cold start from the straight line O -> I: every obstacle the line penetrates is
+// in contact, centred at its hint (fixes the wrap side) or else at the point of the
+// line deepest inside it (the side the straight line passes).
+void coldStart(const PathProblem& pb, WarmStart& warm, double tol, bool use_hints = true) {
+  const std::size_t n = pb.obstacles.size();
+  warm.geodesics.assign(n, GeodesicParams{});
+  warm.in_contact.assign(n, false);
+  std::vector<Eigen::Vector3d> anchor(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    double d = 0;
+    const Eigen::Vector3d c = detail::deepestPoint(pb.obstacles[i], pb.origin_G, pb.insertion_G, d);
+    if (d < -tol) {
+      warm.in_contact[i] = true;
+      anchor[i] = c;
+      if (use_hints && pb.obstacles[i].hint_G) {
+        // The hint only chooses the side: from the deepest point c, step by the
+        // penetration depth along the surface normal at the hint's projection
+        // (less its component along the line). This keeps c's position along the
+        // surface, e.g. its height on a cylinder, whatever the hint's height.
+        const Obstacle& o = pb.obstacles[i];
+        const Eigen::Vector3d u = (pb.insertion_G - pb.origin_G).normalized();
+        const Eigen::Vector3d h_S = o.X_GS.inverse() * *o.hint_G;
+        Eigen::Vector3d v = o.X_GS.linear() * o.surface->normal(o.surface->projectToSurface(h_S));
+        v -= v.dot(u) * u;
+        if (v.norm() > 1e-9) anchor[i] = c + (-d) * v.normalized();
+      }
+    }
+  }
+  Eigen::Vector3d A = pb.origin_G;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!warm.in_contact[i]) continue;
+    Eigen::Vector3d B = pb.insertion_G;
+    for (std::size_t j = i + 1; j < n; ++j)
+      if (warm.in_contact[j]) {
+        B = anchor[j];
+        break;
+      }
+    warm.geodesics[i] = detail::makeContactGeodesic(pb.obstacles[i], A, B, anchor[i]);
+    A = anchor[i];
+  }
+  warm.valid = true;
+}
+
+Eigen::Vector3d pointVelocity(const Obstacle& o, const Eigen::Vector3d& p_G) {
+  return o.v_GS + o.w_GS.cross(p_G - o.X_GS.translation());
+}
+
+// Fill the geometric outputs from ws (evaluated for the active set of warm).
+void writeOutputs(const PathProblem& pb, const Workspace& ws, PathSolution& sol) {
+  const std::size_t n = pb.obstacles.size();
+  sol.obstacles.assign(n, ObstacleSolution{});
+  sol.points_G.clear();
+  sol.point_owner.clear();
+  sol.points_G.push_back(pb.origin_G);
+  sol.point_owner.push_back(-1);
+  std::vector<Eigen::Vector3d> vel;
+  vel.push_back(pb.v_origin_G);
+  double geodesic_total = 0;
+  for (std::size_t k = 0; k < ws.active.size(); ++k) {
+    const std::size_t i = std::size_t(ws.active[k]);
+    const ngv::GeodesicState& g = ws.geos[k];
+    ObstacleSolution& os = sol.obstacles[i];
+    os.in_contact = true;
+    os.geodesic_length = g.ends.length;
+    os.P_G = g.P.x;
+    os.Q_G = g.Q.x;
+    os.t_P_G = g.P.t;
+    os.t_Q_G = g.Q.t;
+    geodesic_total += g.ends.length;
+    sol.points_G.push_back(g.P.x);
+    sol.point_owner.push_back(int(i));
+    vel.push_back(pointVelocity(pb.obstacles[i], g.P.x));
+    sol.points_G.push_back(g.Q.x);
+    sol.point_owner.push_back(int(i));
+    vel.push_back(pointVelocity(pb.obstacles[i], g.Q.x));
+  }
+  for (std::size_t i = 0; i < n; ++i) sol.obstacles[i].event = ws.events[i];
+  sol.points_G.push_back(pb.insertion_G);
+  sol.point_owner.push_back(-2);
+  vel.push_back(pb.v_insertion_G);
+  // Eq. (74) and Eq. (81): L = sum l_seg + sum l_geo; Ldot = sum_seg e . (v_B - v_A),
+  // v the velocity of the body-fixed point under each segment end.
+  sol.segment_lengths.clear();
+  double L = geodesic_total, Ldot = 0;
+  for (std::size_t s = 0; s + 1 < sol.points_G.size(); s += 2) {
+    const Eigen::Vector3d d = sol.points_G[s + 1] - sol.points_G[s];
+    const double l = d.norm();
+    sol.segment_lengths.push_back(l);
+    L += l;
+    if (l > 0) Ldot += d.dot(vel[s + 1] - vel[s]) / l;
+  }
+  sol.length = L;
+  sol.length_dot = Ldot;
+  const int m4 = 4 * ws.m();
+  sol.path_error = m4 == 0 ? 0.0 : ws.eps.head(m4).lpNorm<Eigen::Infinity>();
+}
+
+// Jacobi's criterion for the whole path (a broken geodesic O -> I): propagate the
+// transverse Jacobi field J with J(O) = 0, J'(O) = 1 in the surface-binormal
+// direction; straight segments have K = 0 (J linear), geodesic k maps
+// (J, J') -> (J a + J' r, J a' + J' r') with its Jacobi scalars (Scholz2015
+// Eqs. 33, 46). The path is a local minimum if J > 0 at every contact point and at
+// I. Exact for one obstacle (e.g. it rejects the long way round a sphere); for
+// several it treats the binormals of consecutive contacts as parallel (a proxy).
+bool jacobiPositive(const PathProblem& pb, const Workspace& ws, int& bad) {
+  double J = 0, dJ = 1;
+  Eigen::Vector3d A = pb.origin_G;
+  for (std::size_t k = 0; k < ws.active.size(); ++k) {
+    const ngv::GeodesicState& g = ws.geos[k];
+    J += dJ * (g.P.x - A).norm();
+    if (!(J > 0)) {
+      bad = int(k);
+      return false;
+    }
+    const double Jq = J * g.ends.a + dJ * g.ends.r;
+    dJ = J * g.ends.da + dJ * g.ends.dr;
+    J = Jq;
+    if (!(J > 0)) {
+      bad = int(k);
+      return false;
+    }
+    A = g.Q.x;
+  }
+  J += dJ * (pb.insertion_G - A).norm();
+  if (!(J > 0) && !ws.active.empty()) {
+    bad = int(ws.active.size()) - 1;
+    return false;
+  }
+  return true;
+}
+
+void appendMessage(std::string& msg, const std::string& s) {
+  if (!msg.empty()) msg += "; ";
+  msg += s;
+}
+
+}  // namespace
+
+PathSolution solvePath(const PathProblem& pb, WarmStart& warm, const SolverOptions& opt) {
+  validate(pb);
+  const std::size_t n = pb.obstacles.size();
+  if (!warm.workspace) warm.workspace.reset(new Workspace());
+  Workspace& ws = *warm.workspace;
+  ws.reserve(int(n));
+  ws.events.assign(n, ContactEvent::None);
+
+  // Scales for the contact tolerances [m] and [1/m].
+  const double scale = (pb.insertion_G - pb.origin_G).norm() + 1e-9;
+  const double tol_len = 1e-12 * scale;
+  const double tol_kn = 1e-9 / scale;
+
+  bool cold = !(warm.valid && warm.geodesics.size() == n && warm.in_contact.size() == n);
+  const bool had_previous = !cold;
+  if (had_previous) {
+    ws.saved_geodesics = warm.geodesics;
+    ws.saved_in_contact = warm.in_contact;
+  } else {
+    coldStart(pb, warm, tol_len);
+  }
+
+  PathSolution sol;
+  std::string& msg = sol.message;
+  int restarts = 0;
+  const int max_rounds = 8 + 2 * int(n);
+  detail::NewtonOutcome nout;
+  for (int round = 0;; ++round) {
+    loadActive(warm, ws);
+    const int cap = (!cold && opt.max_warm_iterations > 0) ? opt.max_warm_iterations : opt.max_iterations;
+    nout = detail::runNewton(pb, ws, cap, opt);
+    sol.iterations += nout.iterations;
+    storeActive(warm, ws);
+    if (cold && !nout.converged && restarts <= 1 && round < max_rounds) {
+      // A cold start that did not converge: retry once from the straight line
+      // without hints (the side the line passes), then give up.
+      const bool used_hints = restarts == 0;
+      bool any_hint = false;
+      for (const auto& o : pb.obstacles) any_hint = any_hint || o.hint_G.has_value();
+      if (used_hints && any_hint) {
+        appendMessage(msg, "no convergence from the hinted start: restarted without hints");
+        coldStart(pb, warm, tol_len, false);
+        restarts = 2;
+        continue;
+      }
+    }
+    if (nout.stalled && !nout.converged) break;
+    if (cold && !nout.converged) break;
+    if (round >= max_rounds) {
+      appendMessage(msg, "contact set did not settle in " + std::to_string(max_rounds) + " rounds");
+      break;
+    }
+    bool changed = false;
+    if (opt.contact_changes) {
+      // Lift-off: a geodesic whose length went negative is released (its straight
+      // replacement is then tangent to the surface: length stays continuous).
+      for (std::size_t k = 0; k < ws.active.size(); ++k)
+        if (ws.geos[k].ends.length < -tol_len) {
+          const std::size_t i = std::size_t(ws.active[k]);
+          warm.in_contact[i] = false;
+          ws.events[i] = ContactEvent::LiftOff;
+          changed = true;
+        }
+      // Touch-down: an inactive obstacle penetrated by its straight segment starts
+      // a contact at the deepest point of that segment.
+      if (!changed)
+        for (std::size_t i = 0; i < n; ++i) {
+          if (warm.in_contact[i]) continue;
+          Eigen::Vector3d A, B;
+          detail::neighbourPoints(pb, ws, int(i), A, B);
+          double d = 0;
+          const Eigen::Vector3d c = detail::deepestPoint(pb.obstacles[i], A, B, d);
+          if (d < -tol_len) {
+            const Eigen::Vector3d anchor = (cold && pb.obstacles[i].hint_G) ? *pb.obstacles[i].hint_G : c;
+            warm.geodesics[i] = detail::makeContactGeodesic(pb.obstacles[i], A, B, anchor);
+            warm.in_contact[i] = true;
+            ws.events[i] = ContactEvent::TouchDown;
+            changed = true;
+          }
+        }
+    }
+    if (!changed && opt.check_shortest && nout.converged) {
+      // Shortest, not merely stationary: each contact must press on its surface
+      // (the path curves into it: kn <= 0 at both ends, outward normal) ...
+      for (std::size_t k = 0; k < ws.active.size(); ++k) {
+        const GeodesicEnds& e = ws.geos[k].ends;
+        if (e.kn_P > tol_kn || e.kn_Q > tol_kn) {
+          const std::size_t i = std::size_t(ws.active[k]);
+          warm.in_contact[i] = false;
+          ws.events[i] = ContactEvent::Released;
+          appendMessage(msg, "released " + obstacleLabel(pb, i) + ": contact does not press on the surface");
+          changed = true;
+        }
+      }
+      // ... each contact must be traversed forwards (eps = 0 also holds with the
+      // segment antiparallel to the geodesic tangent) ...
+      int bad = -1;
+      std::string why;
+      if (!changed)
+        for (std::size_t k = 0; k < ws.active.size() && bad < 0; ++k) {
+          Eigen::Vector3d A, B;
+          A = k == 0 ? pb.origin_G : ws.geos[k - 1].Q.x;
+          B = k + 1 < ws.active.size() ? ws.geos[k + 1].P.x : pb.insertion_G;
+          if ((ws.geos[k].P.x - A).dot(ws.geos[k].P.t) < 0 || (B - ws.geos[k].Q.x).dot(ws.geos[k].Q.t) < 0) {
+            bad = int(k);
+            why = "path reverses direction";
+          }
+        }
+      // ... and the path must be a local length minimum (no conjugate point).
+      if (!changed && bad < 0 && !jacobiPositive(pb, ws, bad)) why = "conjugate point (stationary, not shortest)";
+      if (bad >= 0) {
+        const std::string who = obstacleLabel(pb, std::size_t(ws.active[std::size_t(bad)]));
+        if (restarts == 0 && !cold) {
+          appendMessage(msg, why + " at " + who + ": restarted from the straight line with hints");
+          coldStart(pb, warm, tol_len, true);
+          changed = true;
+        } else if (restarts <= 1) {
+          appendMessage(msg, why + " at " + who + ": restarted from the straight line without hints");
+          coldStart(pb, warm, tol_len, false);
+          restarts = 1;
+          changed = true;
+        } else {
+          appendMessage(msg, why + " at " + who + ": no shortest path found");
+        }
+        ++restarts;
+        cold = true;
+      }
+    }
+    if (!changed) break;
+  }
+
+  if (nout.converged) {
+    sol.status = SolveStatus::Converged;
+  } else if (nout.stalled) {
+    sol.status = SolveStatus::Failed;
+  } else {
+    sol.status = SolveStatus::MaxIterations;
+  }
+
+  if (sol.status == SolveStatus::Failed) {
+    if (had_previous) {
+      warm.geodesics = ws.saved_geodesics;
+      warm.in_contact = ws.saved_in_contact;
+      for (auto& ev : ws.events) ev = ContactEvent::None;
+      appendMessage(msg, "Newton failed (singular Jacobian or no descent); kept the previous path");
+    } else {
+      appendMessage(msg, "Newton failed from the straight-line start; returned the best iterate");
+    }
+    loadActive(warm, ws);
+    detail::evaluate(pb, ws, false, false);
+  }
+  writeOutputs(pb, ws, sol);
+  if (!std::isfinite(sol.length) || !std::isfinite(sol.length_dot) || !std::isfinite(sol.path_error)) {
+    // Never NaN: fall back to the straight line.
+    warm.in_contact.assign(n, false);
+    loadActive(warm, ws);
+    writeOutputs(pb, ws, sol);
+    sol.status = SolveStatus::Failed;
+    appendMessage(msg, "non-finite path; returned the straight line");
+    warm.valid = false;
+    return sol;
+  }
+  warm.valid = true;
+  return sol;
+}
+
+std::vector<Eigen::Vector3d> samplePath(const PathProblem& pb, const WarmStart& warm, int per_geodesic) {
+  std::vector<Eigen::Vector3d> pts{pb.origin_G};
+  if (warm.valid && warm.in_contact.size() == pb.obstacles.size()) {
+    for (std::size_t i = 0; i < pb.obstacles.size(); ++i) {
+      if (!warm.in_contact[i]) continue;
+      const Obstacle& o = pb.obstacles[i];
+      std::vector<Eigen::Vector3d> s;
+      GeodesicEnds e;
+      o.surface->shoot(warm.geodesics[i], e, &s);
+      const int m = int(s.size());
+      const int stride = std::max(1, m / std::max(1, per_geodesic));
+      for (int k = 0; k < m; k += stride) pts.push_back(o.X_GS * s[std::size_t(k)]);
+      pts.push_back(o.X_GS * e.Q.x);
+    }
+  }
+  pts.push_back(pb.insertion_G);
+  return pts;
+}
+
 }  // namespace sinew::wrapping

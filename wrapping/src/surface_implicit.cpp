@@ -163,7 +163,8 @@ void ImplicitSurface::shoot(const GeodesicParams& g, GeodesicEnds& out,
   const double L = g.length;
   if (std::abs(L) > 0) {
     ImplicitGeodesicOde ode(*this);
-    const detail::OdeTolerances tol{options_.rel_tol, options_.abs_tol, options_.max_steps};
+    const detail::OdeTolerances tol{options_.rel_tol, options_.abs_tol, options_.max_steps,
+                                    detail::toOdeMethod(options_.integrator)};
     detail::CvodeRun run(ode, 0.0, y.data(), L, tol);
     const int n_targets = samples != nullptr ? options_.sample_count - 1 : 1;
     for (int k = 1; k <= n_targets; ++k) {

@@ -123,8 +123,34 @@ class ParametricGeodesicOde final : public detail::OdeSystem {
   void roots(double, const double* y, double* g) override {
     g[0] = surf_.chartQuality(chart_, y[0], y[1]) - ParametricSurface::kChartSwitchQuality;
   }
+  bool acceptStep(const double* y) override {
+    return surf_.chartCount() == 1 ||
+           surf_.chartQuality(chart_, y[0], y[1]) > ParametricSurface::kChartRejectQuality;
+  }
+  void afterStep(double, double* y) override {
+    if (surf_.chartCount() > 1 &&
+        surf_.chartQuality(chart_, y[0], y[1]) < ParametricSurface::kChartSwitchQuality)
+      switchChart(y);
+  }
+  /// Express position and velocity in the best chart; false if that is the current one.
+  bool switchChart(double* y) {
+    SurfacePointDerivs dc;
+    surf_.evaluate(chart_, y[0], y[1], dc);
+    const Vector3d x = dc.x, v = dc.xu * y[2] + dc.xv * y[3];
+    Vector2d w;
+    const int next = surf_.selectChart(x, w);
+    if (next == chart_) return false;
+    SurfacePointDerivs dn;
+    surf_.evaluate(next, w[0], w[1], dn);
+    const Vector2d wp = tangentComponents(dn, calcFundamentalForms(dn), v);
+    y[0] = w[0];
+    y[1] = w[1];
+    y[2] = wp[0];
+    y[3] = wp[1];
+    chart_ = next;
+    return true;
+  }
   int chart() const { return chart_; }
-  void setChart(int c) { chart_ = c; }
 
  private:
   const ParametricSurface& surf_;
@@ -206,7 +232,8 @@ void ParametricSurface::shoot(const GeodesicParams& g, GeodesicEnds& out,
   const double L = g.length;
   if (std::abs(L) > 0) {
     ParametricGeodesicOde ode(*this, chart);
-    const detail::OdeTolerances tol{options_.rel_tol, options_.abs_tol, options_.max_steps};
+    const detail::OdeTolerances tol{options_.rel_tol, options_.abs_tol, options_.max_steps,
+                                    detail::toOdeMethod(options_.integrator)};
     detail::CvodeRun run(ode, 0.0, y.data(), L, tol);
     const int n_targets = samples != nullptr ? options_.sample_count - 1 : 1;
     for (int k = 1; k <= n_targets; ++k) {
@@ -220,21 +247,8 @@ void ParametricSurface::shoot(const GeodesicParams& g, GeodesicEnds& out,
         if (st == detail::AdvanceStatus::Reached) break;
         if (guard > 1000)
           throw GeodesicShootingError(typeName() + ": too many chart switches");
-        // Chart switch: same point and velocity in the best other chart.
-        SurfacePointDerivs dc;
-        evaluate(ode.chart(), y[0], y[1], dc);
-        const Vector3d x = dc.x, v = dc.xu * y[2] + dc.xv * y[3];
-        Vector2d w;
-        const int next = selectChart(x, w);
-        if (next == ode.chart()) continue;  // nothing better: keep going in this chart
-        SurfacePointDerivs dn;
-        evaluate(next, w[0], w[1], dn);
-        const Vector2d wp = tangentComponents(dn, calcFundamentalForms(dn), v);
-        y[0] = w[0];
-        y[1] = w[1];
-        y[2] = wp[0];
-        y[3] = wp[1];
-        ode.setChart(next);
+        // Chart switch (SUNDIALS backends): same point and velocity in the best chart.
+        if (!ode.switchChart(y.data())) continue;  // nothing better: keep going
         run.restart(s, y.data());
       }
       if (samples != nullptr) {

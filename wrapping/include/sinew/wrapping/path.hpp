@@ -82,8 +82,9 @@ struct SolverOptions {
   /// Detect touch-down and lift-off of obstacles (otherwise the contact set of the
   /// warm start, or of initialisation, is kept).
   bool contact_changes = true;
-  /// Check at the solution that every contact presses on its surface and has a
-  /// non-negative geodesic length; release or re-initialise otherwise.
+  /// Check at the solution that every contact presses on its surface (kn <= 0 at
+  /// P and Q) and that the path is a local length minimum (Jacobi criterion, see
+  /// path_solve.cpp); release or re-initialise from the straight line otherwise.
   bool check_shortest = true;
 };
 
@@ -114,8 +115,8 @@ struct PathSolution {
   /// owner of each: -1 origin, -2 insertion, i >= 0 obstacle index.
   std::vector<Eigen::Vector3d> points_G;
   std::vector<int> point_owner;
-  /// Straight-segment lengths [m], points_G.size()-1 of them (segment k joins
-  /// points_G[k] and points_G[k+1]).
+  /// Straight-segment lengths [m], points_G.size()/2 of them: segment k joins
+  /// points_G[2k] and points_G[2k+1] (geodesic i joins its P_i and Q_i in between).
   std::vector<double> segment_lengths;
   std::string message;  ///< empty when nothing noteworthy happened
 };

@@ -38,8 +38,16 @@ class GeodesicShootingError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Integrator for numeric shooting (chosen by measurement, `sinew bench wrapping-complex`):
+///  RungeKutta78: adaptive Fehlberg 7(8) using ARKODE's Butcher table, stepped by our own
+///    fixed-size loop (default; no per-step SUNDIALS bookkeeping, no order ramp-up);
+///  ArkodeErk: ARKODE ERKStep with the same table; CvodeAdams: CVODE Adams-Moulton with
+///    the fixed-point solver (the paper used LSODAR, a multistep method).
+enum class ShootIntegrator { RungeKutta78, ArkodeErk, CvodeAdams };
+
 /// Integration settings for numeric shooting.
 struct NumericShootOptions {
+  ShootIntegrator integrator = ShootIntegrator::RungeKutta78;
   double rel_tol = 1e-10;    ///< CVODE relative tolerance (Scholz2015 Sec. 6 used 1e-9)
   double abs_tol = 1e-12;    ///< CVODE absolute tolerance [m or 1]
   long max_steps = 20000;    ///< CVODE step cap per shoot
@@ -102,8 +110,11 @@ class ParametricSurface : public Surface {
   void curvatures(const Eigen::Vector3d& x_S, const Eigen::Vector3d& d_S, double& kn,
                   double& tau) const override;
 
-  /// Charts switch when the current chart's quality falls below this.
+  /// Charts switch when the current chart's quality falls below this (at a CVODE/ARKODE
+  /// root, or at the end of a Runge-Kutta step); a Runge-Kutta step ending below
+  /// kChartRejectQuality is retried with half the step.
   static constexpr double kChartSwitchQuality = 0.35;
+  static constexpr double kChartRejectQuality = 0.1;
 
  private:
   NumericShootOptions options_;

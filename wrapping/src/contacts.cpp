@@ -1,0 +1,80 @@
+// Contact geometry for lift-off / touch-down and initialisation (not in Scholz2015).
+//
+// Initialisation. For an obstacle on which the path locally runs from A to B, the
+// first geodesic is centred at the surface point p0 nearest an anchor (the hint,
+// or the point of segment AB deepest in the obstacle), starting in the direction
+// of B - A projected onto the tangent plane at p0. Its length is the turning angle
+// of the polyline A -> p0 -> B divided by the normal curvature there, i.e. the arc
+// a circle of that curvature needs to turn the path by that angle; it is then
+// shifted back by half its length so that p0 lies mid-geodesic. A touch-down
+// during motion uses the same construction with a tiny turning angle, so the new
+// geodesic starts at (almost) zero length at the closest point and the path length
+// is continuous.
+#include "workspace.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sinew::wrapping::detail {
+
+void neighbourPoints(const PathProblem& pb, const Workspace& ws, int i, Eigen::Vector3d& A_G,
+                     Eigen::Vector3d& B_G) {
+  A_G = pb.origin_G;
+  B_G = pb.insertion_G;
+  // ws.active is sorted; find the last active index < i and the first > i.
+  const auto it = std::lower_bound(ws.active.begin(), ws.active.end(), i);
+  const std::size_t pos = std::size_t(it - ws.active.begin());
+  if (pos > 0) A_G = ws.geos[pos - 1].Q.x;
+  std::size_t next = pos;
+  if (next < ws.active.size() && ws.active[next] == i) ++next;
+  if (next < ws.active.size()) B_G = ws.geos[next].P.x;
+}
+
+Eigen::Vector3d deepestPoint(const Obstacle& o, const Eigen::Vector3d& A_G, const Eigen::Vector3d& B_G,
+                             double& min_distance) {
+  const Eigen::Isometry3d X_SG = o.X_GS.inverse();
+  double lambda = 0;
+  min_distance = o.surface->minDistanceOnSegment(X_SG * A_G, X_SG * B_G, lambda);
+  return A_G + lambda * (B_G - A_G);
+}
+
+GeodesicParams makeContactGeodesic(const Obstacle& o, const Eigen::Vector3d& A_G,
+                                   const Eigen::Vector3d& B_G, const Eigen::Vector3d& anchor_G) {
+  const Eigen::Isometry3d X_SG = o.X_GS.inverse();
+  const Surface& S = *o.surface;
+  const Eigen::Vector3d A = X_SG * A_G, B = X_SG * B_G;
+  GeodesicParams g;
+  g.p_S = S.projectToSurface(X_SG * anchor_G);
+  const Eigen::Vector3d N = S.normal(g.p_S);
+  Eigen::Vector3d d = B - A;
+  d -= d.dot(N) * N;
+  if (d.norm() < 1e-12 * (1.0 + (B - A).norm())) {  // segment along the normal: any tangent
+    d = N.unitOrthogonal();
+  }
+  g.t_S = d.normalized();
+  g.length = 0;
+  // Turning angle of A -> p0 -> B and the arc length to turn it at curvature |kn|.
+  const Eigen::Vector3d u = g.p_S - A, w = B - g.p_S;
+  const double nu = u.norm(), nw = w.norm();
+  if (nu < 1e-12 || nw < 1e-12) return g;
+  const double turn = std::acos(std::clamp(u.dot(w) / (nu * nw), -1.0, 1.0));
+  double kn = 0, tau = 0;
+  S.curvatures(g.p_S, g.t_S, kn, tau);
+  if (!(std::abs(kn) > 1e-12) || !(turn > 1e-9)) return g;
+  // 0.8: the turn at p0 overestimates the turn of the tangent-to-tangent path.
+  // Capped by the neighbour distances: a nearly straight direction (kn ~ 0, e.g.
+  // along a cylinder's axis) must not produce a huge first geodesic.
+  const double l0 = std::min(0.8 * turn / std::abs(kn), 0.5 * std::min(nu, nw));
+  // Centre the geodesic on p0: shoot backwards by l0/2 and start from there.
+  GeodesicParams back = g;
+  back.length = -0.5 * l0;
+  GeodesicEnds ends;
+  S.shoot(back, ends, nullptr);
+  if (!ends.Q.x.allFinite() || !ends.Q.t.allFinite()) return g;
+  g.p_S = ends.Q.x;
+  g.t_S = ends.Q.t;
+  g.length = l0;
+  return g;
+}
+
+}  // namespace sinew::wrapping::detail

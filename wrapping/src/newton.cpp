@@ -1,0 +1,125 @@
+// Damped Newton iteration of the NGV method (Scholz2015 Secs. 4.3 and 6).
+#include "workspace.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sinew::wrapping::detail {
+
+void WorkspaceDeleter::operator()(Workspace* w) const { delete w; }
+
+void Workspace::reserve(int n) {
+  const std::size_t un = std::size_t(n);
+  active.reserve(un);
+  if (params.size() < un) {
+    params.resize(un);
+    trial.resize(un);
+    geos.resize(un);
+    geos_trial.resize(un);
+    events.resize(un);
+  }
+  if (eps.size() < 4 * n) {
+    eps.setZero(4 * n);
+    eps_trial.setZero(4 * n);
+    dxi.setZero(4 * n);
+  }
+  J.resize(4 * n, ngv::kLowerBand, ngv::kUpperBand);
+  J_trial.resize(4 * n, ngv::kLowerBand, ngv::kUpperBand);
+}
+
+bool evaluate(const PathProblem& pb, Workspace& ws, bool trial, bool with_jacobian) {
+  const int m = ws.m();
+  auto& params = trial ? ws.trial : ws.params;
+  auto& geos = trial ? ws.geos_trial : ws.geos;
+  auto& eps = trial ? ws.eps_trial : ws.eps;
+  auto& J = trial ? ws.J_trial : ws.J;
+  for (int k = 0; k < m; ++k)
+    ngv::evalGeodesic(pb.obstacles[std::size_t(ws.active[std::size_t(k)])], params[std::size_t(k)],
+                      geos[std::size_t(k)]);
+  J.resize(4 * m, ngv::kLowerBand, ngv::kUpperBand);  // no allocation: capacity reserved
+  ngv::evalPathError(pb.origin_G, pb.insertion_G, geos, m, eps, with_jacobian ? &J : nullptr);
+  return eps.head(4 * m).allFinite();
+}
+
+namespace {
+double infNorm(const Eigen::VectorXd& v, int n) { return n == 0 ? 0.0 : v.head(n).lpNorm<Eigen::Infinity>(); }
+}  // namespace
+
+NewtonOutcome runNewton(const PathProblem& pb, Workspace& ws, int max_iterations,
+                        const SolverOptions& opt) {
+  NewtonOutcome out;
+  const int m = ws.m();
+  const int n = 4 * m;
+  if (m == 0) {
+    out.converged = true;
+    return out;
+  }
+  if (!evaluate(pb, ws, false, true)) {
+    out.stalled = true;
+    out.error = INFINITY;
+    return out;
+  }
+  double err = infNorm(ws.eps, n);
+  double merit = ws.eps.head(n).squaredNorm();
+  constexpr int kMaxHalvings = 12;
+  constexpr double kMaxAngleStep = 0.5;  // [rad]
+  const double max_len_step = 0.25 * (pb.insertion_G - pb.origin_G).norm() + 1e-12;
+  while (err > opt.tolerance && out.iterations < max_iterations) {
+    ++out.iterations;
+    // Scholz2015 Eq. (63): d xi = -J^{-1} eps, banded LU (LAPACK dgbsv).
+    ws.dxi.head(n) = -ws.eps.head(n);
+    if (!ws.J.solveInPlace(ws.dxi.data()) || !ws.dxi.head(n).allFinite()) {
+      out.stalled = true;
+      break;
+    }
+    // Step limit (trust region): no length-like correction larger than a quarter
+    // of the O-I distance, no rotation beyond 0.5 rad; never active near a solution.
+    double big_len = 0, big_ang = 0;
+    for (int k = 0; k < m; ++k) {
+      const auto d = ws.dxi.segment<4>(4 * k);
+      big_len = std::max({big_len, std::abs(d[0]), std::abs(d[1]), std::abs(d[3])});
+      big_ang = std::max(big_ang, std::abs(d[2]));
+    }
+    double alpha = 1.0;
+    if (big_len > max_len_step) alpha = std::min(alpha, max_len_step / big_len);
+    if (big_ang > kMaxAngleStep) alpha = std::min(alpha, kMaxAngleStep / big_ang);
+    bool accepted = false;
+    for (int h = 0; h <= kMaxHalvings; ++h) {
+      for (int k = 0; k < m; ++k) {
+        ws.trial[std::size_t(k)] = ws.params[std::size_t(k)];
+        const Eigen::Vector4d d = alpha * ws.dxi.segment<4>(4 * k);
+        // Scholz2015 Eqs. (64)-(73): natural corrections -> new geodesic parameters.
+        pb.obstacles[std::size_t(ws.active[std::size_t(k)])].surface->applyCorrection(
+            ws.trial[std::size_t(k)], d);
+      }
+      const bool finite = evaluate(pb, ws, true, true);
+      const double merit_trial = finite ? ws.eps_trial.head(n).squaredNorm() : INFINITY;
+      // Accept a decrease of the merit 1/2 |eps|^2; at round-off level accept the
+      // full step regardless (no decrease is measurable there).
+      const bool roundoff = h == 0 && merit < 1e-26 && merit_trial < 4 * merit;
+      if (finite && (!opt.line_search || merit_trial < merit || roundoff)) {
+        accepted = true;
+        merit = merit_trial;
+        break;
+      }
+      if (!opt.line_search && !finite) break;
+      alpha *= 0.5;
+    }
+    if (!accepted) {
+      // Jacobian was consumed by the factorisation: restore it for the caller.
+      evaluate(pb, ws, false, true);
+      out.stalled = true;
+      break;
+    }
+    std::swap(ws.params, ws.trial);
+    std::swap(ws.geos, ws.geos_trial);
+    std::swap(ws.eps, ws.eps_trial);
+    std::swap(ws.J, ws.J_trial);
+    err = infNorm(ws.eps, n);
+  }
+  out.error = err;
+  out.converged = err <= opt.tolerance;
+  return out;
+}
+
+}  // namespace sinew::wrapping::detail

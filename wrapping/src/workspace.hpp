@@ -1,0 +1,60 @@
+// Private: reusable buffers of one path's solve (held by WarmStart).
+#pragma once
+
+#include <sinew/wrapping/ngv.hpp>
+#include <sinew/wrapping/path.hpp>
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace sinew::wrapping::detail {
+
+struct Workspace {
+  // Active (in-contact) obstacles in path order, and their geodesics.
+  std::vector<int> active;
+  std::vector<GeodesicParams> params, trial;
+  std::vector<ngv::GeodesicState> geos, geos_trial;
+  Eigen::VectorXd eps, eps_trial, dxi;
+  ngv::BandMatrix J, J_trial;
+  // Copy of the warm start at entry (fallback on failure).
+  std::vector<GeodesicParams> saved_geodesics;
+  std::vector<bool> saved_in_contact;
+  std::vector<ContactEvent> events;
+
+  /// Size every buffer for n obstacles; allocates only when n grows.
+  void reserve(int n);
+  int m() const { return int(active.size()); }
+};
+
+/// Result of one Newton run on a fixed contact set.
+struct NewtonOutcome {
+  int iterations = 0;
+  double error = 0;        // ||eps||_inf at the returned parameters
+  bool converged = false;  // error <= tolerance
+  bool stalled = false;    // singular Jacobian or no decrease along the Newton direction
+};
+
+/// Shoot all active geodesics of ws.params (or ws.trial) and evaluate eps (and J).
+bool evaluate(const PathProblem& pb, Workspace& ws, bool trial, bool with_jacobian);
+
+/// Damped Newton on the current contact set (Scholz2015 Eq. 63 + Sec. 4.3 update).
+NewtonOutcome runNewton(const PathProblem& pb, Workspace& ws, int max_iterations,
+                        const SolverOptions& opt);
+
+/// Straight segment of the current path around obstacle i (which is not active):
+/// from the previous active Q (or O) to the next active P (or I), in G.
+/// Uses ws.active and ws.geos (valid after evaluate).
+void neighbourPoints(const PathProblem& pb, const Workspace& ws, int i, Eigen::Vector3d& A_G,
+                     Eigen::Vector3d& B_G);
+
+/// Initial geodesic on obstacle o for a path locally running A_G -> B_G, centred at
+/// the surface point nearest `anchor_G` (Sec. "Initialisation" in contacts.cpp).
+GeodesicParams makeContactGeodesic(const Obstacle& o, const Eigen::Vector3d& A_G,
+                                   const Eigen::Vector3d& B_G, const Eigen::Vector3d& anchor_G);
+
+/// Anchor for a touch-down: the point of segment A-B deepest in (or nearest to) o.
+Eigen::Vector3d deepestPoint(const Obstacle& o, const Eigen::Vector3d& A_G, const Eigen::Vector3d& B_G,
+                             double& min_distance);
+
+}  // namespace sinew::wrapping::detail
