@@ -40,6 +40,9 @@ find_library(SUNDIALS_CVODE_LIB sundials_cvode REQUIRED)
 find_library(SUNDIALS_NVECSERIAL_LIB sundials_nvecserial REQUIRED)
 add_library(sinew_sundials INTERFACE)
 target_link_libraries(sinew_sundials INTERFACE ${SUNDIALS_CVODE_LIB} ${SUNDIALS_NVECSERIAL_LIB})
+# ARKODE (Butcher tables + ERKStep) for numeric geodesic shooting (wrapping/src/geodesic_shooting_*).
+find_library(SUNDIALS_ARKODE_LIB sundials_arkode REQUIRED)
+target_link_libraries(sinew_sundials INTERFACE ${SUNDIALS_ARKODE_LIB})
 
 # Simbody imported target. libSimTKmath exports old copies of SUNDIALS' N_V*
 # functions and Ipopt symbols: every target that also uses SUNDIALS or Ipopt

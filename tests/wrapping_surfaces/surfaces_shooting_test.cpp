@@ -102,6 +102,23 @@ TEST(NumericShooting, ParametricAndImplicitEllipsoidAgree) {
   }
 }
 
+TEST(NumericShooting, AllIntegratorsAgree) {
+  // RungeKutta78 (default), ARKODE ERKStep and CVODE Adams, incl. a pole crossing
+  // (root-found chart switch for the SUNDIALS backends, step-end switch for RK78).
+  for (ShootIntegrator integ : {ShootIntegrator::ArkodeErk, ShootIntegrator::CvodeAdams}) {
+    NumericShootOptions o = tightOptions();
+    o.integrator = integ;
+    const auto ref_cases = testing::allShapeCases();
+    const auto cases = testing::allShapeCases(o);
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+      GeodesicEnds a, b;
+      ref_cases[i].surface->shoot(ref_cases[i].geodesic, a);
+      cases[i].surface->shoot(cases[i].geodesic, b);
+      expectEndsNear(b, a, 2e-9, cases[i].name + (integ == ShootIntegrator::CvodeAdams ? " cvode" : " arkode"));
+    }
+  }
+}
+
 TEST(NumericShooting, SamplesLieOnTheSurfaceAndIncludeBothEnds) {
   for (const auto& c : testing::allShapeCases()) {
     std::vector<Vector3d> samples;
