@@ -13,6 +13,10 @@ namespace sinew::models {
 
 using Vec3 = std::array<double, 3>;
 
+// Stands for an unbounded limit (coordinate range, actuator control bounds);
+// OpenSim's "infinity" is read as ±kUnbounded.
+constexpr double kUnbounded = 1e300;
+
 struct Body {
   std::string name;
   double mass = 0;               // [kg]
@@ -35,7 +39,7 @@ struct Coordinate {
   bool rotational = true;        // false: translational
   double default_value = 0;      // [rad] or [m]
   double default_speed = 0;
-  double range_min = -1e300, range_max = 1e300;
+  double range_min = -kUnbounded, range_max = kUnbounded;
   bool clamped = false;
   bool locked = false;
 };
@@ -107,6 +111,9 @@ struct MuscleParams {
   double default_fiber_length = 0.1;
   bool ignore_tendon_compliance = false;
   bool ignore_activation_dynamics = false;
+  // Millard2012EquilibriumMuscle only (0 for Thelen2003Muscle).
+  double fiber_damping = 0;                    // default 0.1
+  double tendon_strain_at_one_norm_force = 0;  // TendonForceLengthCurve, default 0.049
 };
 
 struct Muscle {
@@ -124,7 +131,8 @@ struct CoordinateActuator {
   std::string name;
   std::string coordinate;
   double optimal_force = 1;
-  double min_control = -1e300, max_control = 1e300;
+  double min_control = -kUnbounded, max_control = kUnbounded;
+  bool applies_force = true;
 };
 
 struct Marker {
@@ -155,12 +163,21 @@ struct Model {
   std::vector<const Coordinate*> coordinates() const;
 };
 
+// Display names: "Weld"/"Pin"/"Slider", "WrapCylinder"/..., "Thelen2003Muscle"/...
+const char* jointTypeName(JointType t);
+const char* wrapShapeName(WrapShape s);
+const char* muscleTypeName(MuscleType t);
+
 // Reads an .osim file (format versions 10901 … 40000). Throws sinew::models::ParseError
 // naming the file and XML element path on malformed input.
 Model readOsim(const std::string& path);
 Model readOsimString(const std::string& xml, const std::string& source_name);
 
-// Reads a separate actuator file (<OpenSimDocument><ForceSet> of CoordinateActuators).
+// Reads a separate actuator file (<OpenSimDocument><ForceSet> or a bare
+// <ActuatorSet>/<ForceSet> root, of CoordinateActuators). Other actuator types
+// throw ParseError. The overload taking a model also checks that every
+// actuator's coordinate exists in it.
 std::vector<CoordinateActuator> readActuators(const std::string& path);
+std::vector<CoordinateActuator> readActuators(const std::string& path, const Model& model);
 
 }  // namespace sinew::models

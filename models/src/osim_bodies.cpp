@@ -1,0 +1,467 @@
+// .osim bodies, joints and coordinates, in both layouts:
+//  * OpenSim 4 (Version 40000): <Ground>, <BodySet>, <JointSet> whose joints
+//    own <frames> (PhysicalOffsetFrame with socket_parent) and name them in
+//    socket_parent_frame / socket_child_frame;
+//  * pre-4.0 (10901 ... 30000): the ground is the body without a joint; every
+//    other body nests its joint (<Joint><CustomJoint>) with <parent_body>,
+//    location_in_parent, orientation_in_parent, location, orientation. The
+//    offset frames get the names OpenSim 4 gives them on conversion
+//    ("<body>_offset").
+// Supported joints: WeldJoint, PinJoint (about Z), SliderJoint (along X) and
+// CustomJoint whose SpatialTransform drives exactly one axis with the identity
+// function of one coordinate, every other axis being constant 0.
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "osim_reader.hpp"
+
+namespace sinew::models::detail {
+namespace {
+
+struct JointDraft {
+  Joint joint;
+  pugi::xml_node el;
+};
+
+std::vector<std::string> splitWords(const std::string& s) {
+  std::istringstream ss(s);
+  std::vector<std::string> out;
+  std::string w;
+  while (ss >> w) out.push_back(w);
+  return out;
+}
+
+std::string joinNames(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out.empty() ? "(none)" : out;
+}
+
+Body readBody(const XmlContext& ctx, const pugi::xml_node& el) {
+  Body b;
+  b.name = el.attribute("name").value();
+  if (b.name.empty()) ctx.fail(el, "expected a name attribute on the body");
+  const pugi::xml_node mass = el.child("mass");
+  b.mass = mass ? ctx.toDouble(mass) : 0.0;
+  if (mass) requireNonNegative(ctx, mass, b.mass, false, "mass");
+  b.com = ctx.childVec3(el, "mass_center", {0, 0, 0});
+  if (const pugi::xml_node in = el.child("inertia")) {
+    const std::vector<double> v = ctx.toDoubles(in, 6);
+    std::copy(v.begin(), v.end(), b.inertia.begin());
+    for (int i = 0; i < 3; ++i) requireNonNegative(ctx, in, b.inertia[i], false, "principal moment of inertia");
+  } else {
+    const char* names[6] = {"inertia_xx", "inertia_yy", "inertia_zz", "inertia_xy", "inertia_xz", "inertia_yz"};
+    for (int i = 0; i < 6; ++i) {
+      const pugi::xml_node c = el.child(names[i]);
+      b.inertia[i] = c ? ctx.toDouble(c) : 0.0;
+      if (c && i < 3) requireNonNegative(ctx, c, b.inertia[i], false, names[i]);
+    }
+  }
+  return b;
+}
+
+Coordinate readCoordinate(XmlContext& ctx, const pugi::xml_node& el) {
+  Coordinate c;
+  c.name = el.attribute("name").value();
+  if (c.name.empty()) ctx.fail(el, "expected a name attribute on the coordinate");
+  c.default_value = ctx.childDouble(el, "default_value", 0.0);
+  c.default_speed = ctx.childDouble(el, "default_speed_value", 0.0);
+  if (const pugi::xml_node r = el.child("range")) {
+    const std::vector<double> v = ctx.toDoubles(r, 2);
+    if (v[0] > v[1]) ctx.fail(r, "expected range min <= max, got " + ctx.toText(r));
+    c.range_min = v[0];
+    c.range_max = v[1];
+  }
+  c.clamped = ctx.childBool(el, "clamped", false);
+  c.locked = ctx.childBool(el, "locked", false);
+  const pugi::xml_node pf = el.child("prescribed_function");
+  if ((pf && pf.first_child().type() == pugi::node_element) || ctx.childBool(el, "prescribed", false)) {
+    ctx.warn("Coordinate '" + c.name + "': prescribed motion ignored (coordinate treated as free)");
+  }
+  warnUnhandledChildren(ctx, el,
+                        {"default_value", "default_speed_value", "initial_value", "range", "clamped", "locked",
+                         "motion_type", "prescribed_function", "prescribed", "is_free_to_satisfy_constraints"},
+                        "Coordinate");
+  return c;
+}
+
+// Checks an explicit <motion_type> against what the joint implies.
+void checkMotionType(const XmlContext& ctx, const pugi::xml_node& coord_el, bool rotational) {
+  const pugi::xml_node mt = coord_el.child("motion_type");
+  if (!mt) return;
+  const std::string t = lowerCopy(ctx.toText(mt));
+  const std::string expected = rotational ? "rotational" : "translational";
+  if (t != expected) ctx.fail(mt, "expected motion_type " + expected + " for this joint axis, got '" + t + "'");
+}
+
+// The function element of a TransformAxis: 4.0 writes it directly
+// (<LinearFunction name="function">), older files wrap it in <function>.
+pugi::xml_node transformFunction(const pugi::xml_node& axis_el) {
+  if (const pugi::xml_node f = axis_el.child("function")) {
+    for (pugi::xml_node c = f.first_child(); c; c = c.next_sibling()) {
+      if (c.type() == pugi::node_element) return c;
+    }
+    return pugi::xml_node();
+  }
+  for (pugi::xml_node c = axis_el.first_child(); c; c = c.next_sibling()) {
+    if (c.type() != pugi::node_element) continue;
+    const std::string n = c.name();
+    if (n != "coordinates" && n != "axis") return c;
+  }
+  return pugi::xml_node();
+}
+
+struct DrivenAxis {
+  std::string slot;        // rotation1 ... translation3
+  std::string coordinate;
+  Vec3 axis{0, 0, 1};
+  pugi::xml_node el;
+};
+
+// Reads a CustomJoint SpatialTransform; returns the driven axis, if any.
+std::optional<DrivenAxis> readSpatialTransform(const XmlContext& ctx, const pugi::xml_node& st) {
+  static const std::set<std::string> kSlots = {"rotation1",    "rotation2",    "rotation3",
+                                               "translation1", "translation2", "translation3"};
+  std::optional<DrivenAxis> driven;
+  for (pugi::xml_node ax = st.child("TransformAxis"); ax; ax = ax.next_sibling("TransformAxis")) {
+    const std::string slot = ax.attribute("name").value();
+    if (!kSlots.count(slot)) ctx.fail(ax, "expected TransformAxis name rotation1..3 or translation1..3, got '" + slot + "'");
+    const pugi::xml_node axis_el = ctx.require(ax, "axis");
+    const Vec3 axis = ctx.toVec3(axis_el);
+    const std::vector<std::string> coords = splitWords(ctx.childText(ax, "coordinates"));
+    const pugi::xml_node fn = transformFunction(ax);
+    const std::string fn_type = fn ? fn.name() : "";
+    if (coords.size() > 1) {
+      ctx.fail(ax, "TransformAxis driven by " + std::to_string(coords.size()) +
+                       " coordinates is unsupported (expected at most one)");
+    }
+    if (coords.size() == 1) {
+      if (fn) {
+        if (fn_type != "LinearFunction") {
+          ctx.fail(fn, "unsupported coordinate function <" + fn_type +
+                           "> (expected LinearFunction with coefficients 1 0, i.e. the identity)");
+        }
+        const pugi::xml_node co = ctx.require(fn, "coefficients");
+        const std::vector<double> k = ctx.toDoubles(co, 2);
+        if (k[0] != 1.0 || k[1] != 0.0) {
+          ctx.fail(co, "expected LinearFunction coefficients 1 0 (identity), got " + ctx.toText(co));
+        }
+      }
+      if (driven) {
+        ctx.fail(st, "CustomJoint with more than one driven TransformAxis (" + driven->slot + ", " + slot +
+                         ") is unsupported (expected one rotational or translational coordinate, other axes constant 0)");
+      }
+      // Only the driven axis must be unit: the constant-0 axes carry no motion
+      // (arm26's rotation3 axes are unit only to 2.6e-6).
+      requireUnitAxis(ctx, axis_el, axis);
+      driven = DrivenAxis{slot, coords[0], axis, ax};
+    } else if (fn) {
+      if (fn_type != "Constant") {
+        ctx.fail(fn, "expected <Constant> for a TransformAxis without coordinate, got <" + fn_type + ">");
+      }
+      const pugi::xml_node v = ctx.require(fn, "value");
+      if (ctx.toDouble(v) != 0.0) {
+        ctx.fail(v, "expected constant 0 (non-zero constant offsets in a SpatialTransform are unsupported), got " +
+                        ctx.toText(v));
+      }
+    }
+  }
+  return driven;
+}
+
+// Coordinates listed by a joint: 4.0 <coordinates>, older <CoordinateSet>.
+std::vector<pugi::xml_node> coordinateElements(const pugi::xml_node& joint_el) {
+  std::vector<pugi::xml_node> out;
+  if (const pugi::xml_node c = joint_el.child("coordinates")) {
+    for (pugi::xml_node e = c.child("Coordinate"); e; e = e.next_sibling("Coordinate")) out.push_back(e);
+  }
+  for (const pugi::xml_node& e : setObjects(joint_el.child("CoordinateSet"))) out.push_back(e);
+  return out;
+}
+
+// Fills type, axis and coordinate of `joint` from its XML (either layout).
+void readJointKinematics(XmlContext& ctx, const pugi::xml_node& el, Joint& joint) {
+  const std::string type = el.name();
+  joint.source_type = type;
+  if (ctx.childBool(el, "reverse", false)) ctx.fail(el.child("reverse"), "reversed joints are unsupported (expected reverse false)");
+  const std::vector<pugi::xml_node> coord_els = coordinateElements(el);
+  std::vector<std::string> coord_names;
+  for (const auto& c : coord_els) coord_names.push_back(c.attribute("name").value());
+
+  auto requireCoordinates = [&](size_t n) {
+    if (coord_els.size() != n) {
+      ctx.fail(el, type + " expects " + std::to_string(n) + " coordinate(s), got " + std::to_string(coord_els.size()) +
+                       " (" + joinNames(coord_names) + ")");
+    }
+  };
+  auto setCoordinate = [&](const pugi::xml_node& coord_el, bool rotational) {
+    checkMotionType(ctx, coord_el, rotational);
+    Coordinate c = readCoordinate(ctx, coord_el);
+    c.rotational = rotational;
+    joint.coordinate = c;
+  };
+
+  if (type == "WeldJoint") {
+    requireCoordinates(0);
+    joint.type = JointType::Weld;
+  } else if (type == "PinJoint") {
+    requireCoordinates(1);
+    joint.type = JointType::Pin;
+    joint.axis = {0, 0, 1};
+    setCoordinate(coord_els[0], true);
+  } else if (type == "SliderJoint") {
+    requireCoordinates(1);
+    joint.type = JointType::Slider;
+    joint.axis = {1, 0, 0};
+    setCoordinate(coord_els[0], false);
+  } else if (type == "CustomJoint") {
+    const pugi::xml_node st = ctx.require(el, "SpatialTransform");
+    const std::optional<DrivenAxis> driven = readSpatialTransform(ctx, st);
+    if (!driven) {
+      requireCoordinates(0);
+      joint.type = JointType::Weld;
+    } else {
+      const auto it = std::find(coord_names.begin(), coord_names.end(), driven->coordinate);
+      if (it == coord_names.end()) {
+        ctx.fail(driven->el.child("coordinates"), "unknown coordinate reference '" + driven->coordinate +
+                                                      "' (expected one of the joint's coordinates: " +
+                                                      joinNames(coord_names) + ")");
+      }
+      requireCoordinates(1);
+      const bool rotational = driven->slot.rfind("rotation", 0) == 0;
+      joint.type = rotational ? JointType::Pin : JointType::Slider;
+      joint.axis = driven->axis;
+      setCoordinate(coord_els[0], rotational);
+    }
+  } else {
+    ctx.fail(el, "unsupported joint type <" + type +
+                     "> (supported: WeldJoint, PinJoint, SliderJoint, CustomJoint with one coordinate)");
+  }
+}
+
+OffsetFrame readOffsetFrame4(const XmlContext& ctx, const pugi::xml_node& el, const Model& model) {
+  if (std::string(el.name()) != "PhysicalOffsetFrame") {
+    ctx.fail(el, std::string("unsupported frame type <") + el.name() + "> (expected PhysicalOffsetFrame)");
+  }
+  OffsetFrame f;
+  f.name = el.attribute("name").value();
+  const pugi::xml_node parent = ctx.require(el, "socket_parent");
+  f.body = resolveBody(ctx, parent, ctx.toText(parent), model);
+  f.translation = ctx.childVec3(el, "translation", {0, 0, 0});
+  f.orientation = ctx.childVec3(el, "orientation", {0, 0, 0});
+  return f;
+}
+
+// A 4.0 joint socket: one of the joint's own frames, or a body directly.
+OffsetFrame resolveSocket4(const XmlContext& ctx, const pugi::xml_node& socket, const std::vector<OffsetFrame>& frames,
+                           const Model& model) {
+  const std::string ref = ctx.toText(socket);
+  const std::string last = ref.substr(ref.find_last_of('/') == std::string::npos ? 0 : ref.find_last_of('/') + 1);
+  for (const auto& f : frames) {
+    if (f.name == ref || f.name == last) return f;
+  }
+  OffsetFrame direct;
+  direct.body = resolveBody(ctx, socket, ref, model);
+  direct.name = direct.body;
+  return direct;
+}
+
+JointDraft readJoint4(XmlContext& ctx, const pugi::xml_node& el, const Model& model) {
+  JointDraft d;
+  d.el = el;
+  d.joint.name = el.attribute("name").value();
+  if (d.joint.name.empty()) ctx.fail(el, "expected a name attribute on the joint");
+  std::vector<OffsetFrame> frames;
+  for (pugi::xml_node f = el.child("frames").first_child(); f; f = f.next_sibling()) {
+    if (f.type() == pugi::node_element) frames.push_back(readOffsetFrame4(ctx, f, model));
+  }
+  d.joint.parent_frame = resolveSocket4(ctx, ctx.require(el, "socket_parent_frame"), frames, model);
+  d.joint.child_frame = resolveSocket4(ctx, ctx.require(el, "socket_child_frame"), frames, model);
+  readJointKinematics(ctx, el, d.joint);
+  warnUnhandledChildren(ctx, el,
+                        {"socket_parent_frame", "socket_child_frame", "frames", "coordinates", "SpatialTransform",
+                         "reverse"},
+                        std::string(el.name()) + " '" + d.joint.name + "'");
+  return d;
+}
+
+// Pre-4.0 joint nested in its child body.
+JointDraft readJointOld(XmlContext& ctx, const pugi::xml_node& el, const std::string& child_body, const Model& model) {
+  JointDraft d;
+  d.el = el;
+  d.joint.name = el.attribute("name").value();
+  if (d.joint.name.empty()) d.joint.name = child_body + "_joint";
+  const pugi::xml_node parent = ctx.require(el, "parent_body");
+  const std::string parent_body = resolveBody(ctx, parent, ctx.toText(parent), model);
+  d.joint.parent_frame = {parent_body + "_offset", parent_body, ctx.childVec3(el, "location_in_parent", {0, 0, 0}),
+                          ctx.childVec3(el, "orientation_in_parent", {0, 0, 0})};
+  d.joint.child_frame = {child_body + "_offset", child_body, ctx.childVec3(el, "location", {0, 0, 0}),
+                         ctx.childVec3(el, "orientation", {0, 0, 0})};
+  readJointKinematics(ctx, el, d.joint);
+  warnUnhandledChildren(ctx, el,
+                        {"parent_body", "location_in_parent", "orientation_in_parent", "location", "orientation",
+                         "CoordinateSet", "SpatialTransform", "reverse"},
+                        std::string(el.name()) + " '" + d.joint.name + "'");
+  return d;
+}
+
+// Orders joints parent-before-child (stable: keeps file order where it can)
+// and checks that the joints form a tree rooted at ground.
+void orderJoints(const XmlContext& ctx, std::vector<JointDraft>& drafts, const std::map<std::string, pugi::xml_node>& body_els,
+                 Model& model) {
+  std::map<std::string, const JointDraft*> child_of;
+  std::set<std::string> joint_names;
+  for (const auto& d : drafts) {
+    if (!joint_names.insert(d.joint.name).second) ctx.fail(d.el, "duplicate joint name '" + d.joint.name + "'");
+    const std::string& child = d.joint.child_frame.body;
+    if (child == model.ground_name) ctx.fail(d.el, "joint '" + d.joint.name + "' has the ground as its child body");
+    if (child == d.joint.parent_frame.body) ctx.fail(d.el, "joint '" + d.joint.name + "' connects body '" + child + "' to itself");
+    if (child_of.count(child)) {
+      ctx.fail(d.el, "body '" + child + "' is already the child of joint '" + child_of[child]->joint.name +
+                         "' (closed kinematic loops are unsupported)");
+    }
+    child_of[child] = &d;
+  }
+  for (const auto& b : model.bodies) {
+    if (!child_of.count(b.name)) ctx.fail(body_els.at(b.name), "body '" + b.name + "' has no joint connecting it to the model");
+  }
+  std::set<std::string> placed = {model.ground_name};
+  std::vector<bool> done(drafts.size(), false);
+  for (size_t n = 0; n < drafts.size();) {
+    bool progress = false;
+    for (size_t i = 0; i < drafts.size(); ++i) {
+      if (done[i] || !placed.count(drafts[i].joint.parent_frame.body)) continue;
+      model.joints.push_back(drafts[i].joint);
+      placed.insert(drafts[i].joint.child_frame.body);
+      done[i] = true;
+      progress = true;
+      ++n;
+    }
+    if (!progress) {
+      for (size_t i = 0; i < drafts.size(); ++i) {
+        if (!done[i]) ctx.fail(drafts[i].el, "joint '" + drafts[i].joint.name + "' is part of a cycle not connected to ground");
+      }
+    }
+  }
+  std::set<std::string> coords;
+  for (size_t i = 0; i < drafts.size(); ++i) {
+    const auto& c = drafts[i].joint.coordinate;
+    if (c && !coords.insert(c->name).second) ctx.fail(drafts[i].el, "duplicate coordinate name '" + c->name + "'");
+  }
+}
+
+}  // namespace
+
+void requireUnitAxis(const XmlContext& ctx, const pugi::xml_node& el, const Vec3& a) {
+  const double norm = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+  if (std::abs(norm - 1.0) > kAxisUnitTolerance) {
+    std::ostringstream ss;
+    ss << "expected a unit axis (|axis| = 1 within " << kAxisUnitTolerance << "), got '" << ctx.toText(el) << "' with |axis| = ";
+    ss.precision(12);
+    ss << norm;
+    ctx.fail(el, ss.str());
+  }
+}
+
+void requireNonNegative(const XmlContext& ctx, const pugi::xml_node& el, double v, bool strictly_positive,
+                        const std::string& what) {
+  if (!std::isfinite(v) || v < 0 || (strictly_positive && v == 0)) {
+    ctx.fail(el, "expected " + what + (strictly_positive ? " > 0" : " >= 0") + ", got " + ctx.toText(el));
+  }
+}
+
+bool isBodyOrGround(const Model& model, const std::string& name) {
+  return name == model.ground_name || model.findBody(name) != nullptr;
+}
+
+std::string resolveBody(const XmlContext& ctx, const pugi::xml_node& el, const std::string& ref, const Model& model) {
+  std::vector<std::string> parts;
+  std::string cur;
+  for (char c : ref + "/") {
+    if (c == '/') {
+      if (!cur.empty() && cur != ".." && cur != ".") parts.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  if (!parts.empty()) {
+    const std::string& last = parts.back();
+    const bool plain = parts.size() == 1 || (parts.size() == 2 && parts[0] == "bodyset");
+    if (plain && isBodyOrGround(model, last)) return last;
+  }
+  std::vector<std::string> known = {model.ground_name};
+  for (const auto& b : model.bodies) known.push_back(b.name);
+  ctx.fail(el, "unknown body reference '" + ref + "' (expected one of: " + joinNames(known) + ")");
+}
+
+void readBodiesAndJoints(XmlContext& ctx, const pugi::xml_node& model_el, Model& model) {
+  const bool layout4 = model_el.child("Ground") || model_el.child("JointSet");
+  const pugi::xml_node body_set = model_el.child("BodySet");
+  std::map<std::string, pugi::xml_node> body_els;
+  std::vector<std::pair<pugi::xml_node, pugi::xml_node>> old_joints;  // (joint element, body element)
+  bool have_ground = false;
+
+  // Bodies first: joints, frames and wrap objects refer to them by name.
+  if (layout4) {
+    if (const pugi::xml_node g = model_el.child("Ground")) {
+      model.ground_name = g.attribute("name").value();
+      if (model.ground_name.empty()) model.ground_name = "ground";
+    }
+  }
+  for (const pugi::xml_node& el : setObjects(body_set)) {
+    if (std::string(el.name()) != "Body") ctx.fail(el, std::string("unsupported body type <") + el.name() + "> (expected Body)");
+    pugi::xml_node joint_el;
+    if (!layout4) {
+      for (pugi::xml_node c = el.child("Joint").first_child(); c; c = c.next_sibling()) {
+        if (c.type() == pugi::node_element) joint_el = c;
+      }
+      if (!joint_el) {  // the ground body of pre-4.0 files
+        if (have_ground) {
+          ctx.fail(el, "second body without a joint after ground '" + model.ground_name +
+                           "' (expected exactly one ground body)");
+        }
+        have_ground = true;
+        model.ground_name = el.attribute("name").value();
+        body_els[model.ground_name] = el;
+        if (ctx.childDouble(el, "mass", 0.0) != 0.0) ctx.warn("ground body '" + model.ground_name + "': mass ignored");
+        continue;
+      }
+    }
+    Body b = readBody(ctx, el);
+    if (body_els.count(b.name) || b.name == model.ground_name) ctx.fail(el, "duplicate body name '" + b.name + "'");
+    body_els[b.name] = el;
+    if (joint_el) old_joints.emplace_back(joint_el, el);
+    std::set<std::string> handled = {"mass", "mass_center", "inertia", "inertia_xx", "inertia_yy", "inertia_zz",
+                                     "inertia_xy", "inertia_xz", "inertia_yz", "WrapObjectSet", "Joint"};
+    if (el.child("components").first_child()) ctx.warn("Body '" + b.name + "': <components> ignored");
+    handled.insert("components");
+    warnUnhandledChildren(ctx, el, handled, "Body '" + b.name + "'");
+    model.bodies.push_back(std::move(b));
+  }
+  if (!layout4 && !have_ground) {
+    ctx.fail(body_set ? body_set : model_el, "no ground body (expected one body without a joint)");
+  }
+
+  // Wrap objects (ground's and every body's).
+  if (layout4) readWrapObjectSet(ctx, model_el.child("Ground").child("WrapObjectSet"), model.ground_name, model);
+  for (const pugi::xml_node& el : setObjects(body_set)) {
+    readWrapObjectSet(ctx, el.child("WrapObjectSet"), el.attribute("name").value(), model);
+  }
+
+  // Joints.
+  std::vector<JointDraft> drafts;
+  if (layout4) {
+    for (const pugi::xml_node& el : setObjects(model_el.child("JointSet"))) drafts.push_back(readJoint4(ctx, el, model));
+  } else {
+    for (const auto& [joint_el, body_el] : old_joints) {
+      drafts.push_back(readJointOld(ctx, joint_el, body_el.attribute("name").value(), model));
+    }
+  }
+  orderJoints(ctx, drafts, body_els, model);
+}
+
+}  // namespace sinew::models::detail

@@ -1,0 +1,293 @@
+// .osim forces: Thelen2003Muscle and Millard2012EquilibriumMuscle (parameters,
+// GeometryPath path points and path wraps) and CoordinateActuator. Property
+// names of every format version are accepted (pennation_angle and Vmax of
+// 1.x/2.x files; MusclePointSet/MuscleWrapSet of 1.x files). Properties the
+// file omits take the OpenSim 4.x class defaults (MODEL_NOTES.md §4).
+#include <cmath>
+#include <limits>
+#include <set>
+
+#include "osim_reader.hpp"
+
+namespace sinew::models::detail {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Millard2012EquilibriumMuscle defaults (OpenSim 4.x constructProperties).
+constexpr double kMillardFiberDamping = 0.1;
+constexpr double kMillardTendonStrainAtOneNormForce = 0.049;  // TendonForceLengthCurve default
+
+std::string knownNames(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out.empty() ? "(none)" : out;
+}
+
+std::vector<PathPoint> readPathPoints(XmlContext& ctx, const pugi::xml_node& set, const std::string& muscle,
+                                      const Model& model) {
+  std::vector<PathPoint> points;
+  for (const pugi::xml_node& el : setObjects(set)) {
+    const std::string type = el.name();
+    if (type != "PathPoint" && type != "MusclePoint") {
+      ctx.fail(el, "unsupported path point type <" + type +
+                       "> (coordinate-dependent points such as ConditionalPathPoint and MovingPathPoint are not "
+                       "supported; expected PathPoint)");
+    }
+    PathPoint p;
+    p.name = el.attribute("name").value();
+    const pugi::xml_node frame = firstChildOf(el, {"socket_parent_frame", "body"});
+    if (!frame) ctx.fail(el, "expected <socket_parent_frame> or <body> naming the path point's body");
+    p.body = resolveBody(ctx, frame, ctx.toText(frame), model);
+    p.location = ctx.toVec3(ctx.require(el, "location"));
+    points.push_back(std::move(p));
+  }
+  if (points.size() < 2) {
+    ctx.fail(set, "muscle '" + muscle + "': expected at least 2 path points, got " +
+                                                std::to_string(points.size()));
+  }
+  return points;
+}
+
+std::vector<PathWrap> readPathWraps(XmlContext& ctx, const pugi::xml_node& set, size_t n_points, const Model& model) {
+  std::vector<PathWrap> wraps;
+  for (const pugi::xml_node& el : setObjects(set)) {
+    const std::string type = el.name();
+    if (type != "PathWrap" && type != "MuscleWrap") {
+      ctx.fail(el, "unsupported path wrap type <" + type + "> (expected PathWrap)");
+    }
+    PathWrap w;
+    w.name = el.attribute("name").value();
+    if (w.name.empty()) w.name = wraps.empty() ? "pathwrap" : "pathwrap" + std::to_string(wraps.size() + 1);
+    const pugi::xml_node obj = ctx.require(el, "wrap_object");
+    w.wrap_object = ctx.toText(obj);
+    if (!model.findWrapObject(w.wrap_object)) {
+      std::vector<std::string> known;
+      for (const auto& o : model.wrap_objects) known.push_back(o.name);
+      ctx.fail(obj, "unknown wrap object reference '" + w.wrap_object + "' (expected one of: " + knownNames(known) + ")");
+    }
+    if (const pugi::xml_node m = el.child("method")) {
+      w.method = lowerCopy(ctx.toText(m));
+      if (w.method != "hybrid" && w.method != "midpoint" && w.method != "axial") {
+        ctx.fail(m, "expected method hybrid, midpoint or axial, got '" + ctx.toText(m) + "'");
+      }
+    }
+    if (const pugi::xml_node r = el.child("range")) {
+      const std::vector<double> v = ctx.toDoubles(r, 2);
+      for (int i = 0; i < 2; ++i) {
+        const double k = v[static_cast<size_t>(i)];
+        const bool valid = k == -1 || (k == std::floor(k) && k >= 1 && k <= static_cast<double>(n_points));
+        if (!valid) {
+          ctx.fail(r, "expected range entries -1 (whole path) or a 1-based path point index in 1.." +
+                          std::to_string(n_points) + ", got " + ctx.toText(r));
+        }
+        w.range[static_cast<size_t>(i)] = static_cast<int>(k);
+      }
+      if (w.range[0] != -1 && w.range[1] != -1 && w.range[0] > w.range[1]) {
+        ctx.fail(r, "expected range start <= end, got " + ctx.toText(r));
+      }
+    }
+    wraps.push_back(std::move(w));
+  }
+  return wraps;
+}
+
+// Reads a numeric muscle property into `target` (unchanged if absent) and
+// remembers that it was handled.
+struct PropertyReader {
+  XmlContext& ctx;
+  const pugi::xml_node& el;
+  std::set<std::string>& handled;
+
+  bool number(std::initializer_list<const char*> names, double& target) {
+    for (const char* n : names) handled.insert(n);
+    const pugi::xml_node c = firstChildOf(el, names);
+    if (c) target = ctx.toDouble(c);
+    return bool(c);
+  }
+  void flag(const char* name, bool& target) {
+    handled.insert(name);
+    if (const pugi::xml_node c = el.child(name)) target = ctx.toBool(c);
+  }
+  double check(const char* name, double v, double lo, double hi, bool lo_open = false) {
+    const pugi::xml_node c = el.child(name);
+    const bool ok = std::isfinite(v) && (lo_open ? v > lo : v >= lo) && v <= hi;
+    if (!ok) {
+      const std::string range = std::string(lo_open ? "(" : "[") + std::to_string(lo) + ", " +
+                                (hi == std::numeric_limits<double>::infinity() ? std::string("inf") : std::to_string(hi)) + "]";
+      if (c) ctx.fail(c, std::string("expected ") + name + " in " + range + ", got " + ctx.toText(c));
+      ctx.fail(el, std::string("expected ") + name + " in " + range + ", got " + std::to_string(v));
+    }
+    return v;
+  }
+};
+
+Muscle readMuscle(XmlContext& ctx, const pugi::xml_node& el, const Model& model) {
+  Muscle m;
+  const std::string type = el.name();
+  m.name = el.attribute("name").value();
+  if (m.name.empty()) ctx.fail(el, "expected a name attribute on the muscle");
+  m.type = type == "Thelen2003Muscle" ? MuscleType::Thelen2003 : MuscleType::Millard2012Equilibrium;
+  const std::string owner = type + " '" + m.name + "'";
+  std::set<std::string> handled;
+  PropertyReader r{ctx, el, handled};
+  MuscleParams& p = m.params;
+  constexpr double inf = std::numeric_limits<double>::infinity();
+
+  // Path: 2.x-4.0 <GeometryPath>; 1.x MusclePointSet / MuscleWrapSet on the muscle.
+  const pugi::xml_node gp = el.child("GeometryPath");
+  const pugi::xml_node path_holder = gp ? gp : el;
+  handled.insert({"GeometryPath", "MusclePointSet", "MuscleWrapSet"});
+  const pugi::xml_node pp_set = firstChildOf(path_holder, {"PathPointSet", "MusclePointSet"});
+  if (!pp_set) ctx.fail(el, "expected a GeometryPath with a PathPointSet");
+  m.path = readPathPoints(ctx, pp_set, m.name, model);
+  m.wraps = readPathWraps(ctx, firstChildOf(path_holder, {"PathWrapSet", "MuscleWrapSet"}), m.path.size(), model);
+  if (gp) warnUnhandledChildren(ctx, gp, {"PathPointSet", "PathWrapSet"}, owner + " GeometryPath");
+
+  // Hill parameters shared by both muscle types.
+  for (const char* req : {"max_isometric_force", "optimal_fiber_length", "tendon_slack_length"}) {
+    if (!el.child(req)) ctx.fail(el, std::string("expected a <") + req + "> element, found none");
+  }
+  r.number({"max_isometric_force"}, p.max_isometric_force);
+  r.number({"optimal_fiber_length"}, p.optimal_fiber_length);
+  r.number({"tendon_slack_length"}, p.tendon_slack_length);
+  r.number({"pennation_angle_at_optimal", "pennation_angle"}, p.pennation_angle_at_optimal);
+  r.number({"max_contraction_velocity", "Vmax"}, p.max_contraction_velocity);
+  r.number({"activation_time_constant"}, p.activation_time_constant);
+  r.number({"deactivation_time_constant"}, p.deactivation_time_constant);
+  r.number({"minimum_activation"}, p.minimum_activation);
+  r.number({"default_activation"}, p.default_activation);
+  r.flag("ignore_tendon_compliance", p.ignore_tendon_compliance);
+  r.flag("ignore_activation_dynamics", p.ignore_activation_dynamics);
+
+  if (m.type == MuscleType::Thelen2003) {
+    r.number({"FmaxTendonStrain"}, p.FmaxTendonStrain);
+    r.number({"FmaxMuscleStrain"}, p.FmaxMuscleStrain);
+    r.number({"KshapeActive"}, p.KshapeActive);
+    r.number({"KshapePassive"}, p.KshapePassive);
+    r.number({"Af"}, p.Af);
+    r.number({"Flen"}, p.Flen);
+    r.number({"fv_linear_extrap_threshold"}, p.fv_linear_extrap_threshold);
+    r.number({"maximum_pennation_angle"}, p.maximum_pennation_angle);
+    r.number({"default_fiber_length"}, p.default_fiber_length);
+    r.check("FmaxTendonStrain", p.FmaxTendonStrain, 0, inf, true);
+    r.check("FmaxMuscleStrain", p.FmaxMuscleStrain, 0, inf, true);
+    r.check("KshapeActive", p.KshapeActive, 0, inf, true);
+    r.check("KshapePassive", p.KshapePassive, 0, inf, true);
+    r.check("Af", p.Af, 0, inf, true);
+    r.check("Flen", p.Flen, 1, inf, true);
+    r.check("fv_linear_extrap_threshold", p.fv_linear_extrap_threshold, 0, 1, true);
+    r.check("maximum_pennation_angle", p.maximum_pennation_angle, 0, kPi / 2, true);
+  } else {
+    p.fiber_damping = kMillardFiberDamping;
+    p.tendon_strain_at_one_norm_force = kMillardTendonStrainAtOneNormForce;
+    p.default_fiber_length = p.optimal_fiber_length;  // Millard default: l0
+    r.number({"fiber_damping"}, p.fiber_damping);
+    r.number({"default_fiber_length"}, p.default_fiber_length);
+    r.check("fiber_damping", p.fiber_damping, 0, inf);
+    handled.insert("TendonForceLengthCurve");
+    if (const pugi::xml_node tc = el.child("TendonForceLengthCurve")) {
+      p.tendon_strain_at_one_norm_force = ctx.childDouble(tc, "strain_at_one_norm_force", p.tendon_strain_at_one_norm_force);
+      warnUnhandledChildren(ctx, tc, {"strain_at_one_norm_force"}, "Millard2012EquilibriumMuscle TendonForceLengthCurve");
+    }
+    for (const char* curve : {"ActiveForceLengthCurve", "ForceVelocityCurve", "FiberForceLengthCurve"}) {
+      handled.insert(curve);
+      if (el.child(curve).first_child()) {
+        ctx.warn(std::string("Millard2012EquilibriumMuscle <") + curve +
+                 "> parameters ignored (OpenSim default curve assumed)");
+      }
+    }
+    r.check("strain_at_one_norm_force", p.tendon_strain_at_one_norm_force, 0, inf, true);
+  }
+  r.check("max_isometric_force", p.max_isometric_force, 0, inf);
+  r.check("optimal_fiber_length", p.optimal_fiber_length, 0, inf, true);
+  r.check("tendon_slack_length", p.tendon_slack_length, 0, inf);
+  r.check(el.child("pennation_angle") ? "pennation_angle" : "pennation_angle_at_optimal", p.pennation_angle_at_optimal,
+          0, kPi / 2);
+  r.check(el.child("Vmax") && !el.child("max_contraction_velocity") ? "Vmax" : "max_contraction_velocity",
+          p.max_contraction_velocity, 0, inf, true);
+  r.check("activation_time_constant", p.activation_time_constant, 0, inf, true);
+  r.check("deactivation_time_constant", p.deactivation_time_constant, 0, inf, true);
+  r.check("minimum_activation", p.minimum_activation, 0, 1);
+  r.check("default_activation", p.default_activation, 0, 1);
+
+  if (m.type == MuscleType::Thelen2003 && p.minimum_activation < 0.01) {
+    ctx.warn("Thelen2003Muscle: minimum_activation < 0.01 kept as read (OpenSim 4.x would reject it)");
+  }
+  // Controls: min_control defaults to minimum_activation (OpenSim 4).
+  m.min_control = p.minimum_activation;
+  r.number({"min_control"}, m.min_control);
+  r.number({"max_control"}, m.max_control);
+  if (m.max_control < m.min_control) {
+    ctx.fail(el.child("max_control") ? el.child("max_control") : el,
+             "expected max_control >= min_control (" + std::to_string(m.min_control) + ")");
+  }
+  handled.insert({"appliesForce", "isDisabled"});
+  if (const pugi::xml_node a = el.child("appliesForce")) m.applies_force = ctx.toBool(a);
+  if (const pugi::xml_node d = el.child("isDisabled")) m.applies_force = !ctx.toBool(d);
+
+  // Properties of old formats that OpenSim 4's muscle model does not use.
+  handled.insert({"optimal_force", "Vmax0", "damping", "muscle_model"});
+  if (ctx.childDouble(el, "optimal_force", 1.0) != 1.0) {
+    ctx.warn(owner + ": <optimal_force> " + ctx.childText(el, "optimal_force") + " ignored (muscle force is not scaled by it)");
+  }
+  for (const char* old : {"Vmax0", "damping", "muscle_model"}) {
+    if (el.child(old)) ctx.warn(type + ": pre-4.0 property <" + old + "> ignored (not part of the OpenSim 4 model)");
+  }
+  warnUnhandledChildren(ctx, el, handled, owner);
+  return m;
+}
+
+}  // namespace
+
+CoordinateActuator readCoordinateActuator(XmlContext& ctx, const pugi::xml_node& el, const Model* model) {
+  CoordinateActuator a;
+  a.name = el.attribute("name").value();
+  if (a.name.empty()) ctx.fail(el, "expected a name attribute on the CoordinateActuator");
+  const pugi::xml_node c = ctx.require(el, "coordinate");
+  a.coordinate = ctx.toText(c);
+  if (model) {
+    bool found = false;
+    std::vector<std::string> known;
+    for (const Coordinate* q : model->coordinates()) {
+      known.push_back(q->name);
+      found = found || q->name == a.coordinate;
+    }
+    if (!found) {
+      ctx.fail(c, "unknown coordinate reference '" + a.coordinate + "' (expected one of: " + knownNames(known) + ")");
+    }
+  }
+  a.optimal_force = ctx.childDouble(el, "optimal_force", 1.0);
+  if (el.child("optimal_force")) requireNonNegative(ctx, el.child("optimal_force"), a.optimal_force, true, "optimal_force");
+  // OpenSim writes unbounded controls as "infinity"; stored as ±kUnbounded.
+  a.min_control = std::max(-kUnbounded, ctx.childDouble(el, "min_control", -kUnbounded, true));
+  a.max_control = std::min(kUnbounded, ctx.childDouble(el, "max_control", kUnbounded, true));
+  if (a.max_control < a.min_control) ctx.fail(el, "expected max_control >= min_control");
+  if (const pugi::xml_node ap = el.child("appliesForce")) a.applies_force = ctx.toBool(ap);
+  if (const pugi::xml_node d = el.child("isDisabled")) a.applies_force = !ctx.toBool(d);
+  warnUnhandledChildren(ctx, el,
+                        {"coordinate", "optimal_force", "min_control", "max_control", "appliesForce", "isDisabled"},
+                        "CoordinateActuator '" + a.name + "'");
+  return a;
+}
+
+void readForceSet(XmlContext& ctx, const pugi::xml_node& force_set, Model& model) {
+  std::set<std::string> names;
+  for (const pugi::xml_node& el : setObjects(force_set)) {
+    const std::string type = el.name();
+    const std::string name = el.attribute("name").value();
+    if (type == "Thelen2003Muscle" || type == "Millard2012EquilibriumMuscle") {
+      if (!names.insert(name).second) ctx.fail(el, "duplicate force name '" + name + "'");
+      model.muscles.push_back(readMuscle(ctx, el, model));
+    } else if (type == "CoordinateActuator") {
+      if (!names.insert(name).second) ctx.fail(el, "duplicate force name '" + name + "'");
+      model.actuators.push_back(readCoordinateActuator(ctx, el, &model));
+    } else {
+      ctx.warn("ForceSet: ignored <" + type + "> '" + name +
+               "' (unsupported force type: it applies no force in sinew; supported: Thelen2003Muscle, "
+               "Millard2012EquilibriumMuscle, CoordinateActuator)");
+    }
+  }
+}
+
+}  // namespace sinew::models::detail

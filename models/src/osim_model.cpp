@@ -1,0 +1,217 @@
+// .osim document level: <OpenSimDocument Version>, <Model> name, units,
+// gravity, markers, the sets sinew does not model (warned about or rejected),
+// the separate actuator files, and Model's lookup helpers.
+#include <cmath>
+#include <set>
+
+#include "file_io.hpp"
+#include "osim_reader.hpp"
+#include "sinew/models/errors.hpp"
+#include "sinew/models/model.hpp"
+
+namespace sinew::models {
+namespace {
+
+using detail::XmlContext;
+
+// Format versions of the arm26 copies this reader was checked against.
+constexpr int kOldestTestedVersion = 10901;
+constexpr int kNewestTestedVersion = 40000;
+
+pugi::xml_document parseXml(const std::string& text, const std::string& source) {
+  pugi::xml_document doc;
+  const pugi::xml_parse_result res = doc.load_buffer(text.data(), text.size(), pugi::parse_default, pugi::encoding_auto);
+  if (!res) {
+    int line = 1;
+    for (ptrdiff_t i = 0; i < res.offset && i < static_cast<ptrdiff_t>(text.size()); ++i) line += text[static_cast<size_t>(i)] == '\n';
+    throw ParseError(source + ":" + std::to_string(line) + ": malformed XML: " + res.description());
+  }
+  return doc;
+}
+
+void readMarkers(XmlContext& ctx, const pugi::xml_node& set, Model& model) {
+  std::set<std::string> names;
+  for (const pugi::xml_node& el : detail::setObjects(set)) {
+    if (std::string(el.name()) != "Marker") ctx.fail(el, std::string("unsupported marker type <") + el.name() + ">");
+    Marker m;
+    m.name = el.attribute("name").value();
+    if (!names.insert(m.name).second) ctx.fail(el, "duplicate marker name '" + m.name + "'");
+    const pugi::xml_node frame = detail::firstChildOf(el, {"socket_parent_frame", "body"});
+    if (!frame) ctx.fail(el, "expected <socket_parent_frame> or <body> naming the marker's body");
+    m.body = detail::resolveBody(ctx, frame, ctx.toText(frame), model);
+    m.location = ctx.childVec3(el, "location", {0, 0, 0});
+    detail::warnUnhandledChildren(ctx, el, {"socket_parent_frame", "body", "location", "fixed"}, "Marker");
+    model.markers.push_back(std::move(m));
+  }
+}
+
+bool hasObjects(const pugi::xml_node& set) { return !detail::setObjects(set).empty(); }
+
+// Model-level elements: units must be SI; sets sinew does not model are
+// rejected (constraints change the dynamics) or warned about.
+void checkModelLevel(XmlContext& ctx, const pugi::xml_node& m) {
+  if (const pugi::xml_node u = m.child("length_units")) {
+    const std::string v = detail::lowerCopy(ctx.toText(u));
+    if (v != "meters" && v != "m" && v != "meter") ctx.fail(u, "expected length_units meters, got '" + ctx.toText(u) + "'");
+  }
+  if (const pugi::xml_node u = m.child("force_units")) {
+    const std::string v = detail::lowerCopy(ctx.toText(u));
+    if (v != "n" && v != "newtons" && v != "newton") ctx.fail(u, "expected force_units N, got '" + ctx.toText(u) + "'");
+  }
+  if (hasObjects(m.child("ConstraintSet"))) {
+    ctx.fail(detail::setObjects(m.child("ConstraintSet"))[0], "constraints are unsupported (expected an empty ConstraintSet)");
+  }
+  for (const char* set : {"ContactGeometrySet", "ControllerSet", "ProbeSet", "ComponentSet"}) {
+    for (const pugi::xml_node& el : detail::setObjects(m.child(set))) {
+      ctx.warn(std::string(set) + ": ignored <" + el.name() + "> '" + el.attribute("name").value() +
+               "' (not modelled by sinew)");
+    }
+  }
+  if (m.child("defaults").first_child()) ctx.warn("<defaults> block ignored (explicit properties and OpenSim 4 defaults used)");
+  for (pugi::xml_node c = m.first_child(); c; c = c.next_sibling()) {
+    if (c.type() == pugi::node_element && c.attribute("file")) {
+      ctx.fail(c, std::string("<") + c.name() + " file=...> includes of other files are unsupported");
+    }
+  }
+  detail::warnUnhandledChildren(ctx, m,
+                                {"Ground", "gravity", "length_units", "force_units", "BodySet", "JointSet", "ForceSet",
+                                 "MarkerSet", "ConstraintSet", "ContactGeometrySet", "ControllerSet", "ProbeSet",
+                                 "ComponentSet", "defaults"},
+                                "Model");
+}
+
+}  // namespace
+
+const Body* Model::findBody(const std::string& n) const {
+  for (const auto& b : bodies) {
+    if (b.name == n) return &b;
+  }
+  return nullptr;
+}
+
+const WrapObject* Model::findWrapObject(const std::string& n) const {
+  for (const auto& w : wrap_objects) {
+    if (w.name == n) return &w;
+  }
+  return nullptr;
+}
+
+const Muscle* Model::findMuscle(const std::string& n) const {
+  for (const auto& m : muscles) {
+    if (m.name == n) return &m;
+  }
+  return nullptr;
+}
+
+std::vector<const Coordinate*> Model::coordinates() const {
+  std::vector<const Coordinate*> out;
+  for (const auto& j : joints) {
+    if (j.coordinate) out.push_back(&*j.coordinate);
+  }
+  return out;
+}
+
+Model readOsimString(const std::string& xml, const std::string& source_name) {
+  const pugi::xml_document doc = parseXml(xml, source_name);
+  XmlContext ctx(source_name, xml);
+  const pugi::xml_node root = doc.document_element();
+  if (std::string(root.name()) != "OpenSimDocument") {
+    ctx.fail(root, std::string("expected root element <OpenSimDocument>, got <") + root.name() + ">");
+  }
+  const pugi::xml_node model_el = root.child("Model");
+  if (!model_el) ctx.fail(root, "expected a <Model> element, found none");
+
+  Model model;
+  model.source_file = source_name;
+  model.name = model_el.attribute("name").value();
+  const std::string version = root.attribute("Version").value();
+  char* end = nullptr;
+  const long v = std::strtol(version.c_str(), &end, 10);
+  if (version.empty() || *end != '\0' || v <= 0) {
+    ctx.fail(root, "expected a numeric Version attribute (e.g. Version=\"40000\"), got '" + version + "'");
+  }
+  model.format_version = static_cast<int>(v);
+  if (v < kOldestTestedVersion || v > kNewestTestedVersion) {
+    ctx.warn("format version " + version + " is outside the tested range " + std::to_string(kOldestTestedVersion) +
+             "..." + std::to_string(kNewestTestedVersion));
+  }
+  if (const pugi::xml_node g = model_el.child("gravity")) model.gravity = ctx.toVec3(g);
+
+  checkModelLevel(ctx, model_el);
+  detail::readBodiesAndJoints(ctx, model_el, model);
+  detail::readForceSet(ctx, model_el.child("ForceSet"), model);
+  readMarkers(ctx, model_el.child("MarkerSet"), model);
+  model.warnings = ctx.takeWarnings();
+  return model;
+}
+
+Model readOsim(const std::string& path) { return readOsimString(detail::readTextFile(path), path); }
+
+namespace {
+
+std::vector<CoordinateActuator> readActuatorsImpl(const std::string& path, const Model* model) {
+  const std::string text = detail::readTextFile(path);
+  const pugi::xml_document doc = parseXml(text, path);
+  XmlContext ctx(path, text);
+  pugi::xml_node set = doc.document_element();
+  if (std::string(set.name()) == "OpenSimDocument") {
+    set = detail::firstChildOf(set, {"ForceSet", "ActuatorSet"});
+    if (!set) ctx.fail(doc.document_element(), "expected a <ForceSet> element, found none");
+  }
+  const std::string root = set.name();
+  if (root != "ForceSet" && root != "ActuatorSet") {
+    ctx.fail(set, "expected root <OpenSimDocument>, <ForceSet> or <ActuatorSet>, got <" + root + ">");
+  }
+  std::vector<CoordinateActuator> out;
+  std::set<std::string> names;
+  for (const pugi::xml_node& el : detail::setObjects(set)) {
+    if (std::string(el.name()) != "CoordinateActuator") {
+      ctx.fail(el, std::string("unsupported actuator type <") + el.name() + "> (expected CoordinateActuator)");
+    }
+    CoordinateActuator a = detail::readCoordinateActuator(ctx, el, model);
+    if (!names.insert(a.name).second) ctx.fail(el, "duplicate actuator name '" + a.name + "'");
+    out.push_back(std::move(a));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<CoordinateActuator> readActuators(const std::string& path) { return readActuatorsImpl(path, nullptr); }
+
+std::vector<CoordinateActuator> readActuators(const std::string& path, const Model& model) {
+  return readActuatorsImpl(path, &model);
+}
+
+}  // namespace sinew::models
+
+namespace sinew::models {
+
+const char* jointTypeName(JointType t) {
+  switch (t) {
+    case JointType::Weld: return "Weld";
+    case JointType::Pin: return "Pin";
+    case JointType::Slider: return "Slider";
+  }
+  return "?";
+}
+
+const char* wrapShapeName(WrapShape s) {
+  switch (s) {
+    case WrapShape::Cylinder: return "WrapCylinder";
+    case WrapShape::Sphere: return "WrapSphere";
+    case WrapShape::Ellipsoid: return "WrapEllipsoid";
+    case WrapShape::Torus: return "WrapTorus";
+  }
+  return "?";
+}
+
+const char* muscleTypeName(MuscleType t) {
+  switch (t) {
+    case MuscleType::Thelen2003: return "Thelen2003Muscle";
+    case MuscleType::Millard2012Equilibrium: return "Millard2012EquilibriumMuscle";
+  }
+  return "?";
+}
+
+}  // namespace sinew::models
