@@ -105,10 +105,12 @@ QuinticSpline::QuinticSpline(const std::vector<double>& t, const std::vector<dou
     impl->x[i] = t[i];
     yv[i] = y[i];
   }
-  // GCVSPL mode 3 (known error variance) with variance 0: the interpolating natural spline
+  // GCVSPL mode 1 with smoothing parameter p = 0: the interpolating natural spline, the
+  // same direct solve OpenSim's gcvspl() takes for error variance 0 (mode 3 with variance 0
+  // reaches the same spline through a search over p, ~14x slower).
   SimTK::Vector wk;
   int ier = 0;
-  SimTK::GCVSPLUtil::gcvspl(impl->x, yv, SimTK::Vector(n, 1.0), 1.0, kDegree, 3, 0.0, impl->coeff,
+  SimTK::GCVSPLUtil::gcvspl(impl->x, yv, SimTK::Vector(n, 1.0), 1.0, kDegree, 1, 0.0, impl->coeff,
                             wk, ier);
   if (ier != 0) throw KinematicsError(what + ": GCVSPL failed (error " + std::to_string(ier) + ")");
   impl_ = std::move(impl);

@@ -1,6 +1,8 @@
 // Thelen 2003 curves, activation dynamics and rigid-tendon kinematics.
 #include "sinew/muscles/thelen2003.hpp"
 
+#include "sinew/models/model.hpp"
+
 #include <cmath>
 #include <vector>
 
@@ -324,4 +326,37 @@ TEST(Thelen2003Params, ValidationNamesMuscleAndProperty) {
   q.fv_linear_extrap_threshold = 0.5;  // must exceed 1/Flen = 0.556
   EXPECT_FALSE(q.isValid(&why));
   EXPECT_NE(why.find("fv_linear_extrap_threshold"), std::string::npos) << why;
+}
+
+// ThelenParams mirrors models::MuscleParams: defaults and a full copy agree.
+TEST(Thelen2003Params, CopiedFromModelDescription) {
+  const sinew::models::MuscleParams defaults;
+  const m::ThelenParams d = m::thelenParamsFrom(defaults);
+  const m::ThelenParams own;
+  EXPECT_EQ(d.max_contraction_velocity, own.max_contraction_velocity);
+  EXPECT_EQ(d.activation_time_constant, own.activation_time_constant);
+  EXPECT_EQ(d.deactivation_time_constant, own.deactivation_time_constant);
+  EXPECT_EQ(d.FmaxTendonStrain, own.FmaxTendonStrain);
+  EXPECT_EQ(d.FmaxMuscleStrain, own.FmaxMuscleStrain);
+  EXPECT_EQ(d.KshapeActive, own.KshapeActive);
+  EXPECT_EQ(d.KshapePassive, own.KshapePassive);
+  EXPECT_EQ(d.Af, own.Af);
+  EXPECT_EQ(d.Flen, own.Flen);
+  EXPECT_EQ(d.fv_linear_extrap_threshold, own.fv_linear_extrap_threshold);
+  EXPECT_EQ(d.maximum_pennation_angle, own.maximum_pennation_angle);
+  EXPECT_EQ(d.minimum_activation, own.minimum_activation);
+  sinew::models::MuscleParams mp;
+  mp.max_isometric_force = 798.52;
+  mp.optimal_fiber_length = 0.134;
+  mp.tendon_slack_length = 0.143;
+  mp.pennation_angle_at_optimal = 0.20943951;
+  mp.Af = 0.25;
+  mp.ignore_tendon_compliance = true;
+  const m::ThelenParams p = m::thelenParamsFrom(mp);
+  EXPECT_EQ(p.max_isometric_force, 798.52);
+  EXPECT_EQ(p.optimal_fiber_length, 0.134);
+  EXPECT_EQ(p.tendon_slack_length, 0.143);
+  EXPECT_EQ(p.pennation_angle_at_optimal, 0.20943951);
+  EXPECT_EQ(p.Af, 0.25);
+  EXPECT_TRUE(p.ignore_tendon_compliance);
 }

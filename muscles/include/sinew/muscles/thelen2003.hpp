@@ -56,6 +56,35 @@ struct ThelenParams {
   bool isValid(std::string* why = nullptr) const;
 };
 
+/// Copies every field of a struct with ThelenParams' member names (e.g.
+/// sinew::models::MuscleParams) into a ThelenParams; this module needs no
+/// dependency on models/ for it.
+template <class P>
+ThelenParams thelenParamsFrom(const P& mp) {
+  ThelenParams p;
+  p.max_isometric_force = mp.max_isometric_force;
+  p.optimal_fiber_length = mp.optimal_fiber_length;
+  p.tendon_slack_length = mp.tendon_slack_length;
+  p.pennation_angle_at_optimal = mp.pennation_angle_at_optimal;
+  p.max_contraction_velocity = mp.max_contraction_velocity;
+  p.activation_time_constant = mp.activation_time_constant;
+  p.deactivation_time_constant = mp.deactivation_time_constant;
+  p.FmaxTendonStrain = mp.FmaxTendonStrain;
+  p.FmaxMuscleStrain = mp.FmaxMuscleStrain;
+  p.KshapeActive = mp.KshapeActive;
+  p.KshapePassive = mp.KshapePassive;
+  p.Af = mp.Af;
+  p.Flen = mp.Flen;
+  p.fv_linear_extrap_threshold = mp.fv_linear_extrap_threshold;
+  p.maximum_pennation_angle = mp.maximum_pennation_angle;
+  p.minimum_activation = mp.minimum_activation;
+  p.default_activation = mp.default_activation;
+  p.default_fiber_length = mp.default_fiber_length;
+  p.ignore_tendon_compliance = mp.ignore_tendon_compliance;
+  p.ignore_activation_dynamics = mp.ignore_activation_dynamics;
+  return p;
+}
+
 /// Bad muscle parameters; the message names the muscle and the property.
 class MuscleParameterError : public std::invalid_argument {
  public:
