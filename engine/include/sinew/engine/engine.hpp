@@ -1,0 +1,132 @@
+// Engine: the front door of the engine module. Owns a Simbody system assembled
+// from a model description, the muscle paths (NGV wrapping), a Force::Custom
+// element applying muscle tensions along their paths, and a per-frame workspace.
+//
+// Per frame (the order the analyses use):
+//   engine.setFrame(t, q, u);            // solves every muscle path (warm-started)
+//   engine.muscleLengths(), muscleLengtheningSpeeds(), momentArms()
+//   engine.calcInverseDynamics(udot, tau);    // muscles excluded, gravity included
+//   engine.setMuscleTensions(T);             // e.g. from static optimization
+//   engine.calcJointReactions(udot, residual, opts, out);
+//
+// Threading: an Engine is one workspace (Simbody State + path warm starts +
+// result buffers): use one Engine per thread. Path solutions are cached in the
+// Engine (keyed on the state's q), not in Simbody's cache: the Force::Custom
+// element asks the Engine for the path of the state it is given and re-solves
+// only when q changed, so forward runs, ID, SO and reactions share one
+// implementation.
+#pragma once
+
+#include <sinew/engine/assembly.hpp>
+#include <sinew/engine/muscle_path.hpp>
+#include <sinew/models/model.hpp>
+
+#include <Eigen/Core>
+#include <Simbody.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace sinew::engine {
+
+struct EngineOptions {
+  /// Per-segment wrapping solver (tests may substitute one).
+  PathSolverFn path_solver = &wrapping::solvePath;
+  wrapping::SolverOptions solver_options{};
+  /// Throw ModelError for a wrap object that cannot be built (else: warn, leave it out).
+  bool strict_wrapping = false;
+};
+
+/// Per-muscle wrapping diagnostics of the latest setFrame().
+struct PathDiagnostics {
+  int iterations = 0;
+  double path_error = 0;          ///< max ||eps||_inf over the muscle's wrapped segments
+  bool converged = true;
+  std::vector<bool> in_contact;   ///< per obstacle of the muscle (MusclePathDef order)
+  std::string message;
+};
+
+class Engine {
+ public:
+  explicit Engine(const models::Model& model, EngineOptions options = {});
+  ~Engine();
+  Engine(const Engine&) = delete;
+  Engine& operator=(const Engine&) = delete;
+
+  // --- Description ---------------------------------------------------------
+  const models::Model& model() const;
+  const Assembly& assembly() const { return *assembly_; }
+  int numCoordinates() const { return nc_; }
+  int numMuscles() const { return nm_; }
+  const std::vector<std::string>& coordinateNames() const { return coord_names_; }
+  const std::vector<std::string>& muscleNames() const { return muscle_names_; }
+  const std::vector<MusclePathDef>& paths() const { return path_defs_; }
+  const std::vector<WrapAssignment>& wrapAssignments() const { return assignments_; }
+  /// Wrap objects left out, inactive, etc. (model warnings are in model().warnings).
+  const std::vector<std::string>& warnings() const { return warnings_; }
+
+  // --- Per frame -----------------------------------------------------------
+  /// Sets time, q [rad|m] and u = qdot (sizes numCoordinates(), coordinate order),
+  /// solves all muscle paths, lengths, lengthening speeds and moment arms.
+  /// Tensions are reset to zero. Throws InputError on a size mismatch.
+  void setFrame(double time, const Eigen::VectorXd& q, const Eigen::VectorXd& u);
+
+  /// Musculotendon lengths L [m] (numMuscles), Scholz2015 Eq. (74).
+  const Eigen::VectorXd& muscleLengths() const { return lengths_; }
+  /// Lengthening speeds Ldot [m/s] (numMuscles), Scholz2015 Eq. (81).
+  const Eigen::VectorXd& muscleLengtheningSpeeds() const { return speeds_; }
+  /// Moment arms R (numCoordinates x numMuscles), R(j,i) = -dL_i/dq_j [m or
+  /// dimensionless for translational q], exact: Eq. (81) with unit speeds.
+  /// Generalized muscle forces are tau_muscle = R * T.
+  const Eigen::MatrixXd& momentArms() const { return moment_arms_; }
+  const PathDiagnostics& pathDiagnostics(int muscle) const { return diagnostics_.at(muscle); }
+  /// Solved path of one muscle (stations, ground points) of the latest frame.
+  const MusclePathState& pathState(int muscle) const { return path_states_.at(muscle); }
+
+  /// Inverse dynamics at the current frame: tau = M(q) udot + C(q,u) - g(q) with
+  /// muscles excluded (numCoordinates), coordinate order.
+  void calcInverseDynamics(const Eigen::VectorXd& udot, Eigen::VectorXd& tau);
+
+  /// Tensions [N] (numMuscles) applied by the muscle force element from now on
+  /// (until the next setFrame()).
+  void setMuscleTensions(const Eigen::VectorXd& tension);
+  const Eigen::VectorXd& muscleTensions() const { return tensions_; }
+
+  // --- Low level -------------------------------------------------------------
+  /// The working state (q, u of the current frame, realized to Velocity).
+  const SimTK::State& state() const { return state_; }
+  SimTK::State& updState() { return state_; }
+  const SimTK::MultibodySystem& system() const { return assembly_->system(); }
+  const SimTK::SimbodyMatterSubsystem& matter() const { return assembly_->matter(); }
+  /// Ensures the cached paths belong to `s`'s configuration (called by the force
+  /// element; re-solves when q differs from the cached one).
+  void ensurePaths(const SimTK::State& s);
+  /// Adds the muscle forces for `s` to bodyForces (what the force element does).
+  void addMuscleForces(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces);
+
+ private:
+  void solvePaths(const SimTK::State& s);
+  void calcMomentArms();
+
+  EngineOptions options_;
+  std::unique_ptr<Assembly> assembly_;
+  int nc_ = 0, nm_ = 0;
+  std::vector<std::string> coord_names_, muscle_names_;
+  std::vector<MusclePathDef> path_defs_;
+  std::vector<WrapAssignment> assignments_;
+  std::vector<std::string> warnings_;
+
+  SimTK::State state_;
+  std::vector<MusclePathState> path_states_;
+  std::vector<PathDiagnostics> diagnostics_;
+  SimTK::Vector paths_q_;   // q the cached paths belong to
+  bool paths_valid_ = false;
+  Eigen::VectorXd lengths_, speeds_, tensions_;
+  Eigen::MatrixXd moment_arms_;
+  // Reused Simbody buffers.
+  SimTK::Vector sb_udot_, sb_tau_, sb_zero_mobility_;
+  SimTK::Vector_<SimTK::SpatialVec> sb_body_forces_;
+};
+
+}  // namespace sinew::engine

@@ -1,0 +1,153 @@
+// Engine: assembly + muscle paths + muscle force element + per-frame kinematics.
+#include <sinew/engine/engine.hpp>
+#include <sinew/engine/errors.hpp>
+
+#include <cmath>
+
+namespace sinew::engine {
+
+namespace {
+
+// Simbody Force::Custom element: muscle tensions along their solved paths.
+// Forces depend on the tensions held by the Engine; the Engine invalidates the
+// Dynamics stage of its state when they change (setMuscleTensions).
+class MuscleForceElement final : public SimTK::Force::Custom::Implementation {
+ public:
+  explicit MuscleForceElement(Engine* engine) : engine_(engine) {}
+  void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
+                 SimTK::Vector_<SimTK::Vec3>& /*particleForces*/, SimTK::Vector& /*mobilityForces*/) const override {
+    engine_->addMuscleForces(s, bodyForces);
+  }
+  SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+
+ private:
+  Engine* engine_;
+};
+
+}  // namespace
+
+Engine::Engine(const models::Model& model, EngineOptions options) : options_(std::move(options)) {
+  assembly_ = std::make_unique<Assembly>(model);
+  SimTK::Force::Custom(assembly_->forces(), new MuscleForceElement(this));
+  assembly_->finalize();
+  state_ = assembly_->defaultState();
+  assembly_->system().realize(state_, SimTK::Stage::Position);
+
+  nc_ = assembly_->numCoordinates();
+  for (const auto& c : assembly_->coordinates()) coord_names_.push_back(c.name);
+  path_defs_ = buildMusclePaths(*assembly_, state_, &assignments_, &warnings_, options_.strict_wrapping);
+  nm_ = static_cast<int>(path_defs_.size());
+  for (const auto& d : path_defs_) muscle_names_.push_back(d.muscle);
+
+  path_states_.resize(nm_);
+  diagnostics_.resize(nm_);
+  lengths_ = Eigen::VectorXd::Zero(nm_);
+  speeds_ = Eigen::VectorXd::Zero(nm_);
+  tensions_ = Eigen::VectorXd::Zero(nm_);
+  moment_arms_ = Eigen::MatrixXd::Zero(nc_, nm_);
+  const int nu = state_.getNU();
+  sb_udot_.resize(nu);
+  sb_tau_.resize(nu);
+  sb_body_forces_.resize(matter().getNumBodies());
+
+  // Solve the default pose once so that every accessor is valid from the start.
+  Eigen::VectorXd q0(nc_), u0 = Eigen::VectorXd::Zero(nc_);
+  for (int j = 0; j < nc_; ++j) q0[j] = assembly_->coordinates()[j].default_value;
+  setFrame(0.0, q0, u0);
+}
+
+Engine::~Engine() = default;
+
+const models::Model& Engine::model() const { return assembly_->model(); }
+
+void Engine::solvePaths(const SimTK::State& s) {
+  for (int i = 0; i < nm_; ++i) {
+    MusclePathState& ps = path_states_[i];
+    solveMusclePath(matter(), s, path_defs_[i], ps, options_.path_solver, options_.solver_options);
+    lengths_[i] = ps.length;
+    PathDiagnostics& d = diagnostics_[i];
+    d.iterations = ps.iterations;
+    d.path_error = ps.path_error;
+    d.converged = ps.converged;
+    d.in_contact = ps.in_contact;
+    d.message = ps.message;
+  }
+  paths_q_ = s.getQ();
+  paths_valid_ = true;
+}
+
+void Engine::ensurePaths(const SimTK::State& s) {
+  const SimTK::Vector& q = s.getQ();
+  bool same = paths_valid_ && q.size() == paths_q_.size();
+  for (int k = 0; same && k < q.size(); ++k) same = q[k] == paths_q_[k];
+  if (!same) solvePaths(s);
+}
+
+void Engine::setFrame(double time, const Eigen::VectorXd& q, const Eigen::VectorXd& u) {
+  if (q.size() != nc_ || u.size() != nc_)
+    throw InputError("Engine::setFrame: expected q and u of size " + std::to_string(nc_) + ", got " +
+                     std::to_string(q.size()) + " and " + std::to_string(u.size()));
+  for (int j = 0; j < nc_; ++j)
+    if (!std::isfinite(q[j]) || !std::isfinite(u[j]))
+      throw InputError("Engine::setFrame: non-finite q or u for coordinate '" + coord_names_[j] + "' at t = " +
+                       std::to_string(time));
+  state_.setTime(time);
+  for (int j = 0; j < nc_; ++j) {
+    const auto& c = assembly_->coordinates()[j];
+    state_.updQ()[c.q_index] = q[j];
+    state_.updU()[c.u_index] = u[j];
+  }
+  assembly_->system().realize(state_, SimTK::Stage::Velocity);
+  solvePaths(state_);
+  for (int i = 0; i < nm_; ++i) speeds_[i] = calcLengtheningSpeed(matter(), state_, path_states_[i]);
+  calcMomentArms();
+  tensions_.setZero();
+  state_.invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);
+}
+
+void Engine::calcMomentArms() {
+  // r_j = -dL/dq_j: Eq. (81) evaluated with u = unit vector j (qdot = u for
+  // Pin and Slider mobilizers), at the stations of the current solve.
+  const SimTK::Vector u_saved = state_.getU();
+  for (int j = 0; j < nc_; ++j) {
+    SimTK::Vector& U = state_.updU();  // updU() each time: it marks u as changed
+    U = 0;
+    U[assembly_->coordinates()[j].u_index] = 1;
+    assembly_->system().realize(state_, SimTK::Stage::Velocity);
+    for (int i = 0; i < nm_; ++i) moment_arms_(j, i) = -calcLengtheningSpeed(matter(), state_, path_states_[i]);
+  }
+  state_.updU() = u_saved;
+  assembly_->system().realize(state_, SimTK::Stage::Velocity);
+}
+
+void Engine::calcInverseDynamics(const Eigen::VectorXd& udot, Eigen::VectorXd& tau) {
+  if (udot.size() != nc_)
+    throw InputError("Engine::calcInverseDynamics: expected udot of size " + std::to_string(nc_) + ", got " +
+                     std::to_string(udot.size()));
+  sb_udot_ = 0;
+  for (int j = 0; j < nc_; ++j) sb_udot_[assembly_->coordinates()[j].u_index] = udot[j];
+  const auto& gravity = assembly_->gravity().getBodyForces(state_);
+  // tau = M udot + C - g (gravity as applied body forces; no muscles, no other forces).
+  matter().calcResidualForceIgnoringConstraints(state_, SimTK::Vector(), gravity, sb_udot_, sb_tau_);
+  tau.resize(nc_);
+  for (int j = 0; j < nc_; ++j) tau[j] = sb_tau_[assembly_->coordinates()[j].u_index];
+}
+
+void Engine::setMuscleTensions(const Eigen::VectorXd& tension) {
+  if (tension.size() != nm_)
+    throw InputError("Engine::setMuscleTensions: expected " + std::to_string(nm_) + " tensions, got " +
+                     std::to_string(tension.size()));
+  for (int i = 0; i < nm_; ++i)
+    if (!std::isfinite(tension[i]))
+      throw InputError("Engine::setMuscleTensions: non-finite tension for muscle '" + muscle_names_[i] + "'");
+  tensions_ = tension;
+  state_.invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);
+}
+
+void Engine::addMuscleForces(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces) {
+  if (nm_ == 0 || tensions_.cwiseAbs().maxCoeff() == 0) return;
+  ensurePaths(s);
+  for (int i = 0; i < nm_; ++i) applyMuscleTension(matter(), s, path_states_[i], tensions_[i], bodyForces);
+}
+
+}  // namespace sinew::engine

@@ -1,0 +1,316 @@
+// Muscle path description (points, obstacles, segment assignment) and the
+// per-frame path solve / kinematics / force application. See muscle_path.hpp.
+#include <sinew/engine/errors.hpp>
+#include <sinew/engine/muscle_path.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace sinew::engine {
+
+namespace {
+
+// Segments shorter than this carry no direction (coincident stations) [m].
+constexpr double kMinSegmentLength = 1e-12;
+
+Eigen::Vector3d toEigen(const SimTK::Vec3& v) { return {v[0], v[1], v[2]}; }
+SimTK::Vec3 toSimTK(const Eigen::Vector3d& v) { return {v[0], v[1], v[2]}; }
+
+Eigen::Isometry3d toEigen(const SimTK::Transform& X) {
+  Eigen::Isometry3d E = Eigen::Isometry3d::Identity();
+  const SimTK::Mat33& R = X.R().asMat33();
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) E.linear()(i, j) = R(i, j);
+  E.translation() = toEigen(X.p());
+  return E;
+}
+
+std::string where(const models::Model& m) {
+  return m.source_file.empty() ? "model '" + m.name + "'" : m.source_file;
+}
+
+}  // namespace
+
+std::string WrapAssignment::describe() const {
+  std::ostringstream os;
+  os << muscle << ": " << pathwrap << " (" << wrap_object << ") on segment " << segment + 1 << "-"
+     << segment + 2 << (from_range ? " [range]" : " [nearest at default pose, distance ")
+     ;
+  if (!from_range) os << distance << " m]";
+  return os.str();
+}
+
+int MusclePathDef::numWrappedSegments() const {
+  int n = 0;
+  for (const auto& s : segments) n += s.obstacles.empty() ? 0 : 1;
+  return n;
+}
+
+std::shared_ptr<const wrapping::Surface> makeSurface(const models::WrapObject& w, const std::string& file,
+                                                     std::string* why) {
+  const std::string who = file + ": wrap object '" + w.name + "'";
+  try {
+    switch (w.shape) {
+      case models::WrapShape::Cylinder:
+        return std::make_shared<wrapping::CylinderSurface>(w.radius);
+      case models::WrapShape::Sphere:
+        return std::make_shared<wrapping::SphereSurface>(w.radius);
+      case models::WrapShape::Ellipsoid:
+        if (why) *why = who + ": WrapEllipsoid is not available in this build of the wrapping module";
+        return nullptr;
+      case models::WrapShape::Torus:
+        if (why) *why = who + ": WrapTorus is not supported by the NGV wrapping module";
+        return nullptr;
+    }
+  } catch (const std::invalid_argument& e) {
+    throw ModelError(who + ": " + e.what());
+  }
+  return nullptr;
+}
+
+std::optional<SimTK::Vec3> quadrantHint(const models::WrapObject& w, const std::string& file) {
+  std::string q = w.quadrant;
+  q.erase(std::remove_if(q.begin(), q.end(), [](char c) { return std::isspace(static_cast<unsigned char>(c)); }),
+          q.end());
+  std::transform(q.begin(), q.end(), q.begin(), [](char c) { return static_cast<char>(std::tolower(c)); });
+  if (q.empty() || q == "all") return std::nullopt;
+  double sign = 1;
+  if (q[0] == '-' || q[0] == '+') {
+    sign = q[0] == '-' ? -1 : 1;
+    q = q.substr(1);
+  }
+  int axis = -1;
+  if (q == "x") axis = 0;
+  if (q == "y") axis = 1;
+  if (q == "z") axis = 2;
+  if (axis < 0)
+    throw ModelError(file + ": wrap object '" + w.name + "': quadrant '" + w.quadrant +
+                     "' (expected all, x, -x, y, -y, z or -z)");
+  // A point on the surface on the requested side (size along that axis).
+  double size = w.radius;
+  if (w.shape == models::WrapShape::Ellipsoid) size = w.dimensions[axis];
+  if (w.shape == models::WrapShape::Torus) size = w.outer_radius;
+  SimTK::Vec3 h(0);
+  h[axis] = sign * size;
+  return h;
+}
+
+std::vector<MusclePathDef> buildMusclePaths(const Assembly& assembly, const SimTK::State& s,
+                                            std::vector<WrapAssignment>* assignments,
+                                            std::vector<std::string>* warnings, bool strict) {
+  const models::Model& model = assembly.model();
+  const std::string file = where(model);
+  const auto& matter = assembly.matter();
+  std::vector<MusclePathDef> defs;
+  for (const auto& m : model.muscles) {
+    MusclePathDef def;
+    def.muscle = m.name;
+    const std::string mwhere = "muscle '" + m.name + "'";
+    if (m.path.size() < 2)
+      throw ModelError(file + ": " + mwhere + ": a path needs at least 2 points, got " +
+                       std::to_string(m.path.size()));
+    for (size_t i = 0; i < m.path.size(); ++i) {
+      const auto& pp = m.path[i];
+      Station st;
+      st.body = assembly.bodyIndex(pp.body, "path point " + std::to_string(i + 1) + " ('" + pp.name + "') of " + mwhere);
+      st.p_B = toVec3(pp.location);
+      def.points.push_back(st);
+    }
+    const int n_seg = static_cast<int>(def.points.size()) - 1;
+    def.segments.resize(n_seg);
+    for (int k = 0; k < n_seg; ++k) def.segments[k].first_point = k;
+    std::vector<double> lambda_of;  // position of each obstacle along its segment
+
+    for (const auto& pw : m.wraps) {
+      const std::string wwhere = mwhere + ", PathWrap '" + pw.name + "'";
+      const models::WrapObject* w = model.findWrapObject(pw.wrap_object);
+      if (!w) throw ModelError(file + ": " + wwhere + ": unknown wrap object '" + pw.wrap_object + "'");
+      if (!w->active) {
+        if (warnings) warnings->push_back(file + ": " + wwhere + ": wrap object '" + w->name + "' inactive, ignored");
+        continue;
+      }
+      std::string why;
+      auto surface = makeSurface(*w, file, &why);
+      if (!surface) {
+        if (strict) throw ModelError(why + " (" + wwhere + ")");
+        if (warnings) warnings->push_back(why + "; " + wwhere + " ignored (straight segment)");
+        continue;
+      }
+      ObstacleDef ob;
+      ob.name = w->name;
+      ob.pathwrap = pw.name;
+      ob.body = assembly.bodyIndex(w->body, "wrap object '" + w->name + "'");
+      ob.X_BS = SimTK::Transform(bodyFixedXYZ(w->xyz_body_rotation), toVec3(w->translation));
+      ob.surface = surface;
+      ob.hint_S = quadrantHint(*w, file);
+
+      // Candidate segments: OpenSim range (1-based point indices, -1 = path end).
+      int a = pw.range[0], b = pw.range[1];
+      const bool from_range = a > 0 || b > 0;
+      if (a <= 0) a = 1;
+      if (b <= 0) b = n_seg + 1;
+      if (a >= b || b > n_seg + 1)
+        throw ModelError(file + ": " + wwhere + ": range " + std::to_string(pw.range[0]) + " " +
+                         std::to_string(pw.range[1]) + " (expected 1 <= first < last <= " +
+                         std::to_string(n_seg + 1) + ", or -1 -1)");
+      // Pick the candidate the obstacle intersects or lies nearest to at the default pose.
+      const SimTK::Transform X_GS = matter.getMobilizedBody(ob.body).getBodyTransform(s) * ob.X_BS;
+      int best = -1;
+      double best_d = std::numeric_limits<double>::infinity(), best_lambda = 0;
+      for (int k = a - 1; k <= b - 2; ++k) {
+        const auto& A = def.points[k];
+        const auto& B = def.points[k + 1];
+        const SimTK::Vec3 pA = matter.getMobilizedBody(A.body).findStationLocationInGround(s, A.p_B);
+        const SimTK::Vec3 pB = matter.getMobilizedBody(B.body).findStationLocationInGround(s, B.p_B);
+        double lambda = 0;
+        const double d = surface->minDistanceOnSegment(toEigen(~X_GS * pA), toEigen(~X_GS * pB), lambda);
+        if (d < best_d) {
+          best_d = d;
+          best = k;
+          best_lambda = lambda;
+        }
+      }
+      const int idx = static_cast<int>(def.obstacles.size());
+      def.obstacles.push_back(ob);
+      lambda_of.push_back(best_lambda);
+      def.segments[best].obstacles.push_back(idx);
+      if (assignments) {
+        WrapAssignment wa;
+        wa.muscle = m.name;
+        wa.pathwrap = pw.name;
+        wa.wrap_object = w->name;
+        wa.segment = best;
+        wa.from_range = from_range && (b - a == 1);
+        wa.distance = best_d;
+        assignments->push_back(wa);
+      }
+    }
+    // Obstacles on one segment are visited in order along it (origin -> insertion).
+    for (auto& seg : def.segments)
+      std::stable_sort(seg.obstacles.begin(), seg.obstacles.end(),
+                       [&](int i, int j) { return lambda_of[i] < lambda_of[j]; });
+    defs.push_back(std::move(def));
+  }
+  return defs;
+}
+
+void solveMusclePath(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s,
+                     const MusclePathDef& def, MusclePathState& ps, PathSolverFn solver,
+                     const wrapping::SolverOptions& options) {
+  ps.stations.clear();
+  ps.p_G.clear();
+  ps.straight.clear();
+  ps.iterations = 0;
+  ps.path_error = 0;
+  ps.converged = true;
+  ps.message.clear();
+  ps.geodesic_length = 0;
+  if (ps.warm.size() != def.segments.size()) ps.warm.resize(def.segments.size());
+  if (ps.problems.size() != def.segments.size()) ps.problems.resize(def.segments.size());
+  ps.in_contact.assign(def.obstacles.size(), false);
+
+  auto push = [&](const Station& st, const SimTK::Vec3& p_G, bool straight_to_next) {
+    ps.stations.push_back(st);
+    ps.p_G.push_back(p_G);
+    ps.straight.push_back(straight_to_next ? 1 : 0);
+  };
+  auto stationG = [&](const Station& st) {
+    return matter.getMobilizedBody(st.body).findStationLocationInGround(s, st.p_B);
+  };
+
+  for (size_t k = 0; k < def.segments.size(); ++k) {
+    const SegmentDef& seg = def.segments[k];
+    const Station& A = def.points[seg.first_point];
+    const SimTK::Vec3 pA = stationG(A);
+    push(A, pA, true);
+    if (seg.obstacles.empty() || !solver) continue;
+
+    // One NGV problem per wrapped segment; obstacles move with their bodies.
+    const Station& B = def.points[seg.first_point + 1];
+    wrapping::PathProblem& prob = ps.problems[k];
+    prob.origin_G = toEigen(pA);
+    prob.insertion_G = toEigen(stationG(B));
+    prob.obstacles.resize(seg.obstacles.size());
+    for (size_t i = 0; i < seg.obstacles.size(); ++i) {
+      const ObstacleDef& ob = def.obstacles[seg.obstacles[i]];
+      const SimTK::Transform X_GS = matter.getMobilizedBody(ob.body).getBodyTransform(s) * ob.X_BS;
+      wrapping::Obstacle& o = prob.obstacles[i];
+      o.surface = ob.surface;
+      o.X_GS = toEigen(X_GS);
+      o.name = ob.name;
+      if (ob.hint_S) o.hint_G = toEigen(X_GS * *ob.hint_S);
+    }
+    const wrapping::PathSolution sol = solver(prob, ps.warm[k], options);
+    ps.iterations += sol.iterations;
+    ps.path_error = std::max(ps.path_error, sol.path_error);
+    if (sol.status != wrapping::SolveStatus::Converged) {
+      ps.converged = false;
+      ps.message += "segment " + std::to_string(k + 1) + ": " + wrapping::toString(sol.status) +
+                    (sol.message.empty() ? "" : " (" + sol.message + ")") + "; ";
+    }
+    // Interior stations P_i, Q_i (owned by obstacle bodies); the edge P_i -> Q_i is a geodesic.
+    for (size_t j = 1; j + 1 < sol.points_G.size(); ++j) {
+      const int owner = sol.point_owner[j];
+      const ObstacleDef& ob = def.obstacles[seg.obstacles[owner]];
+      const SimTK::Vec3 p_G = toSimTK(sol.points_G[j]);
+      Station st;
+      st.body = ob.body;
+      st.p_B = ~matter.getMobilizedBody(ob.body).getBodyTransform(s) * p_G;
+      const bool next_is_same = j + 2 < sol.points_G.size() && sol.point_owner[j + 1] == owner;
+      push(st, p_G, !next_is_same);
+    }
+    for (size_t i = 0; i < seg.obstacles.size(); ++i) {
+      const auto& os = sol.obstacles[i];
+      ps.in_contact[seg.obstacles[i]] = os.in_contact;
+      if (os.in_contact) ps.geodesic_length += os.geodesic_length;
+    }
+  }
+  const Station& I = def.points.back();
+  push(I, stationG(I), false);
+
+  // Scholz2015 Eq. (74): straight parts plus geodesics.
+  double L = ps.geodesic_length;
+  for (size_t k = 0; k + 1 < ps.p_G.size(); ++k)
+    if (ps.straight[k]) L += (ps.p_G[k + 1] - ps.p_G[k]).norm();
+  ps.length = L;
+}
+
+double calcLengtheningSpeed(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s,
+                            const MusclePathState& ps) {
+  // Scholz2015 Eq. (81).
+  double Ldot = 0;
+  for (size_t k = 0; k + 1 < ps.p_G.size(); ++k) {
+    if (!ps.straight[k]) continue;
+    const SimTK::Vec3 d = ps.p_G[k + 1] - ps.p_G[k];
+    const double len = d.norm();
+    if (len < kMinSegmentLength) continue;
+    const SimTK::Vec3 e = d / len;
+    const SimTK::Vec3 vA =
+        matter.getMobilizedBody(ps.stations[k].body).findStationVelocityInGround(s, ps.stations[k].p_B);
+    const SimTK::Vec3 vB = matter.getMobilizedBody(ps.stations[k + 1].body)
+                               .findStationVelocityInGround(s, ps.stations[k + 1].p_B);
+    Ldot += ~e * (vB - vA);
+  }
+  return Ldot;
+}
+
+void applyMuscleTension(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s,
+                        const MusclePathState& ps, double T, SimTK::Vector_<SimTK::SpatialVec>& F) {
+  if (T == 0) return;
+  for (size_t k = 0; k + 1 < ps.p_G.size(); ++k) {
+    if (!ps.straight[k]) continue;
+    const SimTK::Vec3 d = ps.p_G[k + 1] - ps.p_G[k];
+    const double len = d.norm();
+    if (len < kMinSegmentLength) continue;
+    const SimTK::Vec3 f = (T / len) * d;  // T e
+    const Station& A = ps.stations[k];
+    const Station& B = ps.stations[k + 1];
+    if (A.body == B.body) continue;  // equal and opposite on one body: no net load
+    matter.getMobilizedBody(A.body).applyForceToBodyPoint(s, A.p_B, f, F);
+    matter.getMobilizedBody(B.body).applyForceToBodyPoint(s, B.p_B, -f, F);
+  }
+}
+
+}  // namespace sinew::engine
