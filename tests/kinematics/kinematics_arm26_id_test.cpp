@@ -1,0 +1,112 @@
+// End-to-end check of the kinematics pipeline against OpenSim: inverse
+// dynamics of arm26 (muscles excluded, gravity on) with q, q̇, q̈ from
+// CoordinateTrajectories must reproduce OpenSim's stored tutorial result
+// (InverseDynamics/FilteredResults, 6 Hz) — any error in padding, resampling,
+// filtering, degree conversion or spline derivatives shows up in the moments.
+// The two-body system is assembled here by hand from MODEL_NOTES §1–3 (the
+// engine's .osim assembly is tested elsewhere); Simbody computes
+// τ = M q̈ + c(q, q̇) − g(q) (calcResidualForceIgnoringConstraints).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+#include <string>
+
+#include <Simbody.h>
+#include <gtest/gtest.h>
+
+#include "sinew/engine/kinematics.hpp"
+#include "sinew/models/storage.hpp"
+
+namespace {
+
+using SimTK::Vec3;
+
+SimTK::MassProperties massProps(double m, const Vec3& com, const Vec3& I_com) {
+  const SimTK::Inertia I(I_com);  // about the COM, body axes
+  return SimTK::MassProperties(m, com, I.shiftFromMassCenter(com, m));
+}
+
+// Pin about `axis` (unit, parent offset frame = child frame at q = 0).
+SimTK::Rotation zAlong(const Vec3& axis) { return SimTK::Rotation(SimTK::UnitVec3(axis), SimTK::ZAxis); }
+
+// RMS and max |τ − τ_OpenSim| per coordinate over the reference's frames.
+struct IdError {
+  double rms[2] = {0, 0}, max[2] = {0, 0};
+};
+
+IdError compareWithOpenSim(std::optional<double> lowpass_hz, const std::string& ref_folder) {
+  const std::string dir = std::string(SINEW_DATA_DIR) + "/arm26/";
+  const auto mot = sinew::models::readStorage(dir + "arm26_InverseKinematics_tutorial.mot");
+  const auto ref = sinew::models::readStorage(
+      dir + "reference-opensim-tutorial/InverseDynamics/" + ref_folder + "/arm26_InverseDynamics.sto");
+  const sinew::engine::CoordinateTrajectories kin(mot, {"r_shoulder_elev", "r_elbow_flex"},
+                                                  {true, true}, true,
+                                                  sinew::engine::KinematicsOptions{lowpass_hz});
+
+  // arm26 (OpenSim 4 file): base welded at (0, 0.8, 0); gravity −9.8066 m/s² in y
+  SimTK::MultibodySystem system;
+  SimTK::SimbodyMatterSubsystem matter(system);
+  SimTK::GeneralForceSubsystem forces(system);
+  SimTK::Force::Gravity gravity(forces, matter, Vec3(0, -9.8066, 0));
+  const SimTK::Body::Rigid humerus_body(
+      massProps(1.864572, Vec3(0, -0.180496, 0), Vec3(0.01481, 0.004551, 0.013193)));
+  const SimTK::Body::Rigid ulna_body(
+      massProps(1.534315, Vec3(0, -0.181479, 0), Vec3(0.019281, 0.001571, 0.020062)));
+  const SimTK::Rotation R_sh = zAlong(Vec3(-0.05889802, 0.0023, 0.99826136));
+  const SimTK::Rotation R_el = zAlong(Vec3(0.04940001, 0.03660001, 0.99810825));
+  SimTK::MobilizedBody::Pin humerus(
+      matter.Ground(), SimTK::Transform(R_sh, Vec3(0, 0.8, 0) + Vec3(-0.017545, -0.007, 0.17)),
+      humerus_body, SimTK::Transform(R_sh, Vec3(0)));
+  SimTK::MobilizedBody::Pin ulna(humerus, SimTK::Transform(R_el, Vec3(0.0061, -0.2904, -0.0123)),
+                                 ulna_body, SimTK::Transform(R_el, Vec3(0)));
+  SimTK::State s = system.realizeTopology();
+
+  const std::vector<double> frames = kin.sampleTimes();
+  EXPECT_EQ(frames.size(), ref.time.size());
+  IdError e;
+  Eigen::VectorXd q, qd, qdd;
+  const size_t n = std::min(frames.size(), ref.time.size());
+  for (size_t i = 0; i < n; ++i) {
+    kin.eval(frames[i], q, qd, qdd);
+    humerus.setOneQ(s, 0, q[0]);
+    ulna.setOneQ(s, 0, q[1]);
+    humerus.setOneU(s, 0, qd[0]);
+    ulna.setOneU(s, 0, qd[1]);
+    system.realize(s, SimTK::Stage::Dynamics);
+    SimTK::Vector udot(2), tau;
+    udot[0] = qdd[0];
+    udot[1] = qdd[1];
+    matter.calcResidualForceIgnoringConstraints(s, system.getMobilityForces(s, SimTK::Stage::Dynamics),
+                                                system.getRigidBodyForces(s, SimTK::Stage::Dynamics),
+                                                udot, tau);
+    for (int c = 0; c < 2; ++c) {
+      const double err = tau[c] - ref.data[i][c];
+      e.rms[c] += err * err;
+      e.max[c] = std::max(e.max[c], std::abs(err));
+    }
+  }
+  for (double& r : e.rms) r = std::sqrt(r / static_cast<double>(n));
+  return e;
+}
+
+}  // namespace
+
+// The reference is printed with 8 decimals (±5e-9 N·m); issue 5 asks ≤ 1e-2 N·m RMS.
+constexpr double kPrintPrecisionBound = 1e-7;
+
+TEST(KinematicsArm26, InverseDynamicsMatchesOpenSimFiltered) {
+  const IdError e = compareWithOpenSim(6.0, "FilteredResults");
+  std::printf("arm26 ID vs OpenSim, 6 Hz: RMS shoulder %.3g, elbow %.3g N·m; max %.3g, %.3g\n",
+              e.rms[0], e.rms[1], e.max[0], e.max[1]);
+  EXPECT_LT(e.max[0], kPrintPrecisionBound);  // got 4.9e-9 (RMS 2.7e-9)
+  EXPECT_LT(e.max[1], kPrintPrecisionBound);  // got 5.0e-9 (RMS 3.0e-9)
+}
+
+TEST(KinematicsArm26, InverseDynamicsMatchesOpenSimUnfiltered) {
+  const IdError e = compareWithOpenSim(std::nullopt, "UnfilteredResults");
+  std::printf("arm26 ID vs OpenSim, unfiltered: RMS shoulder %.3g, elbow %.3g N·m; max %.3g, %.3g\n",
+              e.rms[0], e.rms[1], e.max[0], e.max[1]);
+  EXPECT_LT(e.max[0], kPrintPrecisionBound);  // got 4.9e-9 (RMS 2.9e-9)
+  EXPECT_LT(e.max[1], kPrintPrecisionBound);  // got 5.0e-9 (RMS 2.9e-9)
+}
