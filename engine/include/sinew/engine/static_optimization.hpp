@@ -1,0 +1,132 @@
+// Static optimization (muscle redundancy) with Ipopt, independent of Simbody.
+//
+// Per frame k, with nm muscles, nr reserve actuators and nc coordinates:
+//
+//   minimize    J = sum_i |a_i|^p + sum_r u_r^2                          (1)
+//   subject to  R (a .* f_active + f_passive) + sum_r F_r u_r e_c(r) = tau (2)
+//               a_min <= a <= a_max,  u_min <= u <= u_max                 (3)
+//
+// a: muscle activations, u: reserve controls, F_r: reserve optimal force,
+// e_c(r): unit vector of the reserve's coordinate. (2) is the joint-space form
+// of Ruggiero & Sicilia, "A Novel Explicit Analytical Multibody Approach for
+// the Analysis of Upper Limb Dynamics and Joint Reactions Calculation
+// Considering Muscle Wrapping", Appl. Sci. 10 (2020) 7760, Eq. (33); (1) is
+// OpenSim's StaticOptimization criterion (activation exponent p, default 2).
+// Muscle forces enter linearly because the tendon is rigid, so frames are
+// independent: they are solved together as ONE block-diagonal Ipopt NLP (or a
+// few blocks of frames_per_block frames), which costs far less per frame than
+// one Ipopt call per frame. A block that fails is bisected until the failing
+// frames are isolated and solved alone; such frames are reported, never hidden.
+#pragma once
+
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+namespace sinew::engine {
+
+/// Bad static-optimization input (sizes, bounds, NaN). The message names the
+/// frame, muscle, reserve or coordinate and what was expected.
+class SOInputError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+/// One time frame of the problem (rigid tendon: everything is known but a, u).
+struct SOFrame {
+  double time = 0;            ///< [s]
+  Eigen::VectorXd tau;        ///< (nc) inverse-dynamics generalized forces to match [N·m or N]
+  Eigen::MatrixXd R;          ///< (nc × nm) moment arms r_ji = -dL_i/dq_j [m or 1]
+  Eigen::VectorXd f_active;   ///< (nm) active force along tendon per unit activation [N]
+  Eigen::VectorXd f_passive;  ///< (nm) passive force along tendon [N]; empty or 0 = none
+};
+
+/// A reserve (residual) CoordinateActuator: generalized force optimal_force·u on one coordinate.
+struct Reserve {
+  std::string name;          ///< e.g. "r_elbow_flex_reserve"
+  int coordinate = 0;        ///< row of tau / R it acts on
+  double optimal_force = 1;  ///< [N·m or N per unit control]
+  double min_control = -std::numeric_limits<double>::infinity();
+  double max_control = std::numeric_limits<double>::infinity();
+};
+
+struct SOProblem {
+  std::vector<std::string> muscle_names;      ///< (nm)
+  std::vector<std::string> coordinate_names;  ///< (nc) for messages; may be empty
+  Eigen::VectorXd a_min, a_max;               ///< (nm) activation bounds (muscle min/max_control)
+  std::vector<Reserve> reserves;
+  double exponent = 2;                        ///< p in (1); must be >= 1
+  std::vector<SOFrame> frames;
+
+  int numMuscles() const { return static_cast<int>(muscle_names.size()); }
+  int numCoordinates() const { return frames.empty() ? static_cast<int>(coordinate_names.size())
+                                                     : static_cast<int>(frames.front().tau.size()); }
+  /// Name of coordinate j for messages ("coordinate j" when no names were given).
+  std::string coordinateName(int j) const;
+  /// Throws SOInputError naming the first inconsistency (sizes, NaN, bounds).
+  void validate() const;
+};
+
+struct SOOptions {
+  /// Ipopt `tol` (scaled KKT error). OpenSim's SO convergence criterion is 1e-4.
+  double convergence_tolerance = 1e-4;
+  /// Largest accepted |residual of (2)| per frame [N·m or N]; also Ipopt `constr_viol_tol`.
+  double constraint_tolerance = 1e-6;
+  int max_iterations = 300;
+  /// Frames per Ipopt NLP; 0 = all frames in one NLP.
+  int frames_per_block = 0;
+  /// Start from the bound-clamped minimum-norm solution of (2) (exact when p = 2 and
+  /// no bound is active) instead of the box centre.
+  bool warm_start = true;
+  int print_level = 0;  ///< Ipopt print_level
+  /// Extra Ipopt options (name, value) applied last, e.g. {"mu_strategy","monotone"};
+  /// the value is parsed as integer, then number, else passed as string.
+  std::vector<std::pair<std::string, std::string>> ipopt_options;
+
+  bool isValid(std::string* why) const;
+};
+
+struct SOFrameResult {
+  double time = 0;
+  Eigen::VectorXd activation;       ///< (nm) a, within [a_min, a_max]
+  Eigen::VectorXd force;            ///< (nm) tendon force a·f_active + f_passive [N]
+  Eigen::VectorXd reserve_control;  ///< (nr) u
+  Eigen::VectorXd reserve_force;    ///< (nr) optimal_force·u [N·m or N]
+  Eigen::VectorXd residual;         ///< (nc) left side of (2) minus tau
+  double cost = 0;                  ///< J of (1) for this frame
+  int status = 0;                   ///< Ipopt ApplicationReturnStatus of the solve that produced it
+  int iterations = 0;               ///< Ipopt iterations of that solve (shared by a block)
+  double constraint_violation = 0;  ///< max_j |residual_j|, from the final x
+  bool ok = false;                  ///< solver succeeded and violation <= constraint_tolerance
+  bool solved_alone = false;        ///< came from a per-frame fallback solve
+  std::string message;              ///< empty when ok; else status, violated coordinate, bounds hit
+};
+
+struct SOResult {
+  std::vector<SOFrameResult> frames;
+  std::vector<int> failed_frames;  ///< indices of frames with ok == false
+  int ipopt_calls = 0;             ///< OptimizeTNLP calls (blocks + fallbacks)
+  double ipopt_seconds = 0;        ///< wall time inside OptimizeTNLP (includes callbacks)
+  double callback_seconds = 0;     ///< of which in our eval_* callbacks
+  double total_seconds = 0;        ///< whole solveStaticOptimization call
+
+  bool allOk() const { return failed_frames.empty(); }
+};
+
+/// Solves (1)–(3) for every frame. Throws SOInputError for inconsistent input or
+/// invalid options; solver failures are reported per frame, not thrown.
+SOResult solveStaticOptimization(const SOProblem& problem, const SOOptions& options = {});
+
+/// Bound-free minimum of (1) with p = 2 subject to (2) for one frame:
+/// x = W⁻¹Aᵀ(A W⁻¹ Aᵀ)⁺ b with A = [R·diag(f_active), reserve columns], W = I.
+/// Returns (nm + nr): activations then reserve controls. Used as warm start
+/// and as the closed-form reference in tests.
+Eigen::VectorXd minimumNormSolution(const SOProblem& problem, const SOFrame& frame);
+
+/// Ipopt's name for an ApplicationReturnStatus value ("Solve_Succeeded", ...).
+std::string ipoptStatusName(int status);
+
+}  // namespace sinew::engine
