@@ -2,3 +2,5 @@
 sinew_add_test(NAME wrapping_surfaces_geometry_test SOURCES surfaces_geometry_test.cpp LIBS sinew_wrapping)
 sinew_add_test(NAME wrapping_surfaces_shooting_test SOURCES surfaces_shooting_test.cpp LIBS sinew_wrapping)
 target_include_directories(wrapping_surfaces_shooting_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/wrapping)
+sinew_add_test(NAME wrapping_surfaces_path_test SOURCES surfaces_path_test.cpp LIBS sinew_wrapping)
+target_include_directories(wrapping_surfaces_path_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/wrapping)
