@@ -29,6 +29,7 @@ class MuscleForceElement final : public SimTK::Force::Custom::Implementation {
 Engine::Engine(const models::Model& model, EngineOptions options) : options_(std::move(options)) {
   assembly_ = std::make_unique<Assembly>(model);
   SimTK::Force::Custom(assembly_->forces(), new MuscleForceElement(this));
+  discrete_ = std::make_unique<SimTK::Force::DiscreteForces>(assembly_->forces(), assembly_->matter());
   assembly_->finalize();
   state_ = assembly_->defaultState();
   assembly_->system().realize(state_, SimTK::Stage::Position);
@@ -44,6 +45,7 @@ Engine::Engine(const models::Model& model, EngineOptions options) : options_(std
   lengths_ = Eigen::VectorXd::Zero(nm_);
   speeds_ = Eigen::VectorXd::Zero(nm_);
   tensions_ = Eigen::VectorXd::Zero(nm_);
+  mobility_forces_ = Eigen::VectorXd::Zero(nc_);
   moment_arms_ = Eigen::MatrixXd::Zero(nc_, nm_);
   const int nu = state_.getNU();
   sb_udot_.resize(nu);
@@ -102,7 +104,24 @@ void Engine::setFrame(double time, const Eigen::VectorXd& q, const Eigen::Vector
   for (int i = 0; i < nm_; ++i) speeds_[i] = calcLengtheningSpeed(matter(), state_, path_states_[i]);
   calcMomentArms();
   tensions_.setZero();
+  if (mobility_forces_.cwiseAbs().maxCoeff() != 0) setMobilityForces(Eigen::VectorXd::Zero(nc_));
   state_.invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);
+}
+
+void Engine::setMobilityForces(const Eigen::VectorXd& tau) {
+  if (tau.size() != nc_)
+    throw InputError("Engine::setMobilityForces: expected " + std::to_string(nc_) + " forces, got " +
+                     std::to_string(tau.size()));
+  mobility_forces_ = tau;
+  SimTK::Vector f(state_.getNU(), 0.0);
+  for (int j = 0; j < nc_; ++j) f[assembly_->coordinates()[j].u_index] = tau[j];
+  discrete_->setAllMobilityForces(state_, f);  // a discrete variable: invalidates Dynamics
+}
+
+void Engine::calcForwardAccelerations(Eigen::VectorXd& udot) {
+  assembly_->system().realize(state_, SimTK::Stage::Acceleration);
+  udot.resize(nc_);
+  for (int j = 0; j < nc_; ++j) udot[j] = state_.getUDot()[assembly_->coordinates()[j].u_index];
 }
 
 void Engine::calcMomentArms() {

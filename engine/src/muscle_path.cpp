@@ -2,6 +2,7 @@
 // per-frame path solve / kinematics / force application. See muscle_path.hpp.
 #include <sinew/engine/errors.hpp>
 #include <sinew/engine/muscle_path.hpp>
+#include <sinew/wrapping/surfaces_shapes.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -58,15 +59,16 @@ std::shared_ptr<const wrapping::Surface> makeSurface(const models::WrapObject& w
       case models::WrapShape::Sphere:
         return std::make_shared<wrapping::SphereSurface>(w.radius);
       case models::WrapShape::Ellipsoid:
-        if (why) *why = who + ": WrapEllipsoid is not available in this build of the wrapping module";
-        return nullptr;
+        return std::make_shared<wrapping::EllipsoidSurface>(
+            Eigen::Vector3d(w.dimensions[0], w.dimensions[1], w.dimensions[2]));
       case models::WrapShape::Torus:
-        if (why) *why = who + ": WrapTorus is not supported by the NGV wrapping module";
-        return nullptr;
+        // OpenSim WrapTorus: outer_radius = ring (major) radius, inner_radius = tube radius.
+        return std::make_shared<wrapping::TorusSurface>(w.outer_radius, w.inner_radius);
     }
   } catch (const std::invalid_argument& e) {
     throw ModelError(who + ": " + e.what());
   }
+  if (why) *why = who + ": unknown wrap shape";
   return nullptr;
 }
 

@@ -93,6 +93,15 @@ class Engine {
   void setMuscleTensions(const Eigen::VectorXd& tension);
   const Eigen::VectorXd& muscleTensions() const { return tensions_; }
 
+  /// Generalized forces [N·m or N] (numCoordinates) applied as Simbody mobility
+  /// forces (reserves / residuals) from now on, until the next setFrame().
+  void setMobilityForces(const Eigen::VectorXd& tau);
+  const Eigen::VectorXd& mobilityForces() const { return mobility_forces_; }
+
+  /// Forward-dynamics accelerations udot (numCoordinates) with gravity, the
+  /// muscle tensions and the mobility forces applied (realizes Acceleration).
+  void calcForwardAccelerations(Eigen::VectorXd& udot);
+
   // --- Low level -------------------------------------------------------------
   /// The working state (q, u of the current frame, realized to Velocity).
   const SimTK::State& state() const { return state_; }
@@ -122,7 +131,8 @@ class Engine {
   std::vector<PathDiagnostics> diagnostics_;
   SimTK::Vector paths_q_;   // q the cached paths belong to
   bool paths_valid_ = false;
-  Eigen::VectorXd lengths_, speeds_, tensions_;
+  Eigen::VectorXd lengths_, speeds_, tensions_, mobility_forces_;
+  std::unique_ptr<SimTK::Force::DiscreteForces> discrete_;
   Eigen::MatrixXd moment_arms_;
   // Reused Simbody buffers.
   SimTK::Vector sb_udot_, sb_tau_, sb_zero_mobility_;

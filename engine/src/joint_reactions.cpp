@@ -1,0 +1,95 @@
+// Joint reaction loads from Simbody's mobilizer reactions (see joint_reactions.hpp).
+#include <sinew/engine/errors.hpp>
+#include <sinew/engine/joint_reactions.hpp>
+
+namespace sinew::engine {
+
+std::vector<ResolvedReaction> resolveReactions(const Engine& engine, const std::vector<ReactionRequest>& requests) {
+  const auto& joints = engine.assembly().joints();
+  std::vector<ResolvedReaction> out;
+  auto add = [&](int j, const ReactionRequest& r) {
+    ResolvedReaction rr;
+    rr.joint = j;
+    rr.on = r.on;
+    rr.in = r.in;
+    const JointInfo& J = joints[j];
+    const std::string& body = r.on == ReactionBody::Child ? J.child_body : J.parent_body;
+    std::string frame = "ground";
+    if (r.in == ReactionFrame::Child) frame = J.child_frame_name;
+    if (r.in == ReactionFrame::Parent) frame = J.parent_frame_name;
+    rr.label_prefix = J.name + "_on_" + body + "_in_" + frame;
+    out.push_back(rr);
+  };
+  for (const auto& r : requests) {
+    if (r.joint == "all") {
+      for (size_t j = 0; j < joints.size(); ++j) add(static_cast<int>(j), r);
+      continue;
+    }
+    const int j = engine.assembly().findJoint(r.joint);
+    if (j < 0) {
+      std::string names;
+      for (const auto& J : joints) names += (names.empty() ? "" : ", ") + J.name;
+      throw InputError("joint reactions: unknown joint '" + r.joint + "' (model joints: " + names + ")");
+    }
+    add(j, r);
+  }
+  return out;
+}
+
+std::vector<std::string> reactionLabels(const std::vector<ResolvedReaction>& reactions) {
+  static const char* kSuffix[9] = {"_fx", "_fy", "_fz", "_mx", "_my", "_mz", "_px", "_py", "_pz"};
+  std::vector<std::string> labels;
+  for (const auto& r : reactions)
+    for (const char* s : kSuffix) labels.push_back(r.label_prefix + s);
+  return labels;
+}
+
+void calcJointReactions(Engine& engine, const std::vector<ResolvedReaction>& reactions, Eigen::VectorXd& out) {
+  const auto& matter = engine.matter();
+  SimTK::State& s = engine.updState();
+  engine.system().realize(s, SimTK::Stage::Acceleration);
+  SimTK::Vector_<SimTK::SpatialVec> F_M_G;  // on each child at Mo, in G
+  matter.calcMobilizerReactionForces(s, F_M_G);
+  out.resize(9 * static_cast<Eigen::Index>(reactions.size()));
+  const auto& joints = engine.assembly().joints();
+  for (size_t k = 0; k < reactions.size(); ++k) {
+    const ResolvedReaction& r = reactions[k];
+    const JointInfo& J = joints[r.joint];
+    const SimTK::MobilizedBody& child = matter.getMobilizedBody(J.mobod);
+    const SimTK::MobilizedBody& parent = matter.getMobilizedBody(J.parent_mobod);
+    const SimTK::Transform& X_GB = child.getBodyTransform(s);
+    const SimTK::Transform& X_GP = parent.getBodyTransform(s);
+    SimTK::SpatialVec F = F_M_G[J.mobod];
+    // Take out the generalized force applied along the mobility (reserves/residuals):
+    // Pin = moment about M's z, Slider = force along M's x.
+    if (J.coordinate >= 0) {
+      const double tau = engine.mobilityForces()[J.coordinate];
+      if (tau != 0) {
+        const SimTK::Rotation R_GM = X_GB.R() * J.X_BM.R();
+        const auto type = engine.model().joints[r.joint].type;
+        if (type == models::JointType::Pin) F[0] -= tau * SimTK::Vec3(R_GM.z());
+        if (type == models::JointType::Slider) F[1] -= tau * SimTK::Vec3(R_GM.x());
+      }
+    }
+    SimTK::Vec3 p_G = X_GB * J.X_BM.p();  // Mo, the joint centre on the child
+    if (r.on == ReactionBody::Parent) {
+      // Equal and opposite on the parent, moved to Fo (the joint centre on the parent).
+      const SimTK::Vec3 pF_G = X_GP * J.X_PF.p();
+      F = -SimTK::shiftForceFromTo(F, p_G, pF_G);
+      p_G = pF_G;
+    }
+    SimTK::Transform X_GA;  // frame the result is expressed in
+    if (r.in == ReactionFrame::Child) X_GA = X_GB * J.X_B_offset;
+    if (r.in == ReactionFrame::Parent) X_GA = X_GP * J.X_P_offset;
+    const SimTK::Vec3 f = ~X_GA.R() * F[1];
+    const SimTK::Vec3 m = ~X_GA.R() * F[0];
+    const SimTK::Vec3 p = ~X_GA * p_G;
+    for (int i = 0; i < 3; ++i) {
+      out[9 * k + i] = f[i];
+      out[9 * k + 3 + i] = m[i];
+      out[9 * k + 6 + i] = p[i];
+    }
+  }
+}
+
+}  // namespace sinew::engine
