@@ -4,6 +4,7 @@
 // 1.x/2.x files; MusclePointSet/MuscleWrapSet of 1.x files). Properties the
 // file omits take the OpenSim 4.x class defaults (MODEL_NOTES.md §4).
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <set>
 
@@ -92,6 +93,12 @@ std::vector<PathWrap> readPathWraps(XmlContext& ctx, const pugi::xml_node& set, 
   return wraps;
 }
 
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
 // Reads a numeric muscle property into `target` (unchanged if absent) and
 // remembers that it was handled.
 struct PropertyReader {
@@ -113,10 +120,10 @@ struct PropertyReader {
     const pugi::xml_node c = el.child(name);
     const bool ok = std::isfinite(v) && (lo_open ? v > lo : v >= lo) && v <= hi;
     if (!ok) {
-      const std::string range = std::string(lo_open ? "(" : "[") + std::to_string(lo) + ", " +
-                                (hi == std::numeric_limits<double>::infinity() ? std::string("inf") : std::to_string(hi)) + "]";
+      const bool hi_inf = hi == std::numeric_limits<double>::infinity();
+      const std::string range = std::string(lo_open ? "(" : "[") + fmt(lo) + ", " + (hi_inf ? "inf)" : fmt(hi) + "]");
       if (c) ctx.fail(c, std::string("expected ") + name + " in " + range + ", got " + ctx.toText(c));
-      ctx.fail(el, std::string("expected ") + name + " in " + range + ", got " + std::to_string(v));
+      ctx.fail(el, std::string("expected ") + name + " in " + range + ", got " + fmt(v));
     }
     return v;
   }
@@ -220,7 +227,7 @@ Muscle readMuscle(XmlContext& ctx, const pugi::xml_node& el, const Model& model)
   r.number({"max_control"}, m.max_control);
   if (m.max_control < m.min_control) {
     ctx.fail(el.child("max_control") ? el.child("max_control") : el,
-             "expected max_control >= min_control (" + std::to_string(m.min_control) + ")");
+             "expected max_control >= min_control (" + fmt(m.min_control) + ")");
   }
   handled.insert({"appliesForce", "isDisabled"});
   if (const pugi::xml_node a = el.child("appliesForce")) m.applies_force = ctx.toBool(a);

@@ -24,6 +24,9 @@ pugi::xml_document parseXml(const std::string& text, const std::string& source) 
   if (!res) {
     int line = 1;
     for (ptrdiff_t i = 0; i < res.offset && i < static_cast<ptrdiff_t>(text.size()); ++i) line += text[static_cast<size_t>(i)] == '\n';
+    if (res.status == pugi::status_no_document_element) {
+      throw ParseError(source + ": no XML element found (expected an OpenSim XML document, e.g. an .osim file)");
+    }
     throw ParseError(source + ":" + std::to_string(line) + ": malformed XML: " + res.description());
   }
   return doc;

@@ -1,0 +1,176 @@
+// Malformed .osim and actuator files: each case throws ParseError naming the
+// file, the line, the XML element path and what was expected.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <unistd.h>
+
+#include "osim_fixtures.hpp"
+
+namespace sm = sinew::models;
+using fixtures::expectOsimError;
+using fixtures::kTiny4;
+using fixtures::kTinyOld;
+using fixtures::replaced;
+
+TEST(OsimBadInput, MissingFileAndMalformedXml) {
+  try {
+    sm::readOsim("/nonexistent/arm99.osim");
+    FAIL();
+  } catch (const sm::ParseError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/arm99.osim"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("cannot open"), std::string::npos);
+  }
+  try {
+    sm::readOsimString(replaced(kTiny4, "</BodySet>", "</BodySett>"), "tiny.osim");
+    FAIL();
+  } catch (const sm::ParseError& e) {
+    EXPECT_NE(std::string(e.what()).find("tiny.osim:"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("malformed XML"), std::string::npos);
+  }
+  expectOsimError(replaced(kTiny4, "Version=\"40000\"", "Version=\"four\""), {"Version", "'four'"});
+}
+
+TEST(OsimBadInput, UnknownBodyReferences) {
+  expectOsimError(replaced(kTiny4, "<socket_parent_frame>/bodyset/link</socket_parent_frame>\n              <location>0.05 -0.2 0</location>",
+                           "<socket_parent_frame>/bodyset/lnk</socket_parent_frame>\n              <location>0.05 -0.2 0</location>"),
+                  {"Thelen2003Muscle[@name='m1']", "PathPoint[@name='m1-P2']/socket_parent_frame", "unknown body reference '/bodyset/lnk'",
+                   "expected one of: ground, link"});
+  expectOsimError(replaced(kTiny4, "<socket_parent>/bodyset/link</socket_parent>", "<socket_parent>/bodyset/arm</socket_parent>"),
+                  {"PinJoint[@name='pin']/frames/PhysicalOffsetFrame[@name='link_offset']/socket_parent", "'/bodyset/arm'"});
+  expectOsimError(replaced(kTiny4, "<Marker name=\"tip\"><socket_parent_frame>/bodyset/link", "<Marker name=\"tip\"><socket_parent_frame>/bodyset/foot"),
+                  {"Marker[@name='tip']", "'/bodyset/foot'"});
+  expectOsimError(replaced(kTinyOld, "<parent_body>ground</parent_body>", "<parent_body>torso</parent_body>"),
+                  {"CustomJoint[@name='hinge']/parent_body", "unknown body reference 'torso'"});
+  expectOsimError(replaced(kTinyOld, "<body>link</body>", "<body>lnk</body>"), {"PathPoint[@name='p2']/body", "'lnk'"});
+}
+
+TEST(OsimBadInput, UnknownCoordinateReferences) {
+  expectOsimError(replaced(kTinyOld, "<coordinates>q</coordinates>", "<coordinates>qq</coordinates>"),
+                  {"TransformAxis[@name='rotation3']/coordinates", "unknown coordinate reference 'qq'", "q"});
+  expectOsimError(replaced(kTiny4, "</objects></ForceSet>",
+                           "<CoordinateActuator name=\"res\"><coordinate>elbow</coordinate></CoordinateActuator></objects></ForceSet>"),
+                  {"CoordinateActuator[@name='res']/coordinate", "unknown coordinate reference 'elbow'", "expected one of: q"});
+  // Separate actuator file checked against a model.
+  const std::string path = (std::filesystem::temp_directory_path() / ("sinew_bad_act_" + std::to_string(::getpid()) + ".xml")).string();
+  {
+    std::ofstream(path) << "<?xml version=\"1.0\"?>\n<OpenSimDocument Version=\"20302\">\n<ForceSet><objects>\n"
+                           "<CoordinateActuator name=\"r\">\n<coordinate> nope </coordinate>\n</CoordinateActuator>\n"
+                           "</objects></ForceSet></OpenSimDocument>\n";
+  }
+  const sm::Model m = sm::readOsimString(kTiny4, "tiny.osim");
+  try {
+    sm::readActuators(path, m);
+    FAIL();
+  } catch (const sm::ParseError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find(path + ":5: /OpenSimDocument/ForceSet/objects/CoordinateActuator[@name='r']/coordinate"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("'nope'"), std::string::npos) << msg;
+  }
+  EXPECT_EQ(sm::readActuators(path).size(), 1u);  // no model: no check
+  std::filesystem::remove(path);
+}
+
+TEST(OsimBadInput, UnknownWrapObjectReference) {
+  expectOsimError(replaced(kTiny4, "<wrap_object>cyl</wrap_object>", "<wrap_object>sphere9</wrap_object>"),
+                  {"PathWrap[@name='w']/wrap_object", "unknown wrap object reference 'sphere9'", "expected one of: cyl"});
+  expectOsimError(replaced(kTiny4, "<range>-1 -1</range></PathWrap>", "<range>1 5</range></PathWrap>"),
+                  {"PathWrap[@name='w']/range", "1..2", "got 1 5"});
+}
+
+TEST(OsimBadInput, NegativeMassAndInertia) {
+  expectOsimError(replaced(kTiny4, "<mass>2.5</mass>", "<mass>-2.5</mass>"),
+                  {"Body[@name='link']/mass", "expected mass >= 0, got -2.5"});
+  expectOsimError(replaced(kTinyOld, "<inertia_yy>0.02</inertia_yy>", "<inertia_yy>-0.02</inertia_yy>"),
+                  {"Body[@name='link']/inertia_yy", ">= 0"});
+}
+
+TEST(OsimBadInput, NegativeOrZeroWrapSizes) {
+  expectOsimError(replaced(kTiny4, "<radius>0.02</radius>", "<radius>-0.02</radius>"),
+                  {"WrapCylinder[@name='cyl']/radius", "expected radius > 0, got -0.02"});
+  expectOsimError(replaced(kTiny4, "<radius>0.02</radius>", "<radius>0</radius>"), {"radius > 0"});
+  expectOsimError(replaced(kTiny4, "<length>0.1</length>", "<length>-1</length>"), {"length >= 0"});
+  expectOsimError(replaced(kTiny4, "<radius>0.02</radius>\n            <length>0.1</length>", ""),
+                  {"WrapCylinder[@name='cyl']", "expected a <radius> element"});
+  expectOsimError(replaced(replaced(kTiny4, "<WrapCylinder name=\"cyl\">", "<WrapEllipsoid name=\"cyl\"><dimensions>0.1 -0.2 0.1</dimensions>"),
+                           "</WrapCylinder>", "</WrapEllipsoid>"),
+                  {"WrapEllipsoid[@name='cyl']/dimensions", "ellipsoid radius > 0"});
+  expectOsimError(replaced(kTiny4, "<quadrant>+y</quadrant>", "<quadrant>up</quadrant>"), {"quadrant", "'up'"});
+}
+
+TEST(OsimBadInput, NonUnitAxis) {
+  expectOsimError(replaced(kTinyOld, "<axis>0.6 0 0.8</axis>", "<axis>0.6 0 0.9</axis>"),
+                  {"CustomJoint[@name='hinge']/SpatialTransform/TransformAxis[@name='rotation3']/axis",
+                   "expected a unit axis", "|axis| = 1.08"});
+  // Just inside the tolerance is accepted.
+  EXPECT_NO_THROW(sm::readOsimString(replaced(kTinyOld, "<axis>0.6 0 0.8</axis>", "<axis>0.6 0 0.8000005</axis>"), "x.osim"));
+}
+
+TEST(OsimBadInput, NonNumericAndNonFiniteValues) {
+  expectOsimError(replaced(kTiny4, "<mass>2.5</mass>", "<mass>heavy</mass>"), {"Body[@name='link']/mass", "expected a finite number, got 'heavy'"});
+  expectOsimError(replaced(kTiny4, "<mass>2.5</mass>", "<mass>nan</mass>"), {"/mass", "'nan'"});
+  expectOsimError(replaced(kTiny4, "<max_isometric_force>100<", "<max_isometric_force>inf<"), {"max_isometric_force", "'inf'"});
+  expectOsimError(replaced(kTiny4, "<mass_center>0 -0.1 0</mass_center>", "<mass_center>0 -0.1</mass_center>"),
+                  {"mass_center", "expected 3 numbers, got 2"});
+  expectOsimError(replaced(kTiny4, "<clamped>true</clamped>", "<clamped>yes please</clamped>"), {"clamped", "true or false"});
+  expectOsimError(replaced(kTiny4, "<range>-1 1</range>", "<range>1 -1</range>"), {"Coordinate[@name='q']/range", "min <= max"});
+}
+
+TEST(OsimBadInput, InvalidMuscleParameters) {
+  expectOsimError(replaced(kTiny4, "<optimal_fiber_length>0.1<", "<optimal_fiber_length>0<"),
+                  {"Thelen2003Muscle[@name='m1']/optimal_fiber_length", "expected optimal_fiber_length in (0"});
+  expectOsimError(replaced(kTiny4, "<tendon_slack_length>0.2</tendon_slack_length>", ""),
+                  {"Thelen2003Muscle[@name='m1']", "expected a <tendon_slack_length> element"});
+  expectOsimError(replaced(kTiny4, "<max_isometric_force>100</max_isometric_force>",
+                           "<max_isometric_force>100</max_isometric_force><pennation_angle_at_optimal>2</pennation_angle_at_optimal>"),
+                  {"pennation_angle_at_optimal", "got 2"});
+}
+
+TEST(OsimBadInput, UnsupportedElementsAreErrors) {
+  // Coordinate-dependent path points.
+  const std::string p2 = R"(<PathPoint name="m1-P2">
+              <socket_parent_frame>/bodyset/link</socket_parent_frame>
+              <location>0.05 -0.2 0</location>
+            </PathPoint>)";
+  expectOsimError(replaced(kTiny4, p2, R"(<ConditionalPathPoint name="m1-P2">
+              <socket_parent_frame>/bodyset/link</socket_parent_frame>
+              <location>0.05 -0.2 0</location>
+              <socket_coordinate>/jointset/pin/q</socket_coordinate>
+              <range>0 1</range>
+            </ConditionalPathPoint>)"),
+                  {"ConditionalPathPoint[@name='m1-P2']", "unsupported path point type"});
+  expectOsimError(replaced(kTiny4, p2, R"(<MovingPathPoint name="m1-P2"/>)"), {"MovingPathPoint[@name='m1-P2']", "unsupported"});
+  // Other joint types.
+  std::string ball = replaced(replaced(kTiny4, "<PinJoint name=\"pin\">", "<BallJoint name=\"pin\">"), "</PinJoint>", "</BallJoint>");
+  expectOsimError(ball, {"BallJoint[@name='pin']", "unsupported joint type <BallJoint>"});
+  // CustomJoint with a non-zero constant or two driven axes.
+  expectOsimError(replaced(kTinyOld, "<Constant><value>0</value></Constant></function><coordinates></coordinates><axis>0 1 0</axis>",
+                           "<Constant><value>0.3</value></Constant></function><coordinates></coordinates><axis>0 1 0</axis>"),
+                  {"TransformAxis[@name='rotation2']", "expected constant 0"});
+  expectOsimError(replaced(kTinyOld, "<LinearFunction><coefficients>1 0</coefficients>", "<LinearFunction><coefficients>2 0</coefficients>"),
+                  {"coefficients", "identity", "got 2 0"});
+  // Constraints change the dynamics: rejected.
+  expectOsimError(replaced(kTiny4, "  </Model>", "<ConstraintSet><objects><WeldConstraint name=\"c\"/></objects></ConstraintSet></Model>"),
+                  {"WeldConstraint[@name='c']", "constraints are unsupported"});
+  // Unsupported wrap object type.
+  expectOsimError(replaced(replaced(kTiny4, "<WrapCylinder name=\"cyl\">", "<WrapDoubleCylinderObst name=\"cyl\">"), "</WrapCylinder>",
+                           "</WrapDoubleCylinderObst>"),
+                  {"WrapDoubleCylinderObst[@name='cyl']", "unsupported wrap object type"});
+  // Non-SI units.
+  expectOsimError(replaced(kTiny4, "<gravity>", "<length_units>mm</length_units><gravity>"), {"length_units", "meters"});
+}
+
+TEST(OsimBadInput, BrokenTrees) {
+  // Body without a joint.
+  expectOsimError(replaced(kTiny4, "    </objects></BodySet>", "      <Body name=\"loose\"><mass>1</mass></Body>\n    </objects></BodySet>"),
+                  {"Body[@name='loose']", "no joint connecting it"});
+  // Two joints onto the same child.
+  const std::string twice = replaced(kTiny4, "<JointSet><objects>", R"(<JointSet><objects>
+      <WeldJoint name="again"><socket_parent_frame>/ground</socket_parent_frame><socket_child_frame>/bodyset/link</socket_child_frame></WeldJoint>)");
+  expectOsimError(twice, {"PinJoint[@name='pin']", "already the child of joint 'again'"});
+  // Duplicate names.
+  expectOsimError(replaced(kTiny4, "<Marker name=\"tip\">", "<Marker name=\"tip\"><socket_parent_frame>/ground</socket_parent_frame></Marker><Marker name=\"tip\">"),
+                  {"duplicate marker name 'tip'"});
+}
