@@ -1,3 +1,4 @@
 sinew_add_test(NAME kinematics_test SOURCES kinematics_test.cpp LIBS sinew_engine)
 sinew_add_benchmark(NAME kinematics_bench SOURCES kinematics_bench.cpp LIBS sinew_engine)
 sinew_add_test(NAME kinematics_arm26_id_test SOURCES kinematics_arm26_id_test.cpp LIBS sinew_engine)
+sinew_add_test(NAME arm26_bicshort_force_test SOURCES arm26_bicshort_force_test.cpp LIBS sinew_engine)
