@@ -92,7 +92,8 @@ NewtonOutcome runNewton(const PathProblem& pb, Workspace& ws, int max_iterations
         pb.obstacles[std::size_t(ws.active[std::size_t(k)])].surface->applyCorrection(
             ws.trial[std::size_t(k)], d);
       }
-      const bool finite = evaluate(pb, ws, true, true);
+      // The Jacobian at the trial point is needed only if another iteration may follow.
+      const bool finite = evaluate(pb, ws, true, out.iterations < max_iterations);
       const double merit_trial = finite ? ws.eps_trial.head(n).squaredNorm() : INFINITY;
       // Accept a decrease of the merit 1/2 |eps|^2; at round-off level accept the
       // full step regardless (no decrease is measurable there).

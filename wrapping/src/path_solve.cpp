@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
@@ -158,36 +160,31 @@ void writeOutputs(const PathProblem& pb, const Workspace& ws, PathSolution& sol)
   sol.path_error = m4 == 0 ? 0.0 : ws.eps.head(m4).lpNorm<Eigen::Infinity>();
 }
 
-// Jacobi's criterion for the whole path (a broken geodesic O -> I): propagate the
-// transverse Jacobi field J with J(O) = 0, J'(O) = 1 in the surface-binormal
-// direction; straight segments have K = 0 (J linear), geodesic k maps
-// (J, J') -> (J a + J' r, J a' + J' r') with its Jacobi scalars (Scholz2015
-// Eqs. 33, 46). The path is a local minimum if J > 0 at every contact point and at
-// I. Exact for one obstacle (e.g. it rejects the long way round a sphere); for
-// several it treats the binormals of consecutive contacts as parallel (a proxy).
+// Jacobi's criterion, contact by contact: with the neighbouring segment ends A
+// (previous Q or O) and B (next P or I) held fixed, the path A -> P_k -> Q_k -> B
+// is a single-obstacle problem whose transverse Jacobi field in the binormal
+// direction is scalar: J(A) = 0, J'(A) = 1, linear on the straight segments
+// (K = 0), and mapped by the geodesic as (J, J') -> (J a + J' r, J a' + J' r')
+// with its Jacobi scalars (Scholz2015 Eqs. 33, 46). If J vanishes before B there
+// is a conjugate point: a shorter neighbouring path exists even with A and B
+// fixed, so the whole path is not a local minimum (this is exact for one
+// obstacle, e.g. it rejects the long way round a sphere, and never rejects a
+// true minimum of several; it may miss instabilities that need A or B to move).
 bool jacobiPositive(const PathProblem& pb, const Workspace& ws, int& bad) {
-  double J = 0, dJ = 1;
-  Eigen::Vector3d A = pb.origin_G;
-  for (std::size_t k = 0; k < ws.active.size(); ++k) {
+  const std::size_t m = ws.active.size();
+  for (std::size_t k = 0; k < m; ++k) {
     const ngv::GeodesicState& g = ws.geos[k];
-    J += dJ * (g.P.x - A).norm();
-    if (!(J > 0)) {
-      bad = int(k);
-      return false;
-    }
+    const Eigen::Vector3d A = k == 0 ? pb.origin_G : ws.geos[k - 1].Q.x;
+    const Eigen::Vector3d B = k + 1 < m ? ws.geos[k + 1].P.x : pb.insertion_G;
+    double J = (g.P.x - A).norm(), dJ = 1;
     const double Jq = J * g.ends.a + dJ * g.ends.r;
     dJ = J * g.ends.da + dJ * g.ends.dr;
     J = Jq;
-    if (!(J > 0)) {
+    const double Jb = J + dJ * (B - g.Q.x).norm();
+    if (!(J > 0) || !(Jb > 0)) {
       bad = int(k);
       return false;
     }
-    A = g.Q.x;
-  }
-  J += dJ * (pb.insertion_G - A).norm();
-  if (!(J > 0) && !ws.active.empty()) {
-    bad = int(ws.active.size()) - 1;
-    return false;
   }
   return true;
 }
@@ -214,6 +211,7 @@ PathSolution solvePath(const PathProblem& pb, WarmStart& warm, const SolverOptio
 
   bool cold = !(warm.valid && warm.geodesics.size() == n && warm.in_contact.size() == n);
   const bool had_previous = !cold;
+  static const bool kDebug = std::getenv("SINEW_WRAP_DEBUG") != nullptr;
   if (had_previous) {
     ws.saved_geodesics = warm.geodesics;
     ws.saved_in_contact = warm.in_contact;
@@ -223,15 +221,24 @@ PathSolution solvePath(const PathProblem& pb, WarmStart& warm, const SolverOptio
 
   PathSolution sol;
   std::string& msg = sol.message;
-  int restarts = 0;
+  int restarts = 0, local_fixes = 0;
+  bool recovering = false;  // after a repair: allow the full iteration count
   const int max_rounds = 8 + 2 * int(n);
   detail::NewtonOutcome nout;
   for (int round = 0;; ++round) {
     loadActive(warm, ws);
-    const int cap = (!cold && opt.max_warm_iterations > 0) ? opt.max_warm_iterations : opt.max_iterations;
+    const int cap =
+        (!cold && !recovering && opt.max_warm_iterations > 0) ? opt.max_warm_iterations : opt.max_iterations;
     nout = detail::runNewton(pb, ws, cap, opt);
     sol.iterations += nout.iterations;
     storeActive(warm, ws);
+    if (kDebug) {  // SINEW_WRAP_DEBUG=1: trace the contact rounds on stderr
+      std::fprintf(stderr, "round %d: m=%d it=%d err=%.3e conv=%d stalled=%d\n", round, ws.m(), nout.iterations,
+                   nout.error, nout.converged, nout.stalled);
+      for (int k = 0; k < ws.m(); ++k)
+        std::fprintf(stderr, "   obst %d l=%.6g P=%.3f %.3f %.3f\n", ws.active[std::size_t(k)], ws.geos[std::size_t(k)].ends.length,
+                     ws.geos[std::size_t(k)].P.x.x(), ws.geos[std::size_t(k)].P.x.y(), ws.geos[std::size_t(k)].P.x.z());
+    }
     if (cold && !nout.converged && restarts <= 1 && round < max_rounds) {
       // A cold start that did not converge: retry once from the straight line
       // without hints (the side the line passes), then give up.
@@ -310,21 +317,41 @@ PathSolution solvePath(const PathProblem& pb, WarmStart& warm, const SolverOptio
       // ... and the path must be a local length minimum (no conjugate point).
       if (!changed && bad < 0 && !jacobiPositive(pb, ws, bad)) why = "conjugate point (stationary, not shortest)";
       if (bad >= 0) {
-        const std::string who = obstacleLabel(pb, std::size_t(ws.active[std::size_t(bad)]));
-        if (restarts == 0 && !cold) {
+        const std::size_t bi = std::size_t(ws.active[std::size_t(bad)]);
+        const std::string who = obstacleLabel(pb, bi);
+        if (local_fixes < 2) {
+          // First remedy: restart this contact alone from the straight segment
+          // between its neighbours (the side that segment passes), or release it
+          // if that segment clears the obstacle.
+          Eigen::Vector3d A = bad == 0 ? pb.origin_G : ws.geos[std::size_t(bad) - 1].Q.x;
+          Eigen::Vector3d B = std::size_t(bad) + 1 < ws.active.size() ? ws.geos[std::size_t(bad) + 1].P.x
+                                                                      : pb.insertion_G;
+          double d = 0;
+          const Eigen::Vector3d c = detail::deepestPoint(pb.obstacles[bi], A, B, d);
+          if (d < -tol_len) {
+            warm.geodesics[bi] = detail::makeContactGeodesic(pb.obstacles[bi], A, B, c);
+            appendMessage(msg, why + " at " + who + ": contact re-initialised from its neighbours");
+          } else {
+            warm.in_contact[bi] = false;
+            ws.events[bi] = ContactEvent::Released;
+            appendMessage(msg, why + " at " + who + ": contact released");
+          }
+          ++local_fixes;
+          changed = true;
+        } else if (restarts == 0 && !cold) {
           appendMessage(msg, why + " at " + who + ": restarted from the straight line with hints");
           coldStart(pb, warm, tol_len, true);
-          changed = true;
+          restarts = 1;
+          cold = changed = true;
         } else if (restarts <= 1) {
           appendMessage(msg, why + " at " + who + ": restarted from the straight line without hints");
           coldStart(pb, warm, tol_len, false);
-          restarts = 1;
-          changed = true;
+          restarts = 2;
+          cold = changed = true;
         } else {
           appendMessage(msg, why + " at " + who + ": no shortest path found");
         }
-        ++restarts;
-        cold = true;
+        recovering = true;
       }
     }
     if (!changed) break;
