@@ -72,13 +72,15 @@ json runJson(const sb::RunResult& r) {
           {"steps", r.steps},
           {"sim_time_s", r.sim_time},
           {"reps", r.rep_seconds.size()},
-          {"median_seconds", r.median_seconds},
           {"us_per_solve", r.us_per_solve},
           {"us_per_obstacle", r.us_per_solve / r.obstacles},
+          {"us_per_solve_wall", r.us_per_solve_wall},
+          {"us_per_solve_wall_step_median", r.us_per_solve_wall_step_median},
           {"mean_iterations", r.mean_iterations},
           {"us_per_obstacle_per_iteration",
            r.mean_iterations > 0 ? r.us_per_solve / r.obstacles / r.mean_iterations : 0.0},
           {"real_time_factor", r.real_time_factor},
+          {"real_time_factor_wall", r.real_time_factor_wall},
           {"max_path_error", r.max_path_error},
           {"mean_path_error", r.mean_path_error},
           {"max_path_error_2", r.max_path_error_2},
@@ -229,21 +231,26 @@ json cablepath(const Config& cfg) {
     sb::SceneState s0, s;
     scene(0.0, s0);
     const double exact0 = sb::exactParallelCylinderLength(s0);
-    std::vector<double> cp_lengths, cp_seconds;
+    std::vector<double> cp_lengths, cp_wall, cp_cpu;
     const int cp_reps = cfg.quick || n >= 10 ? 1 : 3;
     for (int rep = 0; rep < cp_reps; ++rep) {
       sb::CablePathBench cable(s0);
-      double seconds = 0;
+      double wall = 0, cpu = 0;
       for (int k = 0; k <= steps; ++k) {
         scene(k * dt, s);
+        const double c0 = sb::threadCpuSeconds();
         const auto t0 = std::chrono::steady_clock::now();
         const double L = cable.solve(s);
-        if (k > 0) seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double solve_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double solve_cpu = sb::threadCpuSeconds() - c0;
+        if (k > 0) wall += solve_wall, cpu += solve_cpu;  // k = 0: CablePath's start from the hints
         if (rep == 0) cp_lengths.push_back(L);
       }
-      cp_seconds.push_back(seconds);
+      cp_wall.push_back(wall);
+      cp_cpu.push_back(cpu);
     }
-    const double cp_us = 1e6 * sb::median(cp_seconds) / steps;
+    const double cp_us = 1e6 * sb::median(cp_cpu) / steps;
+    const double cp_us_wall = 1e6 * sb::median(cp_wall) / steps;
     double diff = 0, err_cp = 0, err_ngv = 0;
     for (std::size_t k = 0; k < reference.size() && k < cp_lengths.size() && k < ours.size(); ++k) {
       diff = std::max(diff, std::abs(cp_lengths[k] - ours[k]));
@@ -256,7 +263,10 @@ json cablepath(const Config& cfg) {
                     {"cablepath_reps", cp_reps},
                     {"cablepath_us_per_solve", cp_us},
                     {"sinew_us_per_solve", r.us_per_solve},
+                    {"cablepath_us_per_solve_wall", cp_us_wall},
+                    {"sinew_us_per_solve_wall", r.us_per_solve_wall},
                     {"speedup", cp_us / r.us_per_solve},
+                    {"speedup_wall", cp_us_wall / r.us_per_solve_wall},
                     {"max_length_difference", diff},
                     {"cablepath_max_length_error", err_cp},
                     {"sinew_max_length_error", err_ngv},
@@ -277,7 +287,8 @@ json targets(const json& sp, const json& cp) {
     t["us_per_obstacle_per_iteration_n1000"] = {{"value", v}, {"target", kTargetUsPerObstacleIteration},
                                                  {"met", v <= kTargetUsPerObstacleIteration}};
   }
-  // Scaling exponent: least-squares slope of log(us_per_solve) vs log(n) over n >= 10.
+  // Scaling exponent: least-squares slope of log(us_per_solve) vs log(n) over
+  // n >= 10 (1 = linear).
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
   int m = 0;
   for (const json& r : sp["rows"]) {
@@ -317,21 +328,27 @@ void printTables(const json& j) {
               a["two_iterations"]["csv"].get<std::string>().c_str());
 
   std::printf("Sec. 6.3 speed (Table 1): cylinders, 1 Newton iteration per step, dt 0.02 s\n");
-  std::printf("  %6s %7s %10s %12s %12s %14s %12s %10s\n", "N", "steps", "RTF", "us/solve", "us/obstacle",
-              "us/obst/iter", "max|eps|inf", "events");
+  std::printf("  %6s %7s %9s %9s %11s %11s %12s %13s %12s %12s %7s\n", "N", "steps", "RTF", "RTF", "us/solve",
+              "us/solve", "us/obstacle", "us/obst/iter", "max|eps|inf", "max|eps|2", "events");
+  std::printf("  %6s %7s %9s %9s %11s %11s %12s %13s\n", "", "", "(cpu)", "(wall)", "(cpu)", "(wall)", "(cpu)",
+              "(cpu)");
   for (const json& r : j["speed_6_3"]["rows"])
-    std::printf("  %6d %7d %10.4f %12.2f %12.3f %14.3f %12.3e %10d\n", r["n"].get<int>(), r["steps"].get<int>(),
-                r["real_time_factor"].get<double>(), r["us_per_solve"].get<double>(),
+    std::printf("  %6d %7d %9.4f %9.4f %11.2f %11.2f %12.3f %13.3f %12.3e %12.3e %7d\n", r["n"].get<int>(),
+                r["steps"].get<int>(), r["real_time_factor"].get<double>(), r["real_time_factor_wall"].get<double>(),
+                r["us_per_solve"].get<double>(), r["us_per_solve_wall"].get<double>(),
                 r["us_per_obstacle"].get<double>(), r["us_per_obstacle_per_iteration"].get<double>(),
-                r["max_path_error"].get<double>(), r["contact_events"].get<int>());
+                r["max_path_error"].get<double>(),
+                r["max_path_error_2"].get<double>(), r["contact_events"].get<int>());
   std::printf("  paper (i7-2700K, 2011) N=1000: RTF %.2f, max |eps| %.1e\n\n", kPaperRtf1000, kPaperMaxError1000);
 
   std::printf("Weaving cylinders: dt 1e-3 s, at most 1 Newton iteration per step, vs exact unrolled length\n");
-  std::printf("  %6s %7s %12s %12s %14s %14s %12s\n", "N", "steps", "us/solve", "us/obstacle", "max|L-Lexact|",
-              "CableSpan us/o", "max|eps|inf");
+  std::printf("  %6s %7s %12s %12s %12s %14s %14s %12s\n", "N", "steps", "us/solve", "us/solve", "us/obstacle",
+              "max|L-Lexact|", "CableSpan us/o", "max|eps|inf");
+  std::printf("  %6s %7s %12s %12s %12s\n", "", "", "(cpu)", "(wall)", "(cpu)");
   for (const json& r : j["weaving"]["rows"])
-    std::printf("  %6d %7d %12.2f %12.3f %14.3e %14s %12.3e\n", r["n"].get<int>(), r["steps"].get<int>(),
-                r["us_per_solve"].get<double>(), r["us_per_obstacle"].get<double>(),
+    std::printf("  %6d %7d %12.2f %12.2f %12.3f %14.3e %14s %12.3e\n", r["n"].get<int>(), r["steps"].get<int>(),
+                r["us_per_solve"].get<double>(), r["us_per_solve_wall"].get<double>(),
+                r["us_per_obstacle"].get<double>(),
                 r["max_length_error"].get<double>(),
                 r.contains("cablespan_us_per_obstacle")
                     ? std::to_string(r["cablespan_us_per_obstacle"].get<double>()).substr(0, 6).c_str()
@@ -342,6 +359,7 @@ void printTables(const json& j) {
   std::printf("Simbody 3.7 CablePath vs sinew on the Sec. 6.3 scene (reference: sinew converged to 1e-12)\n");
   std::printf("  %6s %7s %14s %12s %9s %14s %14s %14s\n", "N", "steps", "CablePath us", "sinew us", "speed-up",
               "max|dL|", "CablePath err", "sinew err");
+  std::printf("  %6s %7s %14s %12s %9s\n", "", "", "(cpu)", "(cpu)", "(cpu)");
   for (const json& r : j["cablepath"]["rows"])
     std::printf("  %6d %7d %14.1f %12.2f %9.1f %14.3e %14.3e %14.3e\n", r["n"].get<int>(), r["steps"].get<int>(),
                 r["cablepath_us_per_solve"].get<double>(), r["sinew_us_per_solve"].get<double>(),

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <time.h>
+
 namespace sinew::bench {
 
 namespace w = sinew::wrapping;
@@ -28,6 +30,9 @@ void ProblemBuilder::update(const SceneState& s, w::PathProblem& problem) {
       shapes_.push_back(o.shape);
       radii_.push_back(o.radius);
     }
+  }
+  // A problem seen for the first time (or built for another scene) gets the surfaces.
+  if (rebuild || problem.obstacles.size() != n) {
     problem.obstacles.assign(n, w::Obstacle{});
     for (std::size_t i = 0; i < n; ++i) {
       problem.obstacles[i].surface = surfaces_[i];
@@ -81,6 +86,12 @@ double independentPathError(const w::PathProblem& problem, const w::PathSolution
   return std::sqrt(sum);
 }
 
+double threadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 double median(std::vector<double> v) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
@@ -92,58 +103,81 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// One pass: cold solve at t = 0, then the stepped warm solves (timed). Returns the
-// seconds spent in solvePath over the stepped part.
-double onePass(const SceneFunction& scene, const RunOptions& opt, int steps, RunResult* stats,
-               const StepObserver* observer) {
-  SceneState s;
-  w::PathProblem problem;
+// Steps are solved in chunks: the scene frames of a chunk are built first, then
+// solved back to back in a timed loop (wall clock per step, thread CPU time per
+// chunk), then checked and observed. Scene evaluation never enters a timing.
+constexpr int kChunk = 32;
+
+struct PassTimes {
+  double wall = 0, cpu = 0;  // [s] over the stepped solves
+};
+
+// One pass: cold solve at t = 0 (untimed), then the stepped warm solves.
+PassTimes onePass(const SceneFunction& scene, const RunOptions& opt, int steps, RunResult* stats,
+                  const StepObserver* observer, std::vector<double>* step_seconds) {
+  SceneState s0;
+  w::PathProblem problem0;
   ProblemBuilder builder;
   w::WarmStart warm;
-  scene(0.0, s);
-  builder.update(s, problem);
+  scene(0.0, s0);
+  builder.update(s0, problem0);
   w::SolverOptions cold;  // defaults: full convergence from the hints
-  const w::PathSolution first = w::solvePath(problem, warm, cold);
+  const w::PathSolution first = w::solvePath(problem0, warm, cold);
   if (first.status == w::SolveStatus::Failed)
     throw std::runtime_error("initial solve failed: " + first.message);
   if (stats) {
     stats->initial_length = first.length;
     stats->initial_iterations = first.iterations;
   }
-  if (observer && *observer) (*observer)(0, s, problem, first);
+  if (observer && *observer) (*observer)(0, s0, problem0, first);
 
   w::SolverOptions stepping;
   stepping.tolerance = opt.tolerance;
   stepping.max_warm_iterations = opt.iterations_per_step;
-  std::vector<bool> contact(problem.obstacles.size());
+  std::vector<bool> contact(problem0.obstacles.size());
   for (std::size_t i = 0; i < contact.size(); ++i) contact[i] = first.obstacles[i].in_contact;
 
-  double seconds = 0;
+  std::vector<SceneState> states(kChunk);
+  std::vector<w::PathProblem> problems(kChunk);
+  std::vector<w::PathSolution> sols(kChunk);
+  PassTimes times;
   long iterations = 0;
-  for (int k = 1; k <= steps; ++k) {
-    scene(k * opt.dt, s);
-    builder.update(s, problem);
-    const Clock::time_point t0 = Clock::now();
-    const w::PathSolution sol = w::solvePath(problem, warm, stepping);
-    seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+  for (int k0 = 1; k0 <= steps; k0 += kChunk) {
+    const int m = std::min(kChunk, steps - k0 + 1);
+    for (int j = 0; j < m; ++j) {
+      scene((k0 + j) * opt.dt, states[j]);
+      builder.update(states[j], problems[j]);
+    }
+    const double cpu0 = threadCpuSeconds();
+    for (int j = 0; j < m; ++j) {
+      const Clock::time_point t0 = Clock::now();
+      sols[j] = w::solvePath(problems[j], warm, stepping);
+      const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+      times.wall += wall;
+      if (step_seconds) step_seconds->push_back(wall);
+    }
+    times.cpu += threadCpuSeconds() - cpu0;
     if (!stats) continue;
-    iterations += sol.iterations;
-    stats->max_path_error = std::max(stats->max_path_error, sol.path_error);
-    stats->mean_path_error += sol.path_error / steps;
-    const double e2 = independentPathError(problem, sol);
-    stats->max_path_error_2 = std::max(stats->max_path_error_2, e2);
-    stats->mean_path_error_2 += e2 / steps;
-    if (sol.status != w::SolveStatus::Converged) ++stats->not_converged;
-    if (sol.status == w::SolveStatus::Failed) ++stats->failed;
-    for (std::size_t i = 0; i < contact.size(); ++i)
-      if (sol.obstacles[i].in_contact != contact[i]) {
-        ++stats->contact_events;
-        contact[i] = sol.obstacles[i].in_contact;
-      }
-    if (observer && *observer) (*observer)(k, s, problem, sol);
+    for (int j = 0; j < m; ++j) {
+      const w::PathSolution& sol = sols[j];
+      iterations += sol.iterations;
+      stats->max_path_error = std::max(stats->max_path_error, sol.path_error);
+      stats->mean_path_error += sol.path_error / steps;
+      const double e2 = independentPathError(problems[j], sol);
+      stats->max_path_error_2 = std::max(stats->max_path_error_2, e2);
+      stats->mean_path_error_2 += e2 / steps;
+      if (sol.status != w::SolveStatus::Converged) ++stats->not_converged;
+      if (sol.status == w::SolveStatus::Failed) ++stats->failed;
+      for (std::size_t i = 0; i < contact.size(); ++i)
+        if (sol.obstacles[i].in_contact != contact[i]) {
+          ++stats->contact_events;
+          contact[i] = sol.obstacles[i].in_contact;
+        }
+      if (observer && *observer) (*observer)(k0 + j, states[j], problems[j], sol);
+    }
   }
   if (stats) stats->mean_iterations = steps > 0 ? static_cast<double>(iterations) / steps : 0;
-  return seconds;
+  return times;
 }
 
 }  // namespace
@@ -157,13 +191,21 @@ RunResult runNgv(const SceneFunction& scene, const RunOptions& options, const St
   r.steps = options.steps;
   r.obstacles = static_cast<int>(s0.obstacles.size());
   r.sim_time = options.steps * options.dt;
-  if (options.warmup_steps > 0) onePass(scene, options, std::min(options.warmup_steps, options.steps), nullptr, nullptr);
-  for (int rep = 0; rep < options.reps; ++rep)
-    r.rep_seconds.push_back(onePass(scene, options, options.steps, rep == 0 ? &r : nullptr,
-                                    rep == 0 ? &observer : nullptr));
-  r.median_seconds = median(r.rep_seconds);
-  r.us_per_solve = 1e6 * r.median_seconds / options.steps;
-  r.real_time_factor = r.median_seconds / r.sim_time;
+  if (options.warmup_steps > 0)
+    onePass(scene, options, std::min(options.warmup_steps, options.steps), nullptr, nullptr, nullptr);
+  std::vector<double> step_seconds;
+  step_seconds.reserve(static_cast<std::size_t>(options.steps) * static_cast<std::size_t>(options.reps));
+  for (int rep = 0; rep < options.reps; ++rep) {
+    const PassTimes t = onePass(scene, options, options.steps, rep == 0 ? &r : nullptr,
+                                rep == 0 ? &observer : nullptr, &step_seconds);
+    r.rep_seconds.push_back(t.wall);
+    r.rep_cpu_seconds.push_back(t.cpu);
+  }
+  r.us_per_solve_wall_step_median = 1e6 * median(std::move(step_seconds));
+  r.us_per_solve_wall = 1e6 * median(r.rep_seconds) / options.steps;
+  r.us_per_solve = 1e6 * median(r.rep_cpu_seconds) / options.steps;
+  r.real_time_factor = median(r.rep_cpu_seconds) / r.sim_time;
+  r.real_time_factor_wall = median(r.rep_seconds) / r.sim_time;
   return r;
 }
 

@@ -17,8 +17,9 @@ namespace sinew::bench {
 /// once, later calls only update poses, velocities and hints (no allocation).
 class ProblemBuilder {
  public:
-  /// Update `problem` to the scene (creates the surfaces on the first call or when
-  /// the obstacle count or shapes change).
+  /// Update `problem` to the scene. Surfaces are created when the obstacle count or
+  /// shapes change; a problem whose obstacle count differs (e.g. a new one) gets
+  /// its obstacle list rebuilt with those surfaces.
   void update(const SceneState& s, wrapping::PathProblem& problem);
 
  private:
@@ -52,10 +53,15 @@ struct RunResult {
   int steps = 0;
   int obstacles = 0;
   double sim_time = 0;                  ///< steps * dt [s]
-  std::vector<double> rep_seconds;      ///< wall time of the stepped solves, per repetition
-  double median_seconds = 0;            ///< median of rep_seconds
-  double us_per_solve = 0;              ///< median_seconds / steps [us]
-  double real_time_factor = 0;          ///< median_seconds / sim_time (< 1: faster than real time)
+  std::vector<double> rep_seconds;      ///< wall time of the stepped solves, per repetition [s]
+  std::vector<double> rep_cpu_seconds;  ///< thread CPU time of the stepped solves, per repetition [s]
+  /// Thread CPU time per solve, median over repetitions [us]. The primary figure:
+  /// on a shared machine it excludes time the benchmark was descheduled.
+  double us_per_solve = 0;
+  double us_per_solve_wall = 0;              ///< wall time per solve, median over repetitions [us]
+  double us_per_solve_wall_step_median = 0;  ///< median wall time over every timed step [us]
+  double real_time_factor = 0;       ///< CPU time / simulated time (< 1: faster than real time)
+  double real_time_factor_wall = 0;  ///< wall time / simulated time
   double mean_iterations = 0;           ///< Newton iterations per step
   double max_path_error = 0, mean_path_error = 0;  ///< solver-reported ||eps||_inf
   double max_path_error_2 = 0, mean_path_error_2 = 0;  ///< independentPathError
@@ -68,9 +74,14 @@ struct RunResult {
 
 /// Solve at t = 0 cold (full convergence, untimed), then step t = k dt, k = 1..steps,
 /// warm-started with at most options.iterations_per_step Newton iterations each,
-/// timing only solvePath. Repeats options.reps times; reports the median.
+/// timing only solvePath (scene frames are built in chunks before their timed
+/// loop). Repeats options.reps times; reports medians.
 RunResult runNgv(const SceneFunction& scene, const RunOptions& options, const StepObserver& observer = {});
 
 double median(std::vector<double> v);
+
+/// CPU time of the calling thread [s]; a system call of ~1 us, so never per step of
+/// a microsecond solve.
+double threadCpuSeconds();
 
 }  // namespace sinew::bench
