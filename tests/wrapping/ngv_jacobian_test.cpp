@@ -154,8 +154,11 @@ TEST(NgvJacobian, BandedSolveEqualsDenseSolve) {
   EXPECT_EQ(J.lower(), 5);
   EXPECT_EQ(J.upper(), 3);
   const Eigen::VectorXd x_dense = Jd.partialPivLu().solve(-eps);
-  Eigen::VectorXd x_band = -eps;
+  ngv::BandMatrix J_lapack = J;
+  Eigen::VectorXd x_band = -eps, x_lapack = -eps;
   ASSERT_TRUE(J.solveInPlace(x_band.data()));
+  ASSERT_TRUE(J_lapack.solveInPlaceLapack(x_lapack.data()));
+  EXPECT_LT((x_band - x_lapack).norm(), 1e-12 * (1 + x_dense.norm()));
   EXPECT_LT((x_band - x_dense).norm(), 1e-9 * (1 + x_dense.norm()));
   EXPECT_LT((Jd * x_band + eps).norm(), 1e-9 * (1 + eps.norm()));
   EXPECT_GT(x_dense.norm(), 1e-6);  // non-trivial system

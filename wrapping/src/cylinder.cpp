@@ -27,7 +27,7 @@ void CylinderSurface::shoot(const GeodesicParams& g, GeodesicEnds& out,
   const Eigen::Vector3d& p = g.p_S;
   const Eigen::Vector3d& t = g.t_S;
   // Cylindrical basis at P (p is on the surface: |p_xy| = R).
-  const double ix = 1.0 / std::hypot(p.x(), p.y());
+  const double ix = 1.0 / std::sqrt(p.x() * p.x() + p.y() * p.y());
   const Eigen::Vector3d er(p.x() * ix, p.y() * ix, 0.0);
   const Eigen::Vector3d ephi(-er.y(), er.x(), 0.0);
   const double alpha = t.dot(ephi), beta = t.z();
@@ -64,17 +64,17 @@ void CylinderSurface::shoot(const GeodesicParams& g, GeodesicEnds& out,
 }
 
 double CylinderSurface::signedDistance(const Eigen::Vector3d& p_S) const {
-  return std::hypot(p_S.x(), p_S.y()) - radius_;
+  return std::sqrt(p_S.x() * p_S.x() + p_S.y() * p_S.y()) - radius_;
 }
 
 Eigen::Vector3d CylinderSurface::projectToSurface(const Eigen::Vector3d& p_S) const {
-  const double n = std::hypot(p_S.x(), p_S.y());
+  const double n = std::sqrt(p_S.x() * p_S.x() + p_S.y() * p_S.y());
   if (n < 1e-300) return Eigen::Vector3d(radius_, 0, p_S.z());
   return Eigen::Vector3d(p_S.x() * radius_ / n, p_S.y() * radius_ / n, p_S.z());
 }
 
 Eigen::Vector3d CylinderSurface::normal(const Eigen::Vector3d& x_S) const {
-  const double n = std::hypot(x_S.x(), x_S.y());
+  const double n = std::sqrt(x_S.x() * x_S.x() + x_S.y() * x_S.y());
   return Eigen::Vector3d(x_S.x() / n, x_S.y() / n, 0.0);
 }
 

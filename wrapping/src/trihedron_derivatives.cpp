@@ -55,28 +55,30 @@ void calcBoundaryDerivatives(const GeodesicEnds& e, BoundaryDerivatives& dP, Bou
 }
 
 namespace {
-void toGround(const Eigen::Isometry3d& X, const Trihedron& in, Trihedron& out) {
-  const Eigen::Matrix3d& R = X.linear();
-  out.x = X * in.x;
-  out.t = R * in.t;
-  out.N = R * in.N;
-  out.B = R * in.B;
-}
-void toGround(const Eigen::Matrix3d& R, BoundaryDerivatives& d) {
-  d.x = R * d.x;
-  d.N = R * d.N;
-  d.B = R * d.B;
+void toGround(const Eigen::Matrix3d& R, const Eigen::Vector3d& p, Trihedron& K) {
+  K.x = R * K.x + p;
+  K.t = R * K.t;
+  K.N = R * K.N;
+  K.B = R * K.B;
 }
 }  // namespace
 
 void evalGeodesic(const Obstacle& o, const GeodesicParams& g, GeodesicState& out) {
   o.surface->shoot(g, out.ends, nullptr);
-  calcBoundaryDerivatives(out.ends, out.dP, out.dQ);
-  toGround(o.X_GS, out.ends.P, out.P);
-  toGround(o.X_GS, out.ends.Q, out.Q);
-  const Eigen::Matrix3d R = o.X_GS.linear();
-  toGround(R, out.dP);
-  toGround(R, out.dQ);
+  // The derivative formulas are linear in the trihedron vectors, so express the
+  // trihedra in G first and evaluate the derivatives there directly.
+  const Eigen::Matrix3d& R = o.X_GS.linear();
+  const Eigen::Vector3d& p = o.X_GS.translation();
+  out.P = out.ends.P;
+  out.Q = out.ends.Q;
+  toGround(R, p, out.P);
+  toGround(R, p, out.Q);
+  GeodesicEnds& e = out.ends;
+  std::swap(e.P, out.P);  // e temporarily holds the G trihedra
+  std::swap(e.Q, out.Q);
+  calcBoundaryDerivatives(e, out.dP, out.dQ);
+  std::swap(e.P, out.P);
+  std::swap(e.Q, out.Q);
 }
 
 }  // namespace sinew::wrapping::ngv

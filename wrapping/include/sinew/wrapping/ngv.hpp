@@ -46,9 +46,12 @@ class BandMatrix {
   double at(int i, int j) const { return ab_[std::size_t(kl_ + ku_ + i - j) + std::size_t(j) * ldab_]; }
   bool inBand(int i, int j) const { return j >= i - kl_ && j <= i + ku_; }
   Eigen::MatrixXd toDense() const;
-  /// Solve A x = rhs in place with LAPACK dgbsv (LU with partial pivoting). The
-  /// matrix is overwritten by its factors. Returns false if A is singular.
+  /// Solve A x = rhs in place by banded LU with partial pivoting (the algorithm of
+  /// LAPACK dgbtf2/dgbtrs, inlined). The matrix is overwritten by its factors.
+  /// Returns false if A is singular.
   bool solveInPlace(double* rhs);
+  /// The same through LAPACK dgbsv (reference; used by the tests).
+  bool solveInPlaceLapack(double* rhs);
 
  private:
   int n_ = 0, kl_ = 0, ku_ = 0, ldab_ = 1;
