@@ -114,6 +114,14 @@ std::vector<const Coordinate*> Model::coordinates() const {
   return out;
 }
 
+std::vector<std::string> Model::rotationalCoordinateNames() const {
+  std::vector<std::string> out;
+  for (const Coordinate* c : coordinates()) {
+    if (c->rotational) out.push_back(c->name);
+  }
+  return out;
+}
+
 Model readOsimString(const std::string& xml, const std::string& source_name) {
   const pugi::xml_document doc = parseXml(xml, source_name);
   XmlContext ctx(source_name, xml);

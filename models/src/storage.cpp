@@ -360,4 +360,24 @@ void convertDegreesToRadians(Storage& s, const std::vector<std::string>& rotatio
   s.in_degrees = false;
 }
 
+bool convertToRadiansIfInDegrees(Storage& s, const std::vector<std::string>& rotational_columns,
+                                 std::optional<bool> in_degrees_override) {
+  const std::optional<bool> degrees = in_degrees_override ? in_degrees_override : s.in_degrees;
+  if (!degrees) {
+    throw ParseError((s.source_file.empty() ? s.name : s.source_file) +
+                     ": the header has no inDegrees flag (expected inDegrees=yes|no in the header, or the caller to "
+                     "say whether the angles are in degrees)");
+  }
+  if (!*degrees) {
+    s.in_degrees = false;
+    return false;
+  }
+  std::vector<std::string> present;
+  for (const auto& c : rotational_columns) {
+    if (s.columnIndex(c) >= 0) present.push_back(c);
+  }
+  convertDegreesToRadians(s, present);
+  return !present.empty();
+}
+
 }  // namespace sinew::models

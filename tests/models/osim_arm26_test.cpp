@@ -90,6 +90,7 @@ TEST(OsimArm26, CanonicalBodiesJointsCoordinates) {
   expectVec(el.axis, {0.04940001, 0.03660001, 0.99810825}, 1e-15, "elbow axis");
   EXPECT_DOUBLE_EQ(el.coordinate->range_max, 2.26892803);
 
+  EXPECT_EQ(m.rotationalCoordinateNames(), (std::vector<std::string>{"r_shoulder_elev", "r_elbow_flex"}));
   const auto coords = m.coordinates();
   ASSERT_EQ(coords.size(), 2u);
   EXPECT_EQ(coords[0]->name, "r_shoulder_elev");

@@ -106,6 +106,29 @@ TEST(Storage, ConvertsDegreesToRadians) {
   EXPECT_THROW(sm::convertDegreesToRadians(s, {"nope"}), sm::ParseError);
 }
 
+TEST(Storage, HonoursDegreesFlagOrOverride) {
+  // Tutorial motion: header says inDegrees=yes.
+  sm::Storage tut = sm::readStorage(kData + "arm26_InverseKinematics_tutorial.mot");
+  const double deg = tut.data[100][1];
+  EXPECT_TRUE(sm::convertToRadiansIfInDegrees(tut, {"r_shoulder_elev", "r_elbow_flex", "not_in_file"}));
+  EXPECT_NEAR(tut.data[100][1], deg * M_PI / 180.0, 1e-15);
+  EXPECT_FALSE(sm::convertToRadiansIfInDegrees(tut, {"r_elbow_flex"}));  // now radians: untouched
+  EXPECT_NEAR(tut.data[100][1], deg * M_PI / 180.0, 1e-15);
+
+  // opensim-core motion: no flag → the caller must decide.
+  sm::Storage core = sm::readStorage(kData + "arm26_InverseKinematics.mot");
+  try {
+    sm::convertToRadiansIfInDegrees(core, {"r_elbow_flex"});
+    FAIL();
+  } catch (const sm::ParseError& e) {
+    EXPECT_NE(std::string(e.what()).find("arm26_InverseKinematics.mot"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("inDegrees"), std::string::npos);
+  }
+  const double elbow = core.data[60][1];
+  EXPECT_TRUE(sm::convertToRadiansIfInDegrees(core, {"r_elbow_flex"}, true));
+  EXPECT_NEAR(core.data[60][1], elbow * M_PI / 180.0, 1e-15);
+}
+
 TEST(Storage, RoundTripIsLossless) {
   sm::Storage s;
   s.name = "roundtrip";

@@ -161,6 +161,8 @@ struct Model {
   const Muscle* findMuscle(const std::string& name) const;
   // Coordinates in multibody-tree order.
   std::vector<const Coordinate*> coordinates() const;
+  // Names of the rotational coordinates (for convertToRadiansIfInDegrees).
+  std::vector<std::string> rotationalCoordinateNames() const;
 };
 
 // Display names: "Weld"/"Pin"/"Slider", "WrapCylinder"/..., "Thelen2003Muscle"/...

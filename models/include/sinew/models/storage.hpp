@@ -39,4 +39,12 @@ void writeCsv(const Storage& s, const std::string& path);
 // Throws ParseError naming the storage if a column is absent.
 void convertDegreesToRadians(Storage& s, const std::vector<std::string>& rotational_columns);
 
+// Honours the degrees flag: angles are in degrees if `in_degrees_override` says
+// so, else if the header says so. Neither (the opensim-core test motion) →
+// ParseError asking the caller to decide. Converts those of
+// `rotational_columns` that the storage has (absent ones are skipped), sets
+// in_degrees = false, and returns whether anything was converted.
+bool convertToRadiansIfInDegrees(Storage& s, const std::vector<std::string>& rotational_columns,
+                                 std::optional<bool> in_degrees_override = std::nullopt);
+
 }  // namespace sinew::models
