@@ -75,12 +75,14 @@ Eigen::MatrixX3d readPointsCsv(const std::string& path, const std::string& where
   while (std::getline(in, line)) {
     ++lineno;
     if (line.empty() || line[0] == '#' || line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    for (char& c : line)
+    std::string fields = line;
+    for (char& c : fields)
       if (c == ',') c = ' ';
-    std::istringstream ss(line);
+    std::istringstream ss(fields);
     Eigen::Vector3d p;
     if (!(ss >> p[0] >> p[1] >> p[2])) {
-      if (pts.empty() && lineno == 1) continue;  // header row
+      const bool header = line.find_first_of("xyzXYZ") != std::string::npos;
+      if (pts.empty() && header) continue;  // header row such as "x,y,z"
       throw SceneError(path + ":" + std::to_string(lineno) + ": expected 'x,y,z', got '" + line + "'");
     }
     pts.push_back(p);
