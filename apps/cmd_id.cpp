@@ -1,0 +1,200 @@
+// `sinew id`: the full arm26-style pipeline (kinematics, NGV muscle paths,
+// inverse dynamics, muscle analysis, static optimization, joint reactions).
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <sinew/engine/pipeline.hpp>
+#include <sinew/models/model.hpp>
+#include <sinew/models/storage.hpp>
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+#include "command.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+// Bundled data: $SINEW_DATA_DIR, ./data, or <exe>/../../data (build tree).
+std::string dataPath(const std::string& rel) {
+  if (const char* env = std::getenv("SINEW_DATA_DIR")) return (fs::path(env) / rel).string();
+  if (fs::exists(fs::path("data") / rel)) return (fs::path("data") / rel).string();
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec)
+    for (fs::path p = exe.parent_path(); !p.empty() && p != p.root_path(); p = p.parent_path())
+      if (fs::exists(p / "data" / rel)) return (p / "data" / rel).string();
+  return (fs::path("data") / rel).string();
+}
+
+std::optional<double> parseLowpass(const std::string& s) {
+  if (s == "none" || s == "off") return std::nullopt;
+  try {
+    size_t pos = 0;
+    const double v = std::stod(s, &pos);
+    if (pos == s.size() && v > 0 && std::isfinite(v)) return v;
+  } catch (const std::exception&) {
+  }
+  throw std::invalid_argument("--lowpass: expected a cutoff in Hz (> 0) or 'none', got '" + s + "'");
+}
+
+int run(int argc, char** argv) {
+  CLI::App app("Inverse dynamics, muscle analysis, static optimization (Ipopt) and joint reactions "
+               "with NGV muscle wrapping.\nsummary.json / --json keys: model, motion, frames, lowpass_hz, "
+               "in_degrees, static_optimization (ran, failed_frames), path_failures, max_path_error, "
+               "max_newton_iterations, peak_reactions {joint: max |F| [N]}, wrap_assignments, warnings, "
+               "timing_s {kinematics, paths, inverse_dynamics, static_optimization, ipopt, reactions, "
+               "total, wall}, files, out",
+               argv[0]);
+  std::string model_file = dataPath("arm26/arm26.osim");
+  std::string motion_file = dataPath("arm26/arm26_InverseKinematics.mot");
+  std::string reserves_file, lowpass = "6", in_degrees, out_dir = "sinew_id_results", format = "sto";
+  std::string criterion = "physiological", passive = "on", on = "child", in = "ground", joints = "all";
+  std::optional<double> start, end;
+  double exponent = 2;
+  bool as_json = false, no_so = false;
+  app.add_option("--model", model_file, "OpenSim model (.osim)")->capture_default_str();
+  app.add_option("--motion", motion_file, "coordinates (.mot/.sto)")->capture_default_str();
+  app.add_option("--reserves", reserves_file, "reserve CoordinateActuators (e.g. arm26_Reserve_Actuators.xml)");
+  app.add_option("--start", start, "first time [s]");
+  app.add_option("--end", end, "last time [s]");
+  app.add_option("--lowpass", lowpass, "low-pass cutoff for coordinates [Hz] or 'none'")->capture_default_str();
+  app.add_option("--in-degrees", in_degrees, "yes|no: override the motion's angle unit")
+      ->check(CLI::IsMember({"yes", "no"}));
+  app.add_option("--out", out_dir, "output directory")->capture_default_str();
+  app.add_option("--format", format, "sto|csv")->check(CLI::IsMember({"sto", "csv"}))->capture_default_str();
+  app.add_option("--criterion", criterion, "physiological|nonphysiological")
+      ->check(CLI::IsMember({"physiological", "nonphysiological"}))->capture_default_str();
+  app.add_option("--passive", passive, "on|off: passive fibre force in SO")->check(CLI::IsMember({"on", "off"}));
+  app.add_option("--exponent", exponent, "SO activation exponent p (>= 1)")->capture_default_str();
+  app.add_flag("--no-so", no_so, "skip static optimization (reactions with zero muscle force)");
+  app.add_option("--joints", joints, "reaction joints: all or j1,j2,...")->capture_default_str();
+  app.add_option("--reactions-on", on, "child|parent")->check(CLI::IsMember({"child", "parent"}));
+  app.add_option("--reactions-in", in, "ground|child|parent")->check(CLI::IsMember({"ground", "child", "parent"}));
+  app.add_flag("--json", as_json, "print the summary as JSON on stdout");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  const auto wall0 = std::chrono::steady_clock::now();
+  auto note = [&](const std::string& s) { std::fprintf(as_json ? stderr : stdout, "%s\n", s.c_str()); };
+
+  sinew::engine::PipelineOptions opt;
+  opt.lowpass_hz = parseLowpass(lowpass);
+  opt.start_time = start;
+  opt.end_time = end;
+  opt.physiological = criterion == "physiological";
+  opt.passive = passive == "on";
+  opt.exponent = exponent;
+  opt.run_static_optimization = !no_so;
+  if (!(exponent >= 1)) throw std::invalid_argument("--exponent: expected p >= 1");
+  opt.reactions.clear();
+  const auto on_v = on == "child" ? sinew::engine::ReactionBody::Child : sinew::engine::ReactionBody::Parent;
+  const auto in_v = in == "ground"  ? sinew::engine::ReactionFrame::Ground
+                    : in == "child" ? sinew::engine::ReactionFrame::Child
+                                    : sinew::engine::ReactionFrame::Parent;
+  for (size_t p = 0; p <= joints.size();) {
+    const size_t q = std::min(joints.find(',', p), joints.size());
+    if (q > p) opt.reactions.push_back({joints.substr(p, q - p), on_v, in_v});
+    p = q + 1;
+  }
+
+  const sinew::models::Model model = sinew::models::readOsim(model_file);
+  if (!reserves_file.empty()) opt.reserves = sinew::models::readActuators(reserves_file, model);
+  const sinew::models::Storage motion = sinew::models::readStorage(motion_file);
+
+  // Degrees rule: --in-degrees, else the header's flag, else .mot = degrees, .sto = radians.
+  bool degrees;
+  if (!in_degrees.empty()) {
+    degrees = in_degrees == "yes";
+  } else if (motion.in_degrees) {
+    degrees = *motion.in_degrees;
+  } else {
+    degrees = fs::path(motion_file).extension() != ".sto";
+    note("notice: " + motion_file + " has no inDegrees header; reading angles as " +
+         (degrees ? "degrees (.mot)" : "radians (.sto)") + " (override with --in-degrees yes|no)");
+  }
+
+  const auto r = sinew::engine::runPipeline(model, motion, degrees, opt);
+
+  // Summary.
+  json s;
+  s["model"] = model_file;
+  s["motion"] = motion_file;
+  s["frames"] = r.frames;
+  s["lowpass_hz"] = r.lowpass_hz ? json(*r.lowpass_hz) : json("none");
+  s["in_degrees"] = degrees;
+  s["static_optimization"] = {{"ran", r.so_ran},
+                              {"criterion", criterion},
+                              {"failed_frames", r.so_failure_times},
+                              {"failure_messages", r.so_failure_messages}};
+  if (!r.so_ran) s["static_optimization"]["note"] = "not run: reactions computed with zero muscle force";
+  s["path_failures"] = r.path_failure_times;
+  s["max_path_error"] = r.max_path_error;
+  s["max_newton_iterations"] = r.max_newton_iterations;
+  json peaks = json::object();
+  for (size_t c = 0; c + 2 < r.reactions.labels.size(); c += 9) {
+    double peak = 0;
+    for (const auto& row : r.reactions.data)
+      peak = std::max(peak, std::sqrt(row[c] * row[c] + row[c + 1] * row[c + 1] + row[c + 2] * row[c + 2]));
+    const std::string& l = r.reactions.labels[c];
+    peaks[l.substr(0, l.size() - 3)] = peak;
+  }
+  s["peak_reactions"] = peaks;
+  json wa = json::array();
+  for (const auto& a : r.assignments) wa.push_back(a.describe());
+  s["wrap_assignments"] = wa;
+  s["warnings"] = r.warnings;
+  s["out"] = out_dir;
+  s["timing_s"] = {{"kinematics", r.timing.kinematics},
+                   {"paths", r.timing.paths},
+                   {"inverse_dynamics", r.timing.inverse_dynamics},
+                   {"static_optimization", r.timing.static_optimization},
+                   {"ipopt", r.timing.ipopt},
+                   {"reactions", r.timing.reactions},
+                   {"total", r.timing.total}};
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  s["timing_s"]["wall"] = wall;
+  const auto files = sinew::engine::writePipelineOutputs(r, out_dir, format == "csv", s.dump(2));
+  s["files"] = files;
+
+  if (as_json) {
+    std::printf("%s\n", s.dump(2).c_str());
+    return r.so_failure_times.empty() && r.path_failure_times.empty() ? 0 : 3;
+  }
+  std::printf("sinew id: %s + %s\n", model_file.c_str(), motion_file.c_str());
+  for (const auto& a : r.assignments) std::printf("  wrap: %s\n", a.describe().c_str());
+  for (const auto& w : r.warnings) std::printf("  warning: %s\n", w.c_str());
+  std::printf("  frames: %d (%.7g .. %.7g s), low-pass %s\n", r.frames,
+              r.inverse_dynamics.time.empty() ? 0.0 : r.inverse_dynamics.time.front(),
+              r.inverse_dynamics.time.empty() ? 0.0 : r.inverse_dynamics.time.back(),
+              r.lowpass_hz ? (std::to_string(*r.lowpass_hz) + " Hz").c_str() : "none");
+  std::printf("  wrapping: %zu frame(s) with a non-converged path, max |eps| %.2e, max %d Newton iterations\n",
+              r.path_failure_times.size(), r.max_path_error, r.max_newton_iterations);
+  if (r.so_ran)
+    std::printf("  static optimization (%s): %zu failed frame(s)\n", criterion.c_str(), r.so_failure_times.size());
+  else
+    std::printf("  static optimization: not run; reactions use zero muscle force\n");
+  for (size_t k = 0; k < r.so_failure_times.size(); ++k)
+    std::printf("    t = %.6f: %s\n", r.so_failure_times[k], r.so_failure_messages[k].c_str());
+  for (auto it = peaks.begin(); it != peaks.end(); ++it)
+    std::printf("  peak reaction %s: %.3f N\n", it.key().c_str(), it.value().get<double>());
+  std::printf("  time: %.1f ms pipeline (paths %.1f, ID %.1f, SO %.1f [Ipopt %.1f], reactions %.1f), %.1f ms wall\n",
+              1e3 * r.timing.total, 1e3 * r.timing.paths, 1e3 * r.timing.inverse_dynamics,
+              1e3 * r.timing.static_optimization, 1e3 * r.timing.ipopt, 1e3 * r.timing.reactions, 1e3 * wall);
+  std::printf("  wrote %zu files to %s\n", files.size(), out_dir.c_str());
+  return r.so_failure_times.empty() && r.path_failure_times.empty() ? 0 : 3;
+}
+
+const bool registered = sinew::app::registerCommand(
+    {"id", "inverse dynamics + muscle analysis + static optimization + joint reactions", &run});
+
+}  // namespace

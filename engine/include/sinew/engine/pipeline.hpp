@@ -1,0 +1,70 @@
+// The `sinew id` pipeline on one model and motion: kinematics (OpenSim
+// preprocessing) -> per frame: NGV muscle paths, lengths, speeds, exact moment
+// arms, inverse dynamics -> static optimization (Ipopt, all frames) -> joint
+// reactions with the optimized muscle forces. Results are OpenSim-style tables.
+#pragma once
+
+#include <sinew/engine/joint_reactions.hpp>
+#include <sinew/models/model.hpp>
+#include <sinew/models/storage.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sinew::engine {
+
+struct PipelineOptions {
+  std::optional<double> lowpass_hz = 6.0;   ///< nullopt = no filter
+  std::optional<double> start_time, end_time;
+  bool run_static_optimization = true;
+  bool physiological = true;                ///< force-length-velocity on (OpenSim use_muscle_physiology)
+  bool passive = true;                      ///< passive fibre force included in SO
+  double exponent = 2;                      ///< SO activation exponent
+  std::vector<models::CoordinateActuator> reserves;
+  std::vector<ReactionRequest> reactions{{"all", ReactionBody::Child, ReactionFrame::Ground}};
+};
+
+struct PipelineTiming {
+  double kinematics = 0, paths = 0, inverse_dynamics = 0, static_optimization = 0, ipopt = 0,
+         reactions = 0, total = 0;  ///< [s]
+};
+
+struct PipelineResult {
+  std::string model_name;
+  models::Storage inverse_dynamics;           ///< <coord>_moment / _force
+  models::Storage length, lengthening_speed, fiber_length, pennation_angle;
+  std::vector<models::Storage> moment_arms;   ///< one per coordinate, named MomentArm_<coord>
+  models::Storage wrapping_diagnostics;
+  models::Storage so_activation, so_force;    ///< empty when SO did not run
+  models::Storage reactions;                  ///< JointReaction_ReactionLoads
+  std::vector<WrapAssignment> assignments;
+  std::vector<std::string> warnings;
+  int frames = 0;
+  std::vector<double> path_failure_times;     ///< frames where a path did not converge
+  std::vector<double> so_failure_times;
+  std::vector<std::string> so_failure_messages;
+  bool so_ran = false;
+  double max_path_error = 0;
+  int max_newton_iterations = 0;
+  std::optional<double> lowpass_hz;
+  PipelineTiming timing;
+};
+
+/// Runs everything. `in_degrees`: whether the motion's angles are in degrees.
+/// Throws InputError / KinematicsError / ModelError (naming file, column,
+/// coordinate) before any computation when inputs do not fit together.
+PipelineResult runPipeline(const models::Model& model, const models::Storage& motion, bool in_degrees,
+                           const PipelineOptions& options);
+
+/// Writes every table of `r` into `dir` (created if needed) as .sto or .csv:
+/// inverse_dynamics, <model>_MuscleAnalysis_{Length,LengtheningSpeed,FiberLength,
+/// PennationAngle,MomentArm_<coord>}, Wrapping_diagnostics,
+/// <model>_StaticOptimization_{activation,force}, JointReaction_ReactionLoads,
+/// plus summary.json (text given). All files are first written into a
+/// temporary sibling directory and then renamed into place, so a failure
+/// leaves nothing half-written. Returns the file names written.
+std::vector<std::string> writePipelineOutputs(const PipelineResult& r, const std::string& dir, bool csv,
+                                              const std::string& summary_json);
+
+}  // namespace sinew::engine
