@@ -94,6 +94,20 @@ TEST(Storage, ReadsHeaderWithoutNameLine) {
   EXPECT_DOUBLE_EQ(s.data[1][1], 4.0);
 }
 
+TEST(Storage, EveryBundledStorageFileReads) {
+  size_t n = 0;
+  for (const auto& e : fs::recursive_directory_iterator(kData)) {
+    const std::string ext = e.path().extension().string();
+    if (ext != ".sto" && ext != ".mot") continue;
+    SCOPED_TRACE(e.path().string());
+    const sm::Storage s = sm::readStorage(e.path().string());
+    EXPECT_GE(s.rows(), 1u);
+    EXPECT_FALSE(s.labels.empty());
+    ++n;
+  }
+  EXPECT_EQ(n, 10u);  // 4 inputs + 6 reference results
+}
+
 TEST(Storage, ConvertsDegreesToRadians) {
   sm::Storage s = sm::readStorage(kData + "arm26_InverseKinematics.mot");
   const double elbow_deg = s.data[60][1];
