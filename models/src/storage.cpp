@@ -10,6 +10,7 @@
 // lines (no name line); those are read too. After `endheader` comes one label
 // row beginning with `time`, then numeric rows; cells are tab or space
 // separated. nColumns counts the time column.
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -358,6 +359,10 @@ void convertDegreesToRadians(Storage& s, const std::vector<std::string>& rotatio
     for (size_t c : cols) row[c] *= kPi / 180.0;
   }
   s.in_degrees = false;
+  // Drop header comments such as "Angles are in degrees." that no longer hold.
+  s.comments.erase(std::remove_if(s.comments.begin(), s.comments.end(),
+                                  [](const std::string& c) { return lower(c).find("degree") != std::string::npos; }),
+                   s.comments.end());
 }
 
 bool convertToRadiansIfInDegrees(Storage& s, const std::vector<std::string>& rotational_columns,

@@ -126,6 +126,7 @@ TEST(Storage, HonoursDegreesFlagOrOverride) {
   const double deg = tut.data[100][1];
   EXPECT_TRUE(sm::convertToRadiansIfInDegrees(tut, {"r_shoulder_elev", "r_elbow_flex", "not_in_file"}));
   EXPECT_NEAR(tut.data[100][1], deg * M_PI / 180.0, 1e-15);
+  for (const auto& c : tut.comments) EXPECT_EQ(c.find("degrees"), std::string::npos) << "stale comment kept: " << c;
   EXPECT_FALSE(sm::convertToRadiansIfInDegrees(tut, {"r_elbow_flex"}));  // now radians: untouched
   EXPECT_NEAR(tut.data[100][1], deg * M_PI / 180.0, 1e-15);
 
