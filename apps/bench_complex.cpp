@@ -3,10 +3,11 @@
 // numeric shoot and the numeric-vs-analytic slowdown on cylinders.
 //
 // Scene (ground frame, metres): O -> cylinder (R 0.03, axis y, wrapped three full
-// turns) -> torus (R 0.06, r 0.02, axis y; moved vertically, z = 0.03 + 0.02 sin(2 pi t
+// turns) -> torus (R 0.06, r 0.02; moved vertically, z = 0.02 sin(2 pi t
 // / 2.5)) -> polynomial patch (degree 4, least-squares fit to data/scenes/
 // ribcage_points.csv) -> elliptic torus (R 0.05, tube radii 0.02 radial / 0.008 axial:
-// 312 1/m across the tube) -> I. The paper's run is force-driven (a point mass at the
+// 312 1/m where the path wraps it) -> I. Both tori have their axis along x, so the
+// path wraps their tubes transversally at the bottom of the ring. The paper's run is force-driven (a point mass at the
 // insertion); ours is kinematic (only the torus moves), 5 s at 0.02 s steps, contact
 // changes off (Scholz2015 Sec. 2 assumes all contacts active).
 //
@@ -60,6 +61,9 @@ double cpuMicros() {
 Eigen::Matrix3d axisAlongY() {  // S z -> G y
   return Eigen::AngleAxisd(-M_PI / 2, Vector3d::UnitX()).toRotationMatrix();
 }
+// S z -> G x: a ring in the y-z plane, so the path (along x) crosses the tube at the
+// ring's bottom transversally (along the tube it would be a stationary, unstable path).
+Eigen::Matrix3d axisAlongX() { return Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitY()).toRotationMatrix(); }
 
 // Bundled data: $SINEW_DATA_DIR, ./data, or <exe>/../../data (build tree).
 std::string dataFile(const std::string& rel) {
@@ -97,7 +101,7 @@ struct Scene {
   double patch_rms = 0;
   static constexpr double kCylR = 0.03, kAlpha = 0.19;
   void setTime(double t) {
-    pb.obstacles[1].X_GS.translation() = Vector3d(-0.22, 0.15, 0.03 + 0.02 * std::sin(2 * M_PI * t / 2.5));
+    pb.obstacles[1].X_GS.translation() = Vector3d(-0.22, 0.15, 0.0 + 0.02 * std::sin(2 * M_PI * t / 2.5));
   }
 };
 
@@ -115,7 +119,7 @@ Scene makeScene(bool analytic_cylinder) {
   cyl.X_GS.translation() = Vector3d(-0.42, 0, -0.03);
   cyl.name = "cylinder";
   tor.surface = std::make_shared<w::TorusSurface>(0.06, 0.02);
-  tor.X_GS.linear() = axisAlongY();
+  tor.X_GS.linear() = axisAlongX();
   tor.name = "torus";
   const w::PatchDomain dom{-0.12, 0.12, 0.0, 0.30};
   auto patch = std::make_shared<w::PolynomialPatchSurface>(w::PolynomialPatchSurface::fit(
@@ -124,8 +128,8 @@ Scene makeScene(bool analytic_cylinder) {
   pat.X_GS.translation() = Vector3d(0, 0, -0.10);
   pat.name = "ribcage_patch";
   etor.surface = std::make_shared<w::EllipticTorusSurface>(0.05, Eigen::Vector2d(0.02, 0.008));
-  etor.X_GS.linear() = axisAlongY();
-  etor.X_GS.translation() = Vector3d(0.22, 0.15, 0.02);
+  etor.X_GS.linear() = axisAlongX();
+  etor.X_GS.translation() = Vector3d(0.22, 0.15, -0.01);
   etor.name = "elliptic_torus";
   pb.obstacles = {cyl, tor, pat, etor};
   s.setTime(0);
@@ -153,9 +157,9 @@ w::WarmStart poorStart(const Scene& s) {
                              std::cos(a) * Vector3d(1, 0, 1).normalized() + std::sin(a) * Vector3d::UnitY(),
                              R * (6 * M_PI + 2.4) / std::cos(a)));
   const Vector3d tc = s.pb.obstacles[1].X_GS.translation();
-  ws.geodesics.push_back(geo(1, tc - Vector3d(0, 0, 0.08), Vector3d::UnitX(), 0.03));
+  ws.geodesics.push_back(geo(1, tc - Vector3d(0.01, 0, 0.08), Vector3d::UnitX(), 0.02));
   ws.geodesics.push_back(geo(2, Vector3d(-0.02, 0.15, 0.0), Vector3d::UnitX(), 0.05));
-  ws.geodesics.push_back(geo(3, Vector3d(0.22, 0.15, -0.05), Vector3d::UnitX(), 0.02));
+  ws.geodesics.push_back(geo(3, Vector3d(0.215, 0.15, -0.08), Vector3d::UnitX(), 0.01));
   ws.in_contact.assign(4, true);
   return ws;
 }

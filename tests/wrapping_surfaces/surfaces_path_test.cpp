@@ -225,8 +225,10 @@ TEST(NumericPaths, RateOfLengthChangeMatchesFiniteDifferenceOnMovingEllipsoidAnd
   e.hint_G = Vector3d(0, 0, 1);
   Obstacle t;
   t.surface = std::make_shared<TorusSurface>(0.4, 0.15, tightOptions());
-  t.X_GS.linear() = Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitX()).toRotationMatrix();
-  t.X_GS.translation() = Vector3d(1.4, 0, 0.55);  // tube top near the line
+  // Axis along x: the path crosses the ring's bottom tube transversally (along the
+  // tube it would be stationary but not shortest, which the solver rejects).
+  t.X_GS.linear() = Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitY()).toRotationMatrix();
+  t.X_GS.translation() = Vector3d(1.4, 0, 0.55);
   t.v_GS = Vector3d(-0.2, 0.1, 0.4);
   t.w_GS = Vector3d(1.0, 0.2, -0.5);
   t.hint_G = Vector3d(1.4, 0, -1);

@@ -104,14 +104,25 @@ class ParametricGeodesicOde final : public detail::OdeSystem {
   bool rhs(double, const double* y, double* dy) override {
     SurfacePointDerivs d;
     surf_.evaluate(chart_, y[0], y[1], d);
-    const FundamentalForms f = calcFundamentalForms(d);
-    const ChristoffelSymbols c = calcChristoffelSymbols(d);
+    // Fused Eqs. (4)-(9) and (27): with c = x_u x x_v, |c|^2 = EG - F^2 and
+    // LN - M^2 = ((c.x_uu)(c.x_vv) - (c.x_uv)^2) / |c|^2, so no square root is needed.
+    const double E = d.xu.dot(d.xu), F = d.xu.dot(d.xv), G = d.xv.dot(d.xv);
+    const double A = d.xuu.dot(d.xv), B = d.xu.dot(d.xvv), C = d.xu.dot(d.xuv), D = d.xuv.dot(d.xv);
+    const double Eu2 = d.xuu.dot(d.xu), Gv2 = d.xvv.dot(d.xv);  // E_u / 2, G_v / 2
+    const double det = E * G - F * F;
+    const Vector3d c = d.xu.cross(d.xv);
+    const double l = c.dot(d.xuu), m = c.dot(d.xuv), n = c.dot(d.xvv);
     const double up = y[2], vp = y[3];
+    const double uu = up * up, uv = 2 * up * vp, vv = vp * vp;
+    // Eqs. (4)-(6) and (7)-(9): Gamma^1 = (G a1 - F a2) / det, Gamma^2 = (E a2 - F a1) / det
+    // with a1 = x_u . (x_ij), a2 = x_v . (x_ij) contracted with the velocity.
+    const double a1 = Eu2 * uu + C * uv + B * vv;  // x_u . (x_uu u'^2 + 2 x_uv u'v' + x_vv v'^2)
+    const double a2 = A * uu + D * uv + Gv2 * vv;  // x_v . (...)
     dy[0] = up;
     dy[1] = vp;
-    dy[2] = -(c.g111 * up * up + 2 * c.g112 * up * vp + c.g122 * vp * vp);  // Eq. (2)
-    dy[3] = -(c.g211 * up * up + 2 * c.g212 * up * vp + c.g222 * vp * vp);  // Eq. (3)
-    const double K = calcGaussianCurvature(f);                               // Eq. (27)
+    dy[2] = -(G * a1 - F * a2) / det;  // Eq. (2)
+    dy[3] = -(E * a2 - F * a1) / det;  // Eq. (3)
+    const double K = (l * n - m * m) / (det * det);  // Eq. (27)
     dy[4] = y[5];
     dy[5] = -K * y[4];  // Eq. (33)
     dy[6] = y[7];
