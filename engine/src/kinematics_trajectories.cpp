@@ -135,6 +135,14 @@ CoordinateTrajectories::CoordinateTrajectories(const models::Storage& motion,
   splines_.reserve(values_.size());
   for (size_t i = 0; i < values_.size(); ++i)
     splines_.emplace_back(times_, values_[i], source_ + " column '" + names_[i] + "'");
+
+  // speeds at the samples, splined again (OpenSim SO's states spline set)
+  speed_splines_.reserve(values_.size());
+  for (size_t i = 0; i < values_.size(); ++i) {
+    std::vector<double> u(times_.size());
+    for (size_t k = 0; k < times_.size(); ++k) u[k] = splines_[i].eval(times_[k], 1);
+    speed_splines_.emplace_back(times_, u, source_ + " speed of '" + names_[i] + "'");
+  }
 }
 
 int CoordinateTrajectories::size() const { return static_cast<int>(names_.size()); }
@@ -166,8 +174,7 @@ std::vector<double> CoordinateTrajectories::sampleTimes(double t0, double t1) co
                              times_.begin() + static_cast<long>(i1) + 1);
 }
 
-void CoordinateTrajectories::eval(double t, Eigen::VectorXd& q, Eigen::VectorXd& qd,
-                                  Eigen::VectorXd& qdd) const {
+void CoordinateTrajectories::checkInRange(double t) const {
   const double span = times_.back() - times_.front();
   const double tol = 1e-12 * std::max(1.0, span);
   if (!(t >= times_.front() - tol && t <= times_.back() + tol)) {
@@ -176,6 +183,17 @@ void CoordinateTrajectories::eval(double t, Eigen::VectorXd& q, Eigen::VectorXd&
         << times_.front() << ", " << times_.back() << "] s";
     throw KinematicsError(msg.str());
   }
+}
+
+void CoordinateTrajectories::evalSpeedSplineAcceleration(double t, Eigen::VectorXd& qdd) const {
+  checkInRange(t);
+  qdd.resize(size());
+  for (int i = 0; i < size(); ++i) qdd[i] = speed_splines_[static_cast<size_t>(i)].eval(t, 1);
+}
+
+void CoordinateTrajectories::eval(double t, Eigen::VectorXd& q, Eigen::VectorXd& qd,
+                                  Eigen::VectorXd& qdd) const {
+  checkInRange(t);
   const int nc = size();
   q.resize(nc);
   qd.resize(nc);

@@ -224,6 +224,17 @@ TEST(KinematicsPipeline, FilteredSlowSignalKeepsShapeAndDerivatives) {
   EXPECT_LT(eq, 1e-5);    // rad (amplitude 0.70 rad); got 1.8e-6
   EXPECT_LT(eqd, 5e-4);   // rad/s (amplitude 2.2 rad/s); got 9.6e-5
   EXPECT_LT(eqdd, 2e-2);  // rad/s² (amplitude 6.9 rad/s²); got 4.5e-3
+  // OpenSim SO's accelerations (speed spline differentiated) agree with q̈
+  double e_so = 0;
+  Eigen::VectorXd qdd_so;
+  for (double tf : frames) {
+    k.eval(tf, q, qd, qdd);
+    k.evalSpeedSplineAcceleration(tf, qdd_so);
+    e_so = std::max(e_so, std::abs(qdd_so[0] - qdd[0]));
+  }
+  EXPECT_LT(e_so, 1e-6);   // rad/s² (amplitude 6.9); got 3.6e-8
+  EXPECT_GT(e_so, 0.0);    // it is a different spline, not the same numbers
+  EXPECT_THROW(k.evalSpeedSplineAcceleration(2.0, qdd_so), e::KinematicsError);
   EXPECT_THROW(k.eval(2.0, q, qd, qdd), e::KinematicsError);
   EXPECT_THROW(k.sampleTimes(2.0, 3.0), e::KinematicsError);
   EXPECT_EQ(k.sampleTimes(0.25, 0.75).size(), 61u);

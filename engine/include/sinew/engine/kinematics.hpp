@@ -129,7 +129,16 @@ class CoordinateTrajectories {
   /// processed range (padding included); throws KinematicsError otherwise.
   void eval(double t, Eigen::VectorXd& q, Eigen::VectorXd& qd, Eigen::VectorXd& qdd) const;
 
+  /// OpenSim StaticOptimization's target accelerations (dim size()): the
+  /// derivative of a second interpolating quintic spline fitted through the
+  /// speeds q̇(t_k) at all processed sample times (AnalyzeTool states →
+  /// GCVSplineSet(5, states) → derivative). Differs from eval()'s q̈ by the
+  /// spline's interpolation error only; use it to reproduce OpenSim's SO.
+  void evalSpeedSplineAcceleration(double t, Eigen::VectorXd& qdd) const;
+
  private:
+  void checkInRange(double t) const;  // throws KinematicsError outside the processed range
+
   std::vector<std::string> names_;
   std::optional<double> lowpass_hz_;
   std::string source_;
@@ -137,6 +146,7 @@ class CoordinateTrajectories {
   std::vector<double> times_;                 // processed
   std::vector<std::vector<double>> values_;   // processed, per coordinate
   std::vector<QuinticSpline> splines_;
+  std::vector<QuinticSpline> speed_splines_;  // through q̇(t_k), for evalSpeedSplineAcceleration
 };
 
 }  // namespace sinew::engine
