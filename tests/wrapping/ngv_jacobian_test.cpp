@@ -24,7 +24,10 @@ Eigen::VectorXd stackEnds(const GeodesicEnds& e) {
   return v;
 }
 
-void checkTrihedronDerivatives(const Surface& s, const GeodesicParams& g, const std::string& what) {
+// use_default: perturb through the chart-free Surface::applyCorrection (what the
+// numeric surfaces inherit) instead of the shape's exact override.
+void checkTrihedronDerivatives(const Surface& s, const GeodesicParams& g, const std::string& what,
+                               bool use_default = false) {
   GeodesicEnds e;
   s.shoot(g, e);
   ngv::BoundaryDerivatives dP, dQ;
@@ -35,7 +38,10 @@ void checkTrihedronDerivatives(const Surface& s, const GeodesicParams& g, const 
     GeodesicParams gp = g;
     Eigen::Vector4d dxi = Eigen::Vector4d::Zero();
     dxi[j] = d;
-    s.applyCorrection(gp, dxi);
+    if (use_default)
+      s.Surface::applyCorrection(gp, dxi);
+    else
+      s.applyCorrection(gp, dxi);
     GeodesicEnds ep;
     s.shoot(gp, ep);
     return Eigen::VectorXd(stackEnds(ep));
@@ -49,7 +55,9 @@ TEST(NgvJacobian, TrihedronDerivativesSphere) {
     const double R = 0.3 + 1.5 * std::uniform_real_distribution<double>(0, 1)(rng);
     SphereSurface s(R);
     const double l = R * std::uniform_real_distribution<double>(0.05, 3.0)(rng);
-    checkTrihedronDerivatives(s, testing::randomGeodesic(s, rng, l), "sphere trial " + std::to_string(trial));
+    const GeodesicParams g = testing::randomGeodesic(s, rng, l);
+    checkTrihedronDerivatives(s, g, "sphere trial " + std::to_string(trial));
+    checkTrihedronDerivatives(s, g, "sphere (default update) trial " + std::to_string(trial), true);
   }
 }
 
@@ -59,7 +67,9 @@ TEST(NgvJacobian, TrihedronDerivativesCylinder) {
     const double R = 0.3 + 1.5 * std::uniform_real_distribution<double>(0, 1)(rng);
     CylinderSurface s(R);
     const double l = std::uniform_real_distribution<double>(0.05, 4.0)(rng);
-    checkTrihedronDerivatives(s, testing::randomGeodesic(s, rng, l), "cylinder trial " + std::to_string(trial));
+    const GeodesicParams g = testing::randomGeodesic(s, rng, l);
+    checkTrihedronDerivatives(s, g, "cylinder trial " + std::to_string(trial));
+    checkTrihedronDerivatives(s, g, "cylinder (default update) trial " + std::to_string(trial), true);
   }
 }
 

@@ -95,3 +95,33 @@ double CylinderSurface::minDistanceOnSegment(const Eigen::Vector3d& a_S, const E
 }
 
 }  // namespace sinew::wrapping
+
+namespace sinew::wrapping {
+
+// Scholz2015 Eqs. (64)-(73) in the cylinder's developable chart (R phi, z), where
+// E = G = 1 after scaling, F = 0 and geodesics are straight lines: Eq. (67) then
+// moves P exactly along geodesics, and the tangent components (alpha, beta) are
+// constant under parallel transport, so Eqs. (69)-(72) reduce to keeping them.
+void CylinderSurface::applyCorrection(GeodesicParams& g, const Eigen::Vector4d& d) const {
+  const double R = radius_;
+  const Eigen::Vector3d& p = g.p_S;
+  const double rho = std::sqrt(p.x() * p.x() + p.y() * p.y());
+  const Eigen::Vector3d er(p.x() / rho, p.y() / rho, 0.0);
+  const Eigen::Vector3d ephi(-er.y(), er.x(), 0.0);
+  double alpha = g.t_S.dot(ephi), beta = g.t_S.z();
+  const double n = std::sqrt(alpha * alpha + beta * beta);
+  alpha /= n;
+  beta /= n;
+  // B = beta e_phi - alpha e_z in chart components (beta, -alpha).
+  const double dphi = (d[0] * alpha + d[1] * beta) / R;  // Eq. (67)
+  const double dz = d[0] * beta - d[1] * alpha;
+  const double c = std::cos(d[2]), s = std::sin(d[2]);  // Eq. (68)
+  const double a1 = c * alpha + s * beta, b1 = c * beta - s * alpha;
+  const double phi = std::atan2(p.y(), p.x()) + dphi;
+  const Eigen::Vector3d er1(std::cos(phi), std::sin(phi), 0.0);
+  g.p_S = Eigen::Vector3d(R * er1.x(), R * er1.y(), p.z() + dz);
+  g.t_S = a1 * Eigen::Vector3d(-er1.y(), er1.x(), 0.0) + Eigen::Vector3d(0, 0, b1);
+  g.length += d[3];  // Eq. (73)
+}
+
+}  // namespace sinew::wrapping

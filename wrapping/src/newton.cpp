@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <Eigen/Cholesky>
+
 namespace sinew::wrapping::detail {
 
 void WorkspaceDeleter::operator()(Workspace* w) const { delete w; }
@@ -43,6 +45,41 @@ bool evaluate(const PathProblem& pb, Workspace& ws, bool trial, bool with_jacobi
 
 namespace {
 double infNorm(const Eigen::VectorXd& v, int n) { return n == 0 ? 0.0 : v.head(n).lpNorm<Eigen::Infinity>(); }
+}  // namespace
+
+namespace {
+// One Levenberg-Marquardt step on 1/2 |eps|^2 from ws.params (J, eps current):
+// (J^T J + mu I) d = -J^T eps with mu raised until the merit decreases. On success
+// the trial becomes current (with its Jacobian) and merit is updated.
+bool levenbergMarquardtStep(const PathProblem& pb, Workspace& ws, double& merit) {
+  const int m = ws.m(), n = 4 * m;
+  constexpr int kMaxDense = 100;  // unknowns; beyond this the fallback is skipped
+  if (n > kMaxDense) return false;
+  const Eigen::MatrixXd Jd = ws.J.toDense();
+  const Eigen::VectorXd g = Jd.transpose() * ws.eps.head(n);
+  const Eigen::MatrixXd H = Jd.transpose() * Jd;
+  double mu = 1e-4 * std::max(H.diagonal().maxCoeff(), 1e-12);
+  for (int attempt = 0; attempt < 12; ++attempt, mu *= 10) {
+    const Eigen::VectorXd d = -(H + mu * Eigen::MatrixXd::Identity(n, n)).ldlt().solve(g);
+    if (!d.allFinite()) continue;
+    for (int k = 0; k < m; ++k) {
+      ws.trial[std::size_t(k)] = ws.params[std::size_t(k)];
+      pb.obstacles[std::size_t(ws.active[std::size_t(k)])].surface->applyCorrection(ws.trial[std::size_t(k)],
+                                                                                   d.segment<4>(4 * k));
+    }
+    if (!evaluate(pb, ws, true, true)) continue;
+    const double merit_trial = ws.eps_trial.head(n).squaredNorm();
+    if (merit_trial < merit) {
+      merit = merit_trial;
+      std::swap(ws.params, ws.trial);
+      std::swap(ws.geos, ws.geos_trial);
+      std::swap(ws.eps, ws.eps_trial);
+      std::swap(ws.J, ws.J_trial);
+      return true;
+    }
+  }
+  return false;
+}
 }  // namespace
 
 NewtonOutcome runNewton(const PathProblem& pb, Workspace& ws, int max_iterations,
@@ -107,15 +144,20 @@ NewtonOutcome runNewton(const PathProblem& pb, Workspace& ws, int max_iterations
       alpha *= 0.5;
     }
     if (!accepted) {
-      // Jacobian was consumed by the factorisation: restore it for the caller.
+      // The factorisation consumed J: re-evaluate it, then try Levenberg-Marquardt
+      // steps (dense, rare path) before declaring a stall.
       evaluate(pb, ws, false, true);
-      out.stalled = true;
-      break;
+      if (!levenbergMarquardtStep(pb, ws, merit)) {
+        out.stalled = true;
+        break;
+      }
     }
-    std::swap(ws.params, ws.trial);
-    std::swap(ws.geos, ws.geos_trial);
-    std::swap(ws.eps, ws.eps_trial);
-    std::swap(ws.J, ws.J_trial);
+    if (accepted) {
+      std::swap(ws.params, ws.trial);
+      std::swap(ws.geos, ws.geos_trial);
+      std::swap(ws.eps, ws.eps_trial);
+      std::swap(ws.J, ws.J_trial);
+    }
     err = infNorm(ws.eps, n);
   }
   out.error = err;

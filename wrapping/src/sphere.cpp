@@ -72,3 +72,33 @@ double SphereSurface::minDistanceOnSegment(const Eigen::Vector3d& a_S, const Eig
 }
 
 }  // namespace sinew::wrapping
+
+namespace sinew::wrapping {
+
+// Scholz2015 Eqs. (64)-(73) with the sphere's exponential map instead of a chart:
+// rotate the tangent by dtheta (Eq. 68), then move P along the great circle in
+// direction w = ds t + dbeta B by |w| and parallel transport the tangent along it
+// (its component along w turns with the circle, the other one is unchanged).
+void SphereSurface::applyCorrection(GeodesicParams& g, const Eigen::Vector4d& d) const {
+  const double R = radius_;
+  const Eigen::Vector3d N = g.p_S / R;
+  const Eigen::Vector3d B = g.t_S.cross(N);
+  Eigen::Vector3d t = std::cos(d[2]) * g.t_S + std::sin(d[2]) * B;
+  const Eigen::Vector3d w = d[0] * g.t_S + d[1] * B;
+  const double delta = w.norm();
+  Eigen::Vector3d p = g.p_S;
+  if (delta > 0) {
+    const Eigen::Vector3d u = w / delta;
+    const double c = std::cos(delta / R), s = std::sin(delta / R);
+    p = c * g.p_S + (R * s) * u;
+    const double tu = t.dot(u);
+    t += tu * ((c - 1.0) * u - s * N);
+  }
+  // Re-normalise against round-off drift over many warm-started updates.
+  g.p_S = p * (R / p.norm());
+  const Eigen::Vector3d Nn = g.p_S / R;
+  g.t_S = (t - t.dot(Nn) * Nn).normalized();
+  g.length += d[3];  // Eq. (73)
+}
+
+}  // namespace sinew::wrapping

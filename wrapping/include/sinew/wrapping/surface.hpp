@@ -110,6 +110,9 @@ class SphereSurface final : public Surface {
                   double& tau) const override;
   double minDistanceOnSegment(const Eigen::Vector3d& a_S, const Eigen::Vector3d& b_S,
                               double& lambda) const override;
+  /// Exact update: the start point moves along the geodesic in direction
+  /// ds t + dbeta B and the rotated tangent is parallel transported with it.
+  void applyCorrection(GeodesicParams& g, const Eigen::Vector4d& d) const override;
 
  private:
   double radius_;
@@ -131,6 +134,9 @@ class CylinderSurface final : public Surface {
                   double& tau) const override;
   double minDistanceOnSegment(const Eigen::Vector3d& a_S, const Eigen::Vector3d& b_S,
                               double& lambda) const override;
+  /// Exact update: the start point moves along the geodesic in direction
+  /// ds t + dbeta B and the rotated tangent is parallel transported with it.
+  void applyCorrection(GeodesicParams& g, const Eigen::Vector4d& d) const override;
 
  private:
   double radius_;
