@@ -11,14 +11,15 @@ namespace sinew::engine::detail {
 
 namespace {
 
-// Ipopt treats |bound| >= 1e19 as infinite (nlp_lower/upper_bound_inf defaults).
+// Ipopt treats |bound| >= 1e19 as infinite (nlp_lower/upper_bound_inf defaults);
+// models::kUnbounded (1e300, OpenSim's "infinity") and inf map to it.
 constexpr double kIpoptInfinity = 2e19;
 // Floor of |a| in the Hessian p(p-1)|a|^(p-2) for 1 <= p < 2, where it is unbounded at 0.
 constexpr double kHessianActivationFloor = 1e-8;
 
 double finiteOrIpoptInf(double v) {
-  if (v == std::numeric_limits<double>::infinity()) return kIpoptInfinity;
-  if (v == -std::numeric_limits<double>::infinity()) return -kIpoptInfinity;
+  if (v >= 1e19) return kIpoptInfinity;
+  if (v <= -1e19) return -kIpoptInfinity;
   return v;
 }
 

@@ -26,6 +26,9 @@
 
 #include <Eigen/Dense>
 
+#include "sinew/models/model.hpp"
+#include "sinew/muscles/thelen2003.hpp"
+
 namespace sinew::engine {
 
 /// Bad static-optimization input (sizes, bounds, NaN). The message names the
@@ -128,5 +131,37 @@ Eigen::VectorXd minimumNormSolution(const SOProblem& problem, const SOFrame& fra
 
 /// Ipopt's name for an ApplicationReturnStatus value ("Solve_Succeeded", ...).
 std::string ipoptStatusName(int status);
+
+// ---------------------------------------------------------------------------
+// Building problems from a model and muscle states
+// ---------------------------------------------------------------------------
+
+/// OpenSim SO `use_muscle_physiology`: true = physiological (force–length–velocity
+/// with rigid tendon), false = non-physiological (max isometric force).
+enum class SOCriterion { Physiological, Nonphysiological };
+
+struct SOMuscleForceOptions {
+  SOCriterion criterion = SOCriterion::Physiological;
+  /// Include passive fibre force in (2). OpenSim's SO overrides each muscle's
+  /// whole force with a·f_active, so passive = false reproduces OpenSim.
+  bool passive = false;
+};
+
+/// Muscle names, activation bounds (each muscle's min/max_control) and
+/// reserves (coordinate names resolved against `coordinate_names`, the order of
+/// tau and of R's rows) of an SO problem; frames are left empty. Muscles with
+/// applies_force = false are not allowed (throws). Throws SOInputError naming
+/// a reserve whose coordinate is not in `coordinate_names`.
+SOProblem makeSOProblem(const models::Model& model, const std::vector<std::string>& coordinate_names,
+                        const std::vector<models::CoordinateActuator>& reserves, double exponent = 2);
+
+/// Rigid-tendon muscle forces for SO: frame.f_active (per unit activation) and
+/// frame.f_passive from musculotendon lengths [m] and lengthening speeds [m/s]
+/// (one per muscle, in `muscles` order) with sinew::muscles (Thelen 2003;
+/// RS2020 Eqs. (20)–(21)). Throws SOInputError naming the muscle for sizes or
+/// non-finite values.
+void setSOMuscleForces(const std::vector<muscles::ThelenParams>& muscles,
+                       const std::vector<std::string>& muscle_names, const Eigen::VectorXd& lengths,
+                       const Eigen::VectorXd& speeds, const SOMuscleForceOptions& options, SOFrame& frame);
 
 }  // namespace sinew::engine
