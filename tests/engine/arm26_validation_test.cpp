@@ -1,0 +1,240 @@
+// arm26 validation against OpenSim's stored results and numbers (data/arm26).
+#include <sinew/engine/engine.hpp>
+#include <sinew/engine/errors.hpp>
+#include <sinew/engine/kinematics.hpp>
+#include <sinew/engine/pipeline.hpp>
+#include <sinew/models/errors.hpp>
+#include <sinew/models/model.hpp>
+#include <sinew/models/storage.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+using namespace sinew;
+
+namespace {
+
+const std::string kArm26 = std::string(SINEW_DATA_DIR) + "/arm26/";
+constexpr double kDeg = M_PI / 180;
+std::string sci(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6e", x);
+  return buf;
+}
+
+}  // namespace
+
+TEST(Arm26Validation, InverseDynamicsMatchesOpenSimTutorial) {
+  // Tutorial IK motion + canonical model, 6 Hz (OpenSim ID tool, FilteredResults).
+  const auto model = models::readOsim(kArm26 + "arm26.osim");
+  const auto motion = models::readStorage(kArm26 + "arm26_InverseKinematics_tutorial.mot");
+  const auto ref = models::readStorage(kArm26 + "reference-opensim-tutorial/InverseDynamics/FilteredResults/arm26_InverseDynamics.sto");
+  engine::PipelineOptions opt;
+  opt.run_static_optimization = false;
+  const auto r = engine::runPipeline(model, motion, /*in_degrees=*/true, opt);
+  ASSERT_EQ(r.inverse_dynamics.rows(), ref.rows());
+  for (const std::string col : {"r_shoulder_elev_moment", "r_elbow_flex_moment"}) {
+    const auto a = r.inverse_dynamics.column(col), b = ref.column(col);
+    double ss = 0, peak = 0;
+    for (size_t k = 0; k < a.size(); ++k) {
+      EXPECT_NEAR(r.inverse_dynamics.time[k], ref.time[k], 1e-7);
+      ss += (a[k] - b[k]) * (a[k] - b[k]);
+      peak = std::max(peak, std::abs(b[k]));
+    }
+    const double rms = std::sqrt(ss / a.size());
+    RecordProperty(col + "_rms", sci(rms));
+    EXPECT_GT(peak, 1.0) << col;
+    EXPECT_LE(rms, 1e-2) << col;
+    EXPECT_LE(rms, 1e-6) << col << " (measured 3e-9 when written; the reference prints 8 decimals)";
+  }
+}
+
+TEST(Arm26Validation, BICshortMaxElbowMomentArmOnArm26Optimize) {
+  // OpenSim SimpleOptimizationExample: max BICshort elbow moment arm 0.049390 m.
+  const auto model = models::readOsim(kArm26 + "Arm26_Optimize.osim");
+  engine::Engine e(model);
+  const int elbow = e.assembly().findCoordinate("r_elbow_flex");
+  const int bic = [&] {
+    for (int i = 0; i < e.numMuscles(); ++i)
+      if (e.muscleNames()[i] == "BICshort") return i;
+    return -1;
+  }();
+  ASSERT_GE(elbow, 0);
+  ASSERT_GE(bic, 0);
+  Eigen::VectorXd q(e.numCoordinates()), u = Eigen::VectorXd::Zero(e.numCoordinates());
+  for (int j = 0; j < e.numCoordinates(); ++j) q[j] = e.assembly().coordinates()[j].default_value;
+  auto r = [&](double x) {
+    q[elbow] = x;
+    e.setFrame(0, q, u);
+    return e.momentArms()(elbow, bic);
+  };
+  // Coarse grid, then golden-section refinement of the (smooth, unimodal) maximum.
+  double best = 0, best_x = 0;
+  for (int k = 0; k <= 130; ++k)
+    if (r(k * kDeg) > best) best = r(k * kDeg), best_x = k * kDeg;
+  double a = std::max(0.0, best_x - kDeg), b = std::min(130 * kDeg, best_x + kDeg);
+  const double g = (std::sqrt(5.0) - 1) / 2;
+  for (int it = 0; it < 60; ++it) {
+    const double c = b - g * (b - a), d = a + g * (b - a);
+    (r(c) > r(d) ? b : a) = (r(c) > r(d) ? d : c);
+  }
+  const double rmax = r(0.5 * (a + b));
+  RecordProperty("BICshort_max_moment_arm", sci(rmax));
+  RecordProperty("at_elbow_deg", std::to_string(0.5 * (a + b) / kDeg));
+  EXPECT_NEAR(rmax, 0.049390, 1e-5);
+}
+
+TEST(Arm26Validation, LengthsAndMomentArmsContinuousOverElbowRange) {
+  // Sweep 0..130 deg in 0.25 deg steps (warm-started, as in a motion): every path
+  // converges, lengths agree with the integral of the moment arms, and no moment
+  // arm step is much larger than its neighbours' steps (no jumps at lift-off).
+  const auto model = models::readOsim(kArm26 + "arm26.osim");
+  engine::Engine e(model);
+  const int elbow = e.assembly().findCoordinate("r_elbow_flex");
+  const int n = 520;
+  const double h = 130 * kDeg / n;
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(e.numCoordinates()), u = q;
+  Eigen::MatrixXd L(n + 1, e.numMuscles()), R(n + 1, e.numMuscles());
+  int contact_changes = 0;
+  std::vector<std::vector<bool>> last;
+  for (int k = 0; k <= n; ++k) {
+    q[elbow] = k * h;
+    e.setFrame(0, q, u);
+    for (int i = 0; i < e.numMuscles(); ++i) {
+      ASSERT_TRUE(e.pathDiagnostics(i).converged) << e.muscleNames()[i] << " at " << k * h / kDeg << " deg: "
+                                                  << e.pathDiagnostics(i).message;
+      L(k, i) = e.muscleLengths()[i];
+      R(k, i) = e.momentArms()(elbow, i);
+      if (k > 0 && e.pathDiagnostics(i).in_contact != last[i]) ++contact_changes;
+    }
+    last.clear();
+    for (int i = 0; i < e.numMuscles(); ++i) last.push_back(e.pathDiagnostics(i).in_contact);
+  }
+  EXPECT_GT(contact_changes, 0) << "the sweep should include touch-down/lift-off events";
+  for (int i = 0; i < e.numMuscles(); ++i) {
+    double worst_trap = 0, worst_jump = 0;
+    for (int k = 0; k < n; ++k) {
+      // dL/dq = -r: trapezoid rule over one step.
+      worst_trap = std::max(worst_trap, std::abs(L(k + 1, i) - L(k, i) + 0.5 * h * (R(k, i) + R(k + 1, i))));
+      const double step = std::abs(R(k + 1, i) - R(k, i));
+      double neigh = 0;
+      if (k > 0) neigh = std::max(neigh, std::abs(R(k, i) - R(k - 1, i)));
+      if (k + 1 < n) neigh = std::max(neigh, std::abs(R(k + 2, i) - R(k + 1, i)));
+      worst_jump = std::max(worst_jump, step - 3 * neigh);
+    }
+    RecordProperty(e.muscleNames()[i] + "_trapezoid", sci(worst_trap));
+    RecordProperty(e.muscleNames()[i] + "_jump_excess", sci(worst_jump));
+    EXPECT_LT(worst_trap, 1e-6) << e.muscleNames()[i];
+    EXPECT_LT(worst_jump, 2e-5) << e.muscleNames()[i];
+  }
+}
+
+TEST(Arm26Validation, BadInputIsNamedAndNothingIsWritten) {
+  const auto model = models::readOsim(kArm26 + "arm26.osim");
+  auto motion = models::readStorage(kArm26 + "arm26_InverseKinematics_tutorial.mot");
+  engine::PipelineOptions opt;
+  opt.run_static_optimization = false;
+  // Time range outside the motion.
+  opt.start_time = 0.5;
+  opt.end_time = 2.0;
+  try {
+    engine::runPipeline(model, motion, true, opt);
+    FAIL();
+  } catch (const engine::InputError& err) {
+    EXPECT_NE(std::string(err.what()).find("outside"), std::string::npos) << err.what();
+  }
+  opt.start_time.reset();
+  opt.end_time.reset();
+  // Reserve on an unknown coordinate.
+  opt.reserves.push_back({"knee_reserve", "knee_angle", 1, -1e300, 1e300});
+  try {
+    engine::runPipeline(model, motion, true, opt);
+    FAIL();
+  } catch (const engine::InputError& err) {
+    EXPECT_NE(std::string(err.what()).find("knee_angle"), std::string::npos) << err.what();
+  }
+  opt.reserves.clear();
+  // Motion without the elbow column.
+  motion.labels[1] = "elbow";
+  try {
+    engine::runPipeline(model, motion, true, opt);
+    FAIL();
+  } catch (const std::exception& err) {
+    EXPECT_NE(std::string(err.what()).find("r_elbow_flex"), std::string::npos) << err.what();
+  }
+  // Output into a path that is a file: WriteError, no temporary directory left.
+  motion = models::readStorage(kArm26 + "arm26_InverseKinematics_tutorial.mot");
+  opt.start_time = 0.0;
+  opt.end_time = 0.1;
+  const auto r = engine::runPipeline(model, motion, true, opt);
+  const auto tmp = std::filesystem::temp_directory_path() / "sinew_engine_test_blocker";
+  std::filesystem::remove_all(tmp);
+  { std::ofstream(tmp.string()) << "x"; }
+  EXPECT_THROW(engine::writePipelineOutputs(r, tmp.string(), false, "{}"), models::WriteError);
+  for (const auto& p : std::filesystem::directory_iterator(tmp.parent_path()))
+    EXPECT_EQ(p.path().string().find("sinew_engine_test_blocker.sinew-tmp"), std::string::npos) << p.path();
+  std::filesystem::remove_all(tmp);
+  // And a good write produces the OpenSim-named files.
+  const auto dir = std::filesystem::temp_directory_path() / "sinew_engine_test_out";
+  std::filesystem::remove_all(dir);
+  const auto files = engine::writePipelineOutputs(r, dir.string(), false, "{}");
+  EXPECT_TRUE(std::filesystem::exists(dir / "inverse_dynamics.sto"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "arm26_MuscleAnalysis_MomentArm_r_elbow_flex.sto"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "JointReaction_ReactionLoads.sto"));
+  const auto back = models::readStorage((dir / "JointReaction_ReactionLoads.sto").string());
+  EXPECT_EQ(back.labels[0], "offset_on_base_in_ground_fx");
+  EXPECT_EQ(back.rows(), r.reactions.rows());
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Arm26Validation, WrappedMomentArmsAndPowerAreExact) {
+  // At elbow 100 deg TRIlong/TRIlat/TRImed touch TRI and BIClong wraps BIClonghh:
+  // moment arms (Eq. 81 with unit speeds) against central differences of L(q), and
+  // the power of the force element against -T . Ldot.
+  const auto model = models::readOsim(kArm26 + "arm26.osim");
+  engine::Engine e(model);
+  Eigen::VectorXd q(2), u(2);
+  q << 20 * kDeg, 100 * kDeg;
+  u << 0.7, -1.9;
+  e.setFrame(0, q, u);
+  int wrapped = 0;
+  for (int i = 0; i < e.numMuscles(); ++i)
+    for (bool c : e.pathDiagnostics(i).in_contact) wrapped += c ? 1 : 0;
+  ASSERT_GE(wrapped, 4);
+  const Eigen::MatrixXd R = e.momentArms();
+  const Eigen::VectorXd Ldot = e.muscleLengtheningSpeeds();
+  const double h = 1e-5;
+  for (int j = 0; j < 2; ++j) {
+    Eigen::VectorXd qp = q, qm = q;
+    qp[j] += h;
+    qm[j] -= h;
+    e.setFrame(0, qp, Eigen::VectorXd::Zero(2));
+    const Eigen::VectorXd Lp = e.muscleLengths();
+    e.setFrame(0, qm, Eigen::VectorXd::Zero(2));
+    const Eigen::VectorXd Lm = e.muscleLengths();
+    for (int i = 0; i < e.numMuscles(); ++i)
+      EXPECT_NEAR(-(Lp[i] - Lm[i]) / (2 * h), R(j, i), 1e-8) << e.muscleNames()[i] << " / " << e.coordinateNames()[j];
+  }
+  e.setFrame(0, q, u);
+  Eigen::VectorXd T(6);
+  T << 100, 200, 150, 300, 80, 400;
+  e.setMuscleTensions(T);
+  const auto& s = e.state();
+  e.system().realize(s, SimTK::Stage::Dynamics);
+  const auto& all = e.system().getRigidBodyForces(s, SimTK::Stage::Dynamics);
+  const auto& grav = e.assembly().gravity().getBodyForces(s);
+  double P = 0;
+  for (int b = 0; b < e.matter().getNumBodies(); ++b) {
+    const SimTK::SpatialVec F = all[b] - grav[b];
+    const auto& V = e.matter().getMobilizedBody(SimTK::MobilizedBodyIndex(b)).getBodyVelocity(s);
+    P += ~F[0] * V[0] + ~F[1] * V[1];
+  }
+  const double expected = -T.dot(Ldot);
+  EXPECT_GT(std::abs(expected), 1.0);
+  EXPECT_NEAR(P, expected, 1e-9 * std::abs(expected));
+  EXPECT_LT((Ldot + R.transpose() * u).norm(), 1e-12);
+}
