@@ -51,8 +51,11 @@ struct ThelenParams {
   bool ignore_activation_dynamics = false;
 
   /// True if the parameters satisfy OpenSim's Thelen2003Muscle checks
-  /// (extendFinalizeFromProperties) plus positivity of the lengths; otherwise
-  /// false with the first violated condition (expected vs got) in *why.
+  /// (extendFinalizeFromProperties: positive strains/shapes, Flen > 1,
+  /// threshold > 1/Flen) plus: positive lengths, threshold < 1 (else the
+  /// eccentric branch reaches its asymptote), minimum_activation in [0, 1)
+  /// (OpenSim 4 demands >= 0.01, but the arm26 SO test model uses 0);
+  /// otherwise false with the first violated condition (expected vs got) in *why.
   bool isValid(std::string* why = nullptr) const;
 };
 
@@ -213,8 +216,9 @@ struct RigidTendonForces {
 
 /// Forces of a rigid-tendon muscle at (l_mt, v_mt). `force_length_velocity`:
 /// true = OpenSim "physiological" criterion, false = F_iso (non-physiological;
-/// then the active derivatives are 0). In the clamped region all are 0 except
-/// the (unclamped) passive force, whose derivatives are then 0.
+/// then the active derivatives are 0). With the fibre clamped at its minimum
+/// length the active force is 0 (physiological), the passive force is taken at
+/// the clamped length (0 unless l_min > l_opt) and all derivatives are 0.
 RigidTendonForces calcRigidTendonForces(const ThelenParams& p, double mt_length, double mt_speed,
                                         bool force_length_velocity = true);
 
