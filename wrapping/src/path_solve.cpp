@@ -114,11 +114,16 @@ Eigen::Vector3d pointVelocity(const Obstacle& o, const Eigen::Vector3d& p_G) {
 void writeOutputs(const PathProblem& pb, const Workspace& ws, PathSolution& sol) {
   const std::size_t n = pb.obstacles.size();
   sol.obstacles.assign(n, ObstacleSolution{});
+  const std::size_t npts = 2 * ws.active.size() + 2;
   sol.points_G.clear();
   sol.point_owner.clear();
+  sol.points_G.reserve(npts);
+  sol.point_owner.reserve(npts);
+  sol.segment_lengths.reserve(npts / 2);
   sol.points_G.push_back(pb.origin_G);
   sol.point_owner.push_back(-1);
   std::vector<Eigen::Vector3d> vel;
+  vel.reserve(npts);
   vel.push_back(pb.v_origin_G);
   double geodesic_total = 0;
   for (std::size_t k = 0; k < ws.active.size(); ++k) {
