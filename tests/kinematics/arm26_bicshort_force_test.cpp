@@ -26,21 +26,12 @@
 #include <Simbody.h>
 #include <gtest/gtest.h>
 
+#include "arm26_two_body.hpp"
 #include "sinew/engine/kinematics.hpp"
 #include "sinew/models/storage.hpp"
 #include "sinew/muscles/thelen2003.hpp"
 
-namespace {
-
 using SimTK::Vec3;
-
-SimTK::MassProperties massProps(double m, const Vec3& com, const Vec3& I_com) {
-  const SimTK::Inertia I(I_com);
-  return SimTK::MassProperties(m, com, I.shiftFromMassCenter(com, m));
-}
-SimTK::Rotation zAlong(const Vec3& axis) { return SimTK::Rotation(SimTK::UnitVec3(axis), SimTK::ZAxis); }
-
-}  // namespace
 
 TEST(Arm26BicShort, PerActivationForceMatchesOpenSimStaticOptimization) {
   const std::string dir = std::string(SINEW_DATA_DIR) + "/arm26/";
@@ -54,19 +45,8 @@ TEST(Arm26BicShort, PerActivationForceMatchesOpenSimStaticOptimization) {
   const sinew::engine::CoordinateTrajectories kin(mot, {"r_shoulder_elev", "r_elbow_flex"},
                                                   {true, true}, true);
 
-  // arm26 bodies (mass does not matter here, only the frames)
-  SimTK::MultibodySystem system;
-  SimTK::SimbodyMatterSubsystem matter(system);
-  const SimTK::Body::Rigid humerus_body(massProps(1.864572, Vec3(0, -0.180496, 0), Vec3(0.01481, 0.004551, 0.013193)));
-  const SimTK::Body::Rigid ulna_body(massProps(1.534315, Vec3(0, -0.181479, 0), Vec3(0.019281, 0.001571, 0.020062)));
-  const SimTK::Rotation R_sh = zAlong(Vec3(-0.05889802, 0.0023, 0.99826136));
-  const SimTK::Rotation R_el = zAlong(Vec3(0.04940001, 0.03660001, 0.99810825));
-  SimTK::MobilizedBody::Pin humerus(
-      matter.Ground(), SimTK::Transform(R_sh, Vec3(0, 0.8, 0) + Vec3(-0.017545, -0.007, 0.17)),
-      humerus_body, SimTK::Transform(R_sh, Vec3(0)));
-  SimTK::MobilizedBody::Pin ulna(humerus, SimTK::Transform(R_el, Vec3(0.0061, -0.2904, -0.0123)),
-                                 ulna_body, SimTK::Transform(R_el, Vec3(0)));
-  SimTK::State s = system.realizeTopology();
+  sinew::testing::Arm26TwoBody arm;
+  SimTK::State s = arm.system.realizeTopology();
 
   // BICshort path points (base points are in ground shifted by the base offset)
   struct Point {
@@ -74,12 +54,12 @@ TEST(Arm26BicShort, PerActivationForceMatchesOpenSimStaticOptimization) {
     Vec3 p;
   };
   const std::vector<Point> path = {
-      {&matter.Ground(), Vec3(0.004675, -0.01231 + 0.8, 0.13475)},
-      {&matter.Ground(), Vec3(-0.007075, -0.04004 + 0.8, 0.14507)},
-      {&humerus, Vec3(0.01117, -0.07576, -0.01101)},
-      {&humerus, Vec3(0.01703, -0.12125, -0.01079)},
-      {&humerus, Vec3(0.0228, -0.1754, -0.0063)},
-      {&ulna, Vec3(0.00751, -0.04839, 0.02179)}};
+      {&arm.matter.Ground(), Vec3(0.004675, -0.01231 + 0.8, 0.13475)},
+      {&arm.matter.Ground(), Vec3(-0.007075, -0.04004 + 0.8, 0.14507)},
+      {&arm.humerus, Vec3(0.01117, -0.07576, -0.01101)},
+      {&arm.humerus, Vec3(0.01703, -0.12125, -0.01079)},
+      {&arm.humerus, Vec3(0.0228, -0.1754, -0.0063)},
+      {&arm.ulna, Vec3(0.00751, -0.04839, 0.02179)}};
   sinew::muscles::ThelenParams p;  // OpenSim 4 defaults + BICshort (MODEL_NOTES §4)
   p.max_isometric_force = 435.56;
   p.optimal_fiber_length = 0.1321;
@@ -93,11 +73,8 @@ TEST(Arm26BicShort, PerActivationForceMatchesOpenSimStaticOptimization) {
   for (size_t i = 0; i < frames.size(); ++i) {
     ASSERT_NEAR(frames[i], force.time[i], 1e-12);
     kin.eval(frames[i], q, qd, qdd);
-    humerus.setOneQ(s, 0, q[0]);
-    ulna.setOneQ(s, 0, q[1]);
-    humerus.setOneU(s, 0, qd[0]);
-    ulna.setOneU(s, 0, qd[1]);
-    system.realize(s, SimTK::Stage::Velocity);
+    const double qv[2] = {q[0], q[1]}, uv[2] = {qd[0], qd[1]};
+    arm.set(s, qv, uv, SimTK::Stage::Velocity);
     double l_mt = 0, v_mt = 0;
     for (size_t k = 1; k < path.size(); ++k) {
       const Vec3 a = path[k - 1].body->findStationLocationInGround(s, path[k - 1].p);

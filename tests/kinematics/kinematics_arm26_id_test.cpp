@@ -3,8 +3,7 @@
 // CoordinateTrajectories must reproduce OpenSim's stored tutorial result
 // (InverseDynamics/FilteredResults, 6 Hz) — any error in padding, resampling,
 // filtering, degree conversion or spline derivatives shows up in the moments.
-// The two-body system is assembled here by hand from MODEL_NOTES §1–3 (the
-// engine's .osim assembly is tested elsewhere); Simbody computes
+// The two-body system is built by hand (arm26_two_body.hpp); Simbody computes
 // τ = M q̈ + c(q, q̇) − g(q) (calcResidualForceIgnoringConstraints).
 #include <algorithm>
 #include <cmath>
@@ -15,20 +14,11 @@
 #include <Simbody.h>
 #include <gtest/gtest.h>
 
+#include "arm26_two_body.hpp"
 #include "sinew/engine/kinematics.hpp"
 #include "sinew/models/storage.hpp"
 
 namespace {
-
-using SimTK::Vec3;
-
-SimTK::MassProperties massProps(double m, const Vec3& com, const Vec3& I_com) {
-  const SimTK::Inertia I(I_com);  // about the COM, body axes
-  return SimTK::MassProperties(m, com, I.shiftFromMassCenter(com, m));
-}
-
-// Pin about `axis` (unit, parent offset frame = child frame at q = 0).
-SimTK::Rotation zAlong(const Vec3& axis) { return SimTK::Rotation(SimTK::UnitVec3(axis), SimTK::ZAxis); }
 
 // RMS and max |τ − τ_OpenSim| per coordinate over the reference's frames.
 struct IdError {
@@ -44,23 +34,8 @@ IdError compareWithOpenSim(std::optional<double> lowpass_hz, const std::string& 
                                                   {true, true}, true,
                                                   sinew::engine::KinematicsOptions{lowpass_hz});
 
-  // arm26 (OpenSim 4 file): base welded at (0, 0.8, 0); gravity −9.8066 m/s² in y
-  SimTK::MultibodySystem system;
-  SimTK::SimbodyMatterSubsystem matter(system);
-  SimTK::GeneralForceSubsystem forces(system);
-  SimTK::Force::Gravity gravity(forces, matter, Vec3(0, -9.8066, 0));
-  const SimTK::Body::Rigid humerus_body(
-      massProps(1.864572, Vec3(0, -0.180496, 0), Vec3(0.01481, 0.004551, 0.013193)));
-  const SimTK::Body::Rigid ulna_body(
-      massProps(1.534315, Vec3(0, -0.181479, 0), Vec3(0.019281, 0.001571, 0.020062)));
-  const SimTK::Rotation R_sh = zAlong(Vec3(-0.05889802, 0.0023, 0.99826136));
-  const SimTK::Rotation R_el = zAlong(Vec3(0.04940001, 0.03660001, 0.99810825));
-  SimTK::MobilizedBody::Pin humerus(
-      matter.Ground(), SimTK::Transform(R_sh, Vec3(0, 0.8, 0) + Vec3(-0.017545, -0.007, 0.17)),
-      humerus_body, SimTK::Transform(R_sh, Vec3(0)));
-  SimTK::MobilizedBody::Pin ulna(humerus, SimTK::Transform(R_el, Vec3(0.0061, -0.2904, -0.0123)),
-                                 ulna_body, SimTK::Transform(R_el, Vec3(0)));
-  SimTK::State s = system.realizeTopology();
+  sinew::testing::Arm26TwoBody arm;
+  SimTK::State s = arm.system.realizeTopology();
 
   const std::vector<double> frames = kin.sampleTimes();
   EXPECT_EQ(frames.size(), ref.time.size());
@@ -69,16 +44,13 @@ IdError compareWithOpenSim(std::optional<double> lowpass_hz, const std::string& 
   const size_t n = std::min(frames.size(), ref.time.size());
   for (size_t i = 0; i < n; ++i) {
     kin.eval(frames[i], q, qd, qdd);
-    humerus.setOneQ(s, 0, q[0]);
-    ulna.setOneQ(s, 0, q[1]);
-    humerus.setOneU(s, 0, qd[0]);
-    ulna.setOneU(s, 0, qd[1]);
-    system.realize(s, SimTK::Stage::Dynamics);
+    const double qv[2] = {q[0], q[1]}, uv[2] = {qd[0], qd[1]};
+    arm.set(s, qv, uv, SimTK::Stage::Dynamics);
     SimTK::Vector udot(2), tau;
     udot[0] = qdd[0];
     udot[1] = qdd[1];
-    matter.calcResidualForceIgnoringConstraints(s, system.getMobilityForces(s, SimTK::Stage::Dynamics),
-                                                system.getRigidBodyForces(s, SimTK::Stage::Dynamics),
+    arm.matter.calcResidualForceIgnoringConstraints(s, arm.system.getMobilityForces(s, SimTK::Stage::Dynamics),
+                                                arm.system.getRigidBodyForces(s, SimTK::Stage::Dynamics),
                                                 udot, tau);
     for (int c = 0; c < 2; ++c) {
       const double err = tau[c] - ref.data[i][c];
