@@ -85,7 +85,7 @@ void Engine::ensurePaths(const SimTK::State& s) {
   if (!same) solvePaths(s);
 }
 
-void Engine::setFrame(double time, const Eigen::VectorXd& q, const Eigen::VectorXd& u) {
+void Engine::setFrame(double time, const Eigen::VectorXd& q, const Eigen::VectorXd& u, bool with_kinematics) {
   if (q.size() != nc_ || u.size() != nc_)
     throw InputError("Engine::setFrame: expected q and u of size " + std::to_string(nc_) + ", got " +
                      std::to_string(q.size()) + " and " + std::to_string(u.size()));
@@ -101,8 +101,10 @@ void Engine::setFrame(double time, const Eigen::VectorXd& q, const Eigen::Vector
   }
   assembly_->system().realize(state_, SimTK::Stage::Velocity);
   solvePaths(state_);
-  for (int i = 0; i < nm_; ++i) speeds_[i] = calcLengtheningSpeed(matter(), state_, path_states_[i]);
-  calcMomentArms();
+  if (with_kinematics) {
+    for (int i = 0; i < nm_; ++i) speeds_[i] = calcLengtheningSpeed(matter(), state_, path_states_[i]);
+    calcMomentArms();
+  }
   tensions_.setZero();
   if (mobility_forces_.cwiseAbs().maxCoeff() != 0) setMobilityForces(Eigen::VectorXd::Zero(nc_));
   state_.invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);

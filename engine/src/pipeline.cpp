@@ -212,9 +212,9 @@ PipelineResult runPipeline(const models::Model& model, const models::Storage& mo
   r.reactions = table("Joint Reaction Loads", reactionLabels(reactions), nf, opt.lowpass_hz);
   Eigen::VectorXd loads, residual(nc);
   for (size_t k = 0; k < nf; ++k) {
-    e.setFrame(times[k], Q[k], QD[k]);
+    e.setFrame(times[k], Q[k], QD[k], /*with_kinematics=*/false);  // R of this frame is in so.frames[k]
     e.setMuscleTensions(muscle_force[k]);
-    residual = so.frames[k].tau - e.momentArms() * muscle_force[k];
+    residual = so.frames[k].tau - so.frames[k].R * muscle_force[k];
     e.setMobilityForces(residual);
     calcJointReactions(e, reactions, loads);
     addRow(r.reactions, times[k], loads);

@@ -70,7 +70,9 @@ class Engine {
   /// Sets time, q [rad|m] and u = qdot (sizes numCoordinates(), coordinate order),
   /// solves all muscle paths, lengths, lengthening speeds and moment arms.
   /// Tensions are reset to zero. Throws InputError on a size mismatch.
-  void setFrame(double time, const Eigen::VectorXd& q, const Eigen::VectorXd& u);
+  /// `with_kinematics = false` skips lengthening speeds and moment arms (they
+  /// keep their previous values): for passes that only need the paths' forces.
+  void setFrame(double time, const Eigen::VectorXd& q, const Eigen::VectorXd& u, bool with_kinematics = true);
 
   /// Musculotendon lengths L [m] (numMuscles), Scholz2015 Eq. (74).
   const Eigen::VectorXd& muscleLengths() const { return lengths_; }
