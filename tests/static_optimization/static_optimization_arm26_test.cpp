@@ -121,8 +121,8 @@ void checkAgainstOpenSim(se::SOCriterion criterion, const std::string& folder) {
     EXPECT_LE(c.rms_activation[i], 0.025) << pb.muscle_names[i];
     EXPECT_LE(c.rms_force[i], 4.0) << pb.muscle_names[i];
   }
-  std::printf("%s: %zu frames, %d Ipopt call(s), %.3f ms Ipopt, max violation %.2e\n", folder.c_str(),
-              res.frames.size(), res.ipopt_calls, 1e3 * res.ipopt_seconds, [&] {
+  std::printf("%s: %zu frames, %d Ipopt call(s), %d iterations, %.3f ms Ipopt, max violation %.2e\n",
+              folder.c_str(), res.frames.size(), res.ipopt_calls, res.frames[0].iterations, 1e3 * res.ipopt_seconds, [&] {
                 double v = 0;
                 for (const auto& f : res.frames) v = std::max(v, f.constraint_violation);
                 return v;
