@@ -48,6 +48,7 @@ struct Config {
   bool json_out = false;
   bool quick = false;
   std::string csv = "results/bench/accuracy_6_1.csv";
+  std::string json_file;  // also write the JSON here (tables still printed)
   int reps = 5;
   double cablepath_seconds_100 = 2.0;  // simulated time for CablePath at N = 100
 };
@@ -127,8 +128,10 @@ json accuracy(const Config& cfg) {
           fd = (rows[k + 1].length - rows[k - 1].length) / (rows[k + 1].t - rows[k - 1].t);
           max_rate_diff = std::max(max_rate_diff, std::abs(fd - rows[k].length_dot));
         }
+        char fd_text[32] = "";
+        if (!std::isnan(fd)) std::snprintf(fd_text, sizeof fd_text, "%.15g", fd);
         std::snprintf(line, sizeof line, "%.4f,%.15g,%.15g,%s,%.6e\n", rows[k].t, rows[k].length,
-                      rows[k].length_dot, std::isnan(fd) ? "" : std::to_string(fd).c_str(), rows[k].err);
+                      rows[k].length_dot, fd_text, rows[k].err);
         csv += line;
       }
       writeFileAtomic(cfg.csv, csv);
@@ -375,6 +378,7 @@ int run(int argc, char** argv) {
   app.add_flag("--json", cfg.json_out, "print every figure as JSON on stdout (keys: docs/benchmarks.md)");
   app.add_flag("--quick", cfg.quick, "short smoke version (a few seconds)");
   app.add_option("--csv", cfg.csv, "Sec. 6.1 length/rate curves CSV")->capture_default_str();
+  app.add_option("--json-file", cfg.json_file, "also write the JSON figures to this file");
   app.add_option("--reps", cfg.reps, "timed repetitions per measurement (median reported)")
       ->check(CLI::Range(1, 100))
       ->capture_default_str();
@@ -396,6 +400,7 @@ int run(int argc, char** argv) {
   j["weaving"] = weaving(cfg);
   j["cablepath"] = cablepath(cfg);
   j["targets"] = targets(j["speed_6_3"], j["cablepath"]);
+  if (!cfg.json_file.empty()) writeFileAtomic(cfg.json_file, j.dump(2) + "\n");
   if (cfg.json_out)
     std::cout << j.dump(2) << std::endl;
   else

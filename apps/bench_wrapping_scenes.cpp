@@ -33,17 +33,22 @@ void xyzRotation(double a, double b, double c, double da, double db, double dc, 
 // head on a humeral shaft).
 constexpr double kSphereRadius = 0.08;    // Scholz2015 Sec. 6.1
 constexpr double kCylinderRadius = 0.04;  // Scholz2015 Sec. 6.1
-const Eigen::Vector3d kAccuracyOrigin_G(0.09, 0.02, 0.16);
-const Eigen::Vector3d kAccuracyInsertion_B(-0.045, -0.03, -0.35);
-const Eigen::Vector3d kSphereHint_B(0.08, 0.0, 0.02);
-const Eigen::Vector3d kCylinderHint_B(0.03, -0.03, -0.2);
+// Origin lateral-above the head, insertion on the far side of the shaft just
+// below the head: the path runs over the lateral sphere, then half around the
+// shaft; both contacts hold through the whole motion (no lift-off). The paper
+// gives no coordinates; these are ours.
+const Eigen::Vector3d kAccuracyOrigin_G(0.12, 0.04, 0.14);
+const Eigen::Vector3d kAccuracyInsertion_B(-0.05, 0.0, -0.12);
+const Eigen::Vector3d kSphereHint_B(0.0705, -0.0255, -0.0279);
+const Eigen::Vector3d kCylinderHint_B(0.0, -0.04, -0.09);
 
 }  // namespace
 
 void accuracyScene(double t, SceneState& out) {
   // "Spatial sinusoidal rotations about the centre of the sphere" (Sec. 6.1): three
-  // body-fixed angles, each a sinusoid of its own frequency.
-  const Sine a{0.35, kTwoPi * 0.30, 0.0}, b{0.30, kTwoPi * 0.20, 0.5}, c{0.40, kTwoPi * 0.25, 1.0};
+  // body-fixed angles, each a sinusoid of its own frequency: tilts of 0.2 rad and
+  // 0.5 rad about the shaft axis (amplitudes and frequencies are not in the paper).
+  const Sine a{0.20, kTwoPi * 0.30, 0.0}, b{0.20, kTwoPi * 0.20, 0.5}, c{0.50, kTwoPi * 0.25, 1.0};
   Eigen::Matrix3d R;
   Eigen::Vector3d w;
   xyzRotation(a.value(t), b.value(t), c.value(t), a.rate(t), b.rate(t), c.rate(t), R, w);
