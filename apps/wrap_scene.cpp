@@ -47,6 +47,20 @@ std::vector<std::string> wrapShapeNames() {
   return names;
 }
 
+std::shared_ptr<const wrapping::Surface> makeWrapShape(const nlohmann::json& o, const std::string& where) {
+  (void)kBuiltinShapes;
+  if (!o.is_object() || !o.contains("shape") || !o.at("shape").is_string())
+    throw SceneError(where + ": missing string field 'shape'");
+  const std::string shape = o.at("shape").get<std::string>();
+  const auto it = shapeRegistry().find(shape);
+  if (it == shapeRegistry().end()) {
+    std::string known;
+    for (const auto& n : wrapShapeNames()) known += (known.empty() ? "" : ", ") + n;
+    throw SceneError(where + ".shape: unknown shape '" + shape + "' (known: " + known + ")");
+  }
+  return it->second(o, where);
+}
+
 double sceneNumber(const nlohmann::json& obj, const std::string& key, const std::string& where) {
   if (!obj.contains(key)) throw SceneError(where + ": missing field '" + key + "'");
   const auto& v = obj.at(key);

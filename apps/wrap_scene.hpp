@@ -39,6 +39,9 @@ using WrapShapeFactory =
 ///   const bool reg = sinew::app::registerWrapShape("ellipsoid", &makeEllipsoid);).
 bool registerWrapShape(const std::string& name, WrapShapeFactory factory);
 std::vector<std::string> wrapShapeNames();
+/// Build the surface of one shape object ({"shape": name, ...}) through the
+/// registry (used by `sinew simulate` scenes). Throws SceneError naming `where`.
+std::shared_ptr<const wrapping::Surface> makeWrapShape(const nlohmann::json& obj, const std::string& where);
 
 /// Field helpers for factories: each throws SceneError naming `where` and `key`.
 double sceneNumber(const nlohmann::json& obj, const std::string& key, const std::string& where);

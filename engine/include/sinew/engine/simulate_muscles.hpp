@@ -1,0 +1,80 @@
+// Muscle-driven forward dynamics of an .osim model (issue 7, arm26): Thelen 2003
+// muscles with rigid tendons, first-order activation dynamics, excitations from a
+// controls .sto (one column per muscle) or an OpenSim ControlSet .xml
+// (ControlLinear, piecewise linear in time).
+//
+// State y = (q, u, a, W): coordinates, speeds, activations and the work W done by
+// the muscles on the skeleton, dW/dt = sum_i T_i (-Ldot_i) (tau = R T with R = -dL/dq,
+// so this is exactly the muscles' power). Integrated with an adaptive
+// Dormand-Prince 5(4) scheme (Dormand & Prince 1980, J. Comp. Appl. Math. 6:19-26)
+// around Engine::calcForwardAccelerations (the same Force::Custom muscle element
+// and NGV paths as inverse dynamics).
+//
+// Tendons: rigid only (the elastic-tendon fibre-length state is not implemented;
+// asking for it throws).
+#pragma once
+
+#include <sinew/engine/engine.hpp>
+#include <sinew/models/model.hpp>
+#include <sinew/models/storage.hpp>
+
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+namespace sinew::engine {
+
+/// Piecewise-linear muscle signals in time (held constant outside the nodes).
+class MuscleSignals {
+ public:
+  /// From a storage: column "<muscle>", "<muscle>.excitation", "<muscle>.activation"
+  /// or "/forceset/<muscle>[/activation]". Throws InputError naming a missing muscle.
+  static MuscleSignals fromStorage(const models::Storage& s, const std::vector<std::string>& muscles);
+  /// From an OpenSim ControlSet .xml (ControlLinear name = muscle or muscle.excitation).
+  static MuscleSignals fromControlsXml(const std::string& path, const std::vector<std::string>& muscles);
+  /// .xml -> fromControlsXml, else readStorage + fromStorage.
+  static MuscleSignals fromFile(const std::string& path, const std::vector<std::string>& muscles);
+
+  Eigen::VectorXd at(double t) const;
+  int size() const { return static_cast<int>(nodes_t_.size()); }
+  double firstTime() const;
+
+ private:
+  std::vector<std::vector<double>> nodes_t_, nodes_v_;  // per muscle
+};
+
+struct MuscleForwardOptions {
+  double start_time = 0, end_time = 1;
+  double output_interval = 0.01;
+  double accuracy = 1e-6;            ///< relative/absolute local error per step
+  bool activation_dynamics = true;   ///< false: the signals are activations
+  /// true: the force model static optimization assumes (OpenSim SO, "physiological"):
+  /// T = a F_active(l, v; a = 1) + F_passive with a unclamped (SO activations go
+  /// below minimum_activation). false: Thelen2003 forward model, f_V(v; a) with a
+  /// clamped to [minimum_activation, 1].
+  bool so_force_model = false;
+};
+
+struct MuscleForwardResult {
+  models::Storage states;   ///< q, u, activations (OpenSim 4 names), muscle work, energies
+  int steps = 0, rejected = 0, evaluations = 0;
+  double wall_seconds = 0;
+  double work = 0;          ///< [J] by the muscles on the skeleton
+  double energy_change = 0; ///< [J] kinetic + gravity, end minus start
+};
+
+/// Initial q, u (coordinate order of the engine) and activations from a storage:
+/// an InitialStates file (3.x names: coordinate, coordinate_u, muscle.activation;
+/// or 4.x /jointset/.../value, /speed, /forceset/<m>/activation) or a motion
+/// (speeds by a forward difference of the first two frames if absent; degrees if
+/// the header says so). The row nearest to `time` is used. Missing activations
+/// keep `a`'s input values.
+void initialStateFromStorage(const Engine& engine, const models::Storage& s, double time, Eigen::VectorXd& q,
+                             Eigen::VectorXd& u, Eigen::VectorXd& a);
+
+MuscleForwardResult simulateMuscleDriven(Engine& engine, const MuscleSignals& controls, const Eigen::VectorXd& q0,
+                                         const Eigen::VectorXd& u0, const Eigen::VectorXd& a0,
+                                         const MuscleForwardOptions& options);
+
+}  // namespace sinew::engine
