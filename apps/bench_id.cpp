@@ -5,14 +5,18 @@
 //   paths       Engine::setFrame: 6 NGV-wrapped paths, lengths, speeds, exact moment arms
 //   id          Engine::calcInverseDynamics
 //   so          SO frame set-up (Thelen rigid-tendon forces) + one block Ipopt solve of all frames
-//   reactions   second pass as `sinew id` does it: setFrame, tensions, residual mobility
-//               forces, calcJointReactions for every joint
+//   reactions   second pass as `sinew id` does it: setFrame (paths only), tensions,
+//               residual mobility forces, calcJointReactions for every joint
+// The stages are timed in this file's own loop (the same calls, in the same order, as
+// engine::runPipeline); runPipeline itself (which also fills the output tables) is
+// timed end to end as well: pipeline_ms / pipeline_timing_ms.
 // plus Ipopt's share (time inside OptimizeTNLP) and the 121-frame total.
 // JSON keys: suite, model, motion, frames, reps, ms_per_frame {total, kinematics,
 // paths, id, so, ipopt, reactions} (medians over reps), total_ms (median wall of
 // all frames), total_cpu_ms (median thread CPU time), ipopt_share_of_total,
-// ipopt_share_of_so, ipopt_calls, so_failed_frames, target_ms_per_frame (0.5),
-// target_total_ms (100).
+// ipopt_share_of_so, ipopt_calls, so_failed_frames, pipeline_ms (median wall of
+// engine::runPipeline, kinematics preprocessing included), pipeline_timing_ms (its own
+// PipelineTiming, median per field), target_ms_per_frame (0.5), target_total_ms (100).
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
@@ -31,6 +35,7 @@
 #include "sinew/engine/engine.hpp"
 #include "sinew/engine/joint_reactions.hpp"
 #include "sinew/engine/kinematics.hpp"
+#include "sinew/engine/pipeline.hpp"
 #include "sinew/engine/static_optimization.hpp"
 #include "sinew/models/model.hpp"
 #include "sinew/models/storage.hpp"
@@ -134,10 +139,10 @@ struct Pipeline {
     t0 = Clock::now();
     Eigen::VectorXd loads, residual(nc), force(nm);
     for (int k = 0; k < nf; ++k) {
-      engine.setFrame(times[k], Q[k], QD[k]);
+      engine.setFrame(times[k], Q[k], QD[k], /*with_kinematics=*/false);  // R of frame k is in so.frames[k]
       force = res.frames[k].ok ? res.frames[k].force : Eigen::VectorXd::Zero(nm);
       engine.setMuscleTensions(force);
-      residual = so.frames[k].tau - engine.momentArms() * force;
+      residual = so.frames[k].tau - so.frames[k].R * force;
       engine.setMobilityForces(residual);
       se::calcJointReactions(engine, reactions, loads);
     }
@@ -192,6 +197,23 @@ int run(int argc, char** argv) {
   std::vector<RepTiming> runs;
   for (int r = 0; r < reps; ++r) runs.push_back(p.run());
 
+  // engine::runPipeline end to end (as `sinew id` runs it, without writing files).
+  se::PipelineOptions popt;
+  popt.physiological = p.force_options.criterion == se::SOCriterion::Physiological;
+  popt.passive = p.force_options.passive;
+  std::vector<double> pipe_wall, pipe_fields[7];
+  const int pipe_reps = std::max(1, reps / 2);
+  se::runPipeline(model, motion, in_degrees, popt);  // warm-up
+  for (int r = 0; r < pipe_reps; ++r) {
+    const auto t0 = Clock::now();
+    const se::PipelineResult pr = se::runPipeline(model, motion, in_degrees, popt);
+    pipe_wall.push_back(since(t0));
+    const se::PipelineTiming& pt = pr.timing;
+    const double f[7] = {pt.kinematics, pt.paths, pt.inverse_dynamics, pt.static_optimization,
+                         pt.ipopt,      pt.reactions, pt.total};
+    for (int i = 0; i < 7; ++i) pipe_fields[i].push_back(f[i]);
+  }
+
   const double nf = static_cast<double>(p.times.size());
   auto med = [&](double RepTiming::*field) {
     std::vector<double> v;
@@ -227,6 +249,15 @@ int run(int argc, char** argv) {
   j["ipopt_share_of_so"] = median(share_so);
   j["ipopt_calls"] = runs.back().ipopt_calls;
   j["so_failed_frames"] = runs.back().failed;
+  j["pipeline_ms"] = 1e3 * median(pipe_wall);
+  j["pipeline_reps"] = pipe_reps;
+  {
+    const char* names[7] = {"kinematics", "paths", "inverse_dynamics", "static_optimization",
+                            "ipopt",      "reactions", "total"};
+    nlohmann::json pt;
+    for (int i = 0; i < 7; ++i) pt[names[i]] = 1e3 * median(pipe_fields[i]);
+    j["pipeline_timing_ms"] = pt;
+  }
   j["target_ms_per_frame"] = kTargetMsPerFrame;
   j["target_total_ms"] = kTargetTotalMs;
   if (json_out) {
@@ -249,6 +280,9 @@ int run(int argc, char** argv) {
               " + SO solve %.4f + reactions %.4f\n",
               c["total"].get<double>(), c["frames_pass"].get<double>(), c["so_solve"].get<double>(),
               c["reactions"].get<double>());
+  std::printf("  engine::runPipeline end to end: %.2f ms wall (%.4f ms/frame; its own total %.2f ms, Ipopt %.2f ms)\n",
+              j["pipeline_ms"].get<double>(), j["pipeline_ms"].get<double>() / nf,
+              j["pipeline_timing_ms"]["total"].get<double>(), j["pipeline_timing_ms"]["ipopt"].get<double>());
   if (j["so_failed_frames"].get<int>() > 0)
     std::printf("  warning: %d SO frame(s) failed\n", j["so_failed_frames"].get<int>());
   return 0;
