@@ -1,0 +1,3 @@
+sinew_add_test(NAME reactions_test
+  SOURCES reactions_tool_test.cpp
+  LIBS sinew_engine)
