@@ -6,3 +6,4 @@ sinew_add_test(NAME wrapping_scene_json_test
   SOURCES wrap_scene_test.cpp ${PROJECT_SOURCE_DIR}/apps/wrap_scene.cpp
   LIBS sinew_wrapping nlohmann_json::nlohmann_json)
 target_include_directories(wrapping_scene_json_test PRIVATE ${PROJECT_SOURCE_DIR}/apps)
+sinew_add_test(NAME wrapping_solver_exception_test SOURCES solver_exception_test.cpp LIBS sinew_wrapping)

@@ -201,8 +201,9 @@ void appendMessage(std::string& msg, const std::string& s) {
 
 }  // namespace
 
-PathSolution solvePath(const PathProblem& pb, WarmStart& warm, const SolverOptions& opt) {
-  validate(pb);
+namespace {
+
+PathSolution solvePathUnguarded(const PathProblem& pb, WarmStart& warm, const SolverOptions& opt) {
   const std::size_t n = pb.obstacles.size();
   if (!warm.workspace) warm.workspace.reset(new Workspace());
   Workspace& ws = *warm.workspace;
@@ -395,6 +396,32 @@ PathSolution solvePath(const PathProblem& pb, WarmStart& warm, const SolverOptio
   }
   warm.valid = true;
   return sol;
+}
+
+}  // namespace
+
+PathSolution solvePath(const PathProblem& pb, WarmStart& warm, const SolverOptions& opt) {
+  validate(pb);  // bad problems (e.g. an end point inside an obstacle) throw std::invalid_argument
+  try {
+    return solvePathUnguarded(pb, warm, opt);
+  } catch (const std::exception& e) {
+    // A solver never throws past here (e.g. a numeric surface's GeodesicShootingError):
+    // report a failure and return the straight line, never a NaN.
+    const std::size_t n = pb.obstacles.size();
+    if (!warm.workspace) warm.workspace.reset(new Workspace());
+    Workspace& ws = *warm.workspace;
+    ws.reserve(int(n));
+    ws.events.assign(n, ContactEvent::None);
+    warm.geodesics.resize(n);
+    warm.in_contact.assign(n, false);
+    PathSolution sol;
+    loadActive(warm, ws);
+    writeOutputs(pb, ws, sol);
+    sol.status = SolveStatus::Failed;
+    sol.message = std::string("solver exception: ") + e.what() + "; returned the straight line";
+    warm.valid = false;
+    return sol;
+  }
 }
 
 std::vector<Eigen::Vector3d> samplePath(const PathProblem& pb, const WarmStart& warm, int per_geodesic) {
