@@ -1,0 +1,103 @@
+// `sinew reactions`: joint reaction loads (OpenSim JointReaction semantics) from
+// given kinematics (states or motion) and actuator forces (e.g. SO output).
+#include <CLI/CLI.hpp>
+
+#include <sinew/engine/errors.hpp>
+#include <sinew/engine/reactions_tool.hpp>
+#include <sinew/models/model.hpp>
+#include <sinew/models/storage.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+
+#include "command.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::optional<double> parseLowpass(const std::string& s) {
+  if (s == "none" || s == "off") return std::nullopt;
+  try {
+    size_t pos = 0;
+    const double v = std::stod(s, &pos);
+    if (pos == s.size() && v > 0 && std::isfinite(v)) return v;
+  } catch (const std::exception&) {
+  }
+  throw std::invalid_argument("--lowpass: expected a cutoff in Hz (> 0) or 'none', got '" + s + "'");
+}
+
+int run(int argc, char** argv) {
+  CLI::App app("Joint reaction loads (OpenSim JointReaction semantics): q, u from --states as they are or from "
+               "--motion (quintic spline derivative); accelerations from forward dynamics with gravity plus the "
+               "--forces actuator forces (muscle columns -> path tensions, reserve / coordinate columns -> "
+               "generalized forces). Writes <out>/JointReaction_ReactionLoads.sto, one row per input row.",
+               argv[0]);
+  std::string model_file, states_file, motion_file, forces_file, reserves_file, in_degrees;
+  std::string joints = "all", on = "child", in = "ground", lowpass = "none", out_dir = "sinew_reactions_results";
+  app.add_option("--model", model_file, "OpenSim model (.osim)")->required();
+  auto* st = app.add_option("--states", states_file, "states (.sto): coordinate values and speeds");
+  auto* mo = app.add_option("--motion", motion_file, "coordinates (.mot/.sto)");
+  st->excludes(mo);
+  mo->excludes(st);
+  app.add_option("--forces", forces_file, "actuator forces (.sto), e.g. <model>_StaticOptimization_force.sto");
+  app.add_option("--reserves", reserves_file, "extra CoordinateActuators naming --forces columns (.xml)");
+  app.add_option("--joints", joints, "all or j1,j2,...")->capture_default_str();
+  app.add_option("--on", on, "child|parent[,...]")->capture_default_str();
+  app.add_option("--in", in, "ground|child|parent[,...]")->capture_default_str();
+  app.add_option("--lowpass", lowpass, "motion low-pass cutoff [Hz] or 'none'")->capture_default_str();
+  app.add_option("--in-degrees", in_degrees, "yes|no: override the motion's angle unit")
+      ->check(CLI::IsMember({"yes", "no"}));
+  app.add_option("--out", out_dir, "output directory")->capture_default_str();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  if (states_file.empty() && motion_file.empty()) throw std::invalid_argument("one of --states or --motion is required");
+  if (!states_file.empty() && lowpass != "none")
+    throw std::invalid_argument("--lowpass applies to --motion only (states are used as they are)");
+
+  const sinew::models::Model model = sinew::models::readOsim(model_file);
+  sinew::engine::Engine engine(model);
+  const auto reactions = sinew::engine::resolveReactions(
+      engine, sinew::engine::parseReactionRequests(engine, joints, on, in));
+  std::vector<sinew::models::CoordinateActuator> extra;
+  if (!reserves_file.empty()) extra = sinew::models::readActuators(reserves_file, model);
+
+  sinew::engine::FrameKinematics kin;
+  if (!states_file.empty()) {
+    kin = sinew::engine::kinematicsFromStates(engine, sinew::models::readStorage(states_file));
+  } else {
+    const auto motion = sinew::models::readStorage(motion_file);
+    bool degrees;
+    if (!in_degrees.empty()) {
+      degrees = in_degrees == "yes";
+    } else if (motion.in_degrees) {
+      degrees = *motion.in_degrees;
+    } else {
+      degrees = fs::path(motion_file).extension() != ".sto";
+      std::printf("notice: %s has no inDegrees header; reading angles as %s (override with --in-degrees yes|no)\n",
+                  motion_file.c_str(), degrees ? "degrees (.mot)" : "radians (.sto)");
+    }
+    kin = sinew::engine::kinematicsFromMotion(engine, motion, degrees, parseLowpass(lowpass));
+  }
+  sinew::engine::ActuatorForces forces;
+  if (!forces_file.empty()) forces = sinew::engine::ActuatorForces(engine, sinew::models::readStorage(forces_file), extra);
+
+  const auto r = sinew::engine::runReactions(engine, kin, forces, reactions);
+  fs::create_directories(out_dir.empty() ? fs::path(".") : fs::path(out_dir));
+  const std::string path = (fs::path(out_dir) / "JointReaction_ReactionLoads.sto").string();
+  sinew::models::writeStorage(r.reactions, path);  // atomic: temp file, then rename
+  std::printf("sinew reactions: %zu frame(s), %zu reaction(s)%s -> %s\n", r.reactions.rows(), reactions.size(),
+              forces.empty() ? " (no --forces: gravity only)" : "", path.c_str());
+  return 0;
+}
+
+const bool registered = sinew::app::registerCommand(
+    {"reactions", "joint reaction loads from kinematics and actuator forces (OpenSim JointReaction)", &run});
+
+}  // namespace
