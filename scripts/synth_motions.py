@@ -11,6 +11,9 @@ The raised-cosine profiles are C-infinity smooth and start at rest
 (zero velocity at t = 0). The grid varies elbow speed (f_e), elbow range
 (e_lo..e_hi) and shoulder elevation (s_0); all values stay inside the arm26
 joint ranges (elbow 0..130 deg, shoulder -90..180 deg) -- checked below.
+Note: shoulder elevation stays <= 30 deg: above ~35 deg the NGV solver
+reports the BIClong origin inside the humeral-head ellipsoid BIClonghh
+(sinew batch then records the trial as failed).
 
 Usage: scripts/synth_motions.py [OUT_DIR]   (default data/arm26/batch)
 Writes OUT_DIR/<trial>.mot and OUT_DIR/manifest.csv (paths relative to it).
@@ -23,7 +26,7 @@ RATE_HZ = 120
 DURATION_S = 1.0
 ELBOW_SPEEDS_HZ = [0.5, 0.75, 1.0, 1.25]          # flexion cycles per second
 ELBOW_RANGES_DEG = [(10.0, 90.0), (20.0, 125.0)]  # (low, high)
-SHOULDER_BASE_DEG = [-20.0, 15.0, 50.0]           # elevation offset
+SHOULDER_BASE_DEG = [-40.0, -10.0, 15.0]          # elevation offset (see note)
 SHOULDER_AMP_DEG = 15.0
 SHOULDER_FREQ_HZ = 0.5
 ELBOW_LIMITS = (0.0, 130.0)
