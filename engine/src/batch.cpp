@@ -326,6 +326,15 @@ BatchSummary runBatch(const std::vector<BatchTrial>& trials, const BatchOptions&
   std::set<std::string> ids;
   for (const auto& t : trials)
     if (!ids.insert(t.id).second) throw InputError("batch: duplicate trial id '" + t.id + "'");
+  // Leftovers of an interrupted batch (temporary trial dirs, error notes) are removed.
+  for (const auto& e : fs::directory_iterator(out)) {
+    const std::string n = e.path().filename().string();
+    if (!n.empty() && n[0] == '.' && (n.find(".tmp-") != std::string::npos ||
+                                      (n.size() > 6 && n.compare(n.size() - 6, 6, ".error") == 0))) {
+      std::error_code ec;
+      fs::remove_all(e.path(), ec);
+    }
+  }
 
   // Shared, immutable model descriptions: one per distinct model file, read up front.
   std::map<std::string, std::shared_ptr<const models::Model>> models_by_file;
