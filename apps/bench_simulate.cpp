@@ -1,0 +1,110 @@
+// `sinew bench simulate [--json] [--quick]`: real-time factors of the forward
+// simulations of issue 7 and the share of wall time spent in wrapping:
+//   ribcage   data/scenes/ribcage.json (Scholz2015 Sec. 6.2 scene, force-driven)
+//   pendulum  data/scenes/pendulum_cylinder.json
+//   arm26     arm26.osim driven by the tutorial's SO controls (rigid tendons)
+// --quick runs 0.5 s of each. Wall times are steady-clock; the machine load of
+// the moment enters them.
+#include <sinew/engine/simulate.hpp>
+#include <sinew/engine/simulate_muscles.hpp>
+#include <sinew/models/model.hpp>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "bench.hpp"
+#include "wrap_scene.hpp"
+
+namespace {
+
+std::string dataDir() {
+  namespace fs = std::filesystem;
+  if (const char* env = std::getenv("SINEW_DATA_DIR")) return env;
+  if (fs::exists("data/scenes")) return "data";
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec)
+    for (fs::path p = exe.parent_path(); !p.empty() && p != p.root_path(); p = p.parent_path())
+      if (fs::exists(p / "data" / "scenes")) return (p / "data").string();
+  return "data";
+}
+
+nlohmann::json benchScene(const std::string& file, double end) {
+  sinew::engine::SimSceneSpec spec = sinew::engine::readSimSceneFile(file, &sinew::app::makeWrapShape);
+  if (end > 0) spec.end_time = std::min(spec.end_time, spec.start_time + end);
+  sinew::engine::SceneSystem sys(spec);
+  const sinew::engine::SimRunStats st = sinew::engine::runScene(sys, sys.initialState(), nullptr);
+  return {{"scene", file},
+          {"sim_time", st.sim_time},
+          {"wall_seconds", st.wall_seconds},
+          {"real_time_factor", st.realTimeFactor()},
+          {"steps_taken", st.steps_taken},
+          {"steps_rejected", st.error_test_failures},
+          {"wrap_solves", st.wrap.solves},
+          {"wrap_newton_iterations", st.wrap.newton_iterations},
+          {"wrap_share", st.wall_seconds > 0 ? st.wrap.seconds / st.wall_seconds : 0.0}};
+}
+
+nlohmann::json benchArm26(const std::string& data, double end) {
+  using namespace sinew;
+  const models::Model model = models::readOsim(data + "/arm26/arm26.osim");
+  engine::Engine eng(model);
+  const engine::MuscleSignals controls = engine::MuscleSignals::fromControlsXml(
+      data + "/arm26/reference-opensim-tutorial/StaticOptimization/PhysiologicalResults/"
+             "arm26_StaticOptimization_controls.xml",
+      eng.muscleNames());
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(eng.numCoordinates()), u = q, a = controls.at(0);
+  engine::MuscleForwardOptions opt;
+  opt.end_time = end;
+  const engine::MuscleForwardResult r = engine::simulateMuscleDriven(eng, controls, q, u, a, opt);
+  return {{"model", "arm26.osim"},
+          {"sim_time", end},
+          {"wall_seconds", r.wall_seconds},
+          {"real_time_factor", r.wall_seconds > 0 ? end / r.wall_seconds : 0.0},
+          {"steps", r.steps},
+          {"steps_rejected", r.rejected},
+          {"evaluations", r.evaluations}};
+}
+
+int run(int argc, char** argv) {
+  CLI::App app{"Real-time factors of the issue-7 forward simulations", "sinew bench simulate"};
+  bool json = false, quick = false;
+  app.add_flag("--json", json, "machine-readable output");
+  app.add_flag("--quick", quick, "0.5 s of simulated time per case");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  const std::string data = dataDir();
+  const double end = quick ? 0.5 : -1;
+  nlohmann::json out;
+  out["pendulum"] = benchScene(data + "/scenes/pendulum_cylinder.json", end);
+  out["ribcage"] = benchScene(data + "/scenes/ribcage.json", end);
+  out["arm26"] = benchArm26(data, quick ? 0.5 : 1.0);
+  if (json) {
+    std::printf("%s\n", out.dump(2).c_str());
+    return 0;
+  }
+  for (const char* k : {"pendulum", "ribcage"}) {
+    const auto& r = out[k];
+    std::printf("%-9s %6.3g s simulated in %7.3f s: RTF %8.3g, %d steps (%d rejected), wrapping %.1f%% of wall\n", k,
+                r["sim_time"].get<double>(), r["wall_seconds"].get<double>(), r["real_time_factor"].get<double>(),
+                r["steps_taken"].get<int>(), r["steps_rejected"].get<int>(), 100 * r["wrap_share"].get<double>());
+  }
+  const auto& a = out["arm26"];
+  std::printf("%-9s %6.3g s simulated in %7.3f s: RTF %8.3g, %d steps (%d rejected), %d RHS evaluations\n", "arm26",
+              a["sim_time"].get<double>(), a["wall_seconds"].get<double>(), a["real_time_factor"].get<double>(),
+              a["steps"].get<int>(), a["steps_rejected"].get<int>(), a["evaluations"].get<int>());
+  return 0;
+}
+
+const bool registered = sinew::app::registerBench(
+    {"simulate", "real-time factors of the forward simulations (ribcage scene, pendulum, arm26)", &run});
+
+}  // namespace

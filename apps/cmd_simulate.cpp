@@ -1,0 +1,125 @@
+// `sinew simulate SCENE.json --out DIR`: forward simulation of a force-driven
+// wrapping scene (issue 7; schema in docs/simulate.md).
+#include <sinew/engine/errors.hpp>
+#include <sinew/engine/simulate.hpp>
+#include <sinew/engine/simulate_muscles.hpp>
+#include <sinew/models/model.hpp>
+#include <sinew/models/storage.hpp>
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "command.hpp"
+#include "wrap_scene.hpp"
+
+namespace {
+
+// `sinew simulate --model M.osim --controls C.sto|C.xml ...`: muscle-driven forward dynamics.
+int runModel(const std::string& model_file, const std::string& controls_file, const std::string& initial_file,
+             double start, double end, const std::string& tendon, bool activations, bool so_model,
+             double accuracy, const std::string& out) {
+  using namespace sinew;
+  if (tendon == "elastic")
+    throw engine::InputError("--tendon elastic: elastic tendons (fibre-length states) are not implemented yet; "
+                             "use --tendon rigid");
+  if (!tendon.empty() && tendon != "rigid")
+    throw engine::InputError("--tendon: expected rigid or elastic, got '" + tendon + "'");
+  const models::Model model = models::readOsim(model_file);
+  engine::Engine eng(model);
+  const engine::MuscleSignals controls = engine::MuscleSignals::fromFile(controls_file, eng.muscleNames());
+  engine::MuscleForwardOptions opt;
+  opt.start_time = start;
+  opt.end_time = end;
+  opt.activation_dynamics = !activations;
+  opt.so_force_model = so_model;
+  if (accuracy > 0) opt.accuracy = accuracy;
+  Eigen::VectorXd q(eng.numCoordinates()), u = Eigen::VectorXd::Zero(eng.numCoordinates());
+  Eigen::VectorXd a(eng.numMuscles());
+  for (int j = 0; j < eng.numCoordinates(); ++j) q[j] = eng.assembly().coordinates()[std::size_t(j)].default_value;
+  for (int i = 0; i < eng.numMuscles(); ++i) a[i] = model.muscles[std::size_t(i)].params.default_activation;
+  if (!initial_file.empty()) engine::initialStateFromStorage(eng, models::readStorage(initial_file), start, q, u, a);
+  if (activations) a = controls.at(start);
+  const engine::MuscleForwardResult r = engine::simulateMuscleDriven(eng, controls, q, u, a, opt);
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  if (ec) throw engine::InputError(out + ": cannot create the output directory: " + ec.message());
+  models::writeStorage(r.states, (std::filesystem::path(out) / "states.sto").string());
+  std::printf("model        %s (%d coordinates, %d muscles, rigid tendons)\n", model_file.c_str(),
+              eng.numCoordinates(), eng.numMuscles());
+  std::printf("simulated    %.6g s in %.3f s wall: real-time factor %.3g\n", end - start, r.wall_seconds,
+              r.wall_seconds > 0 ? (end - start) / r.wall_seconds : 0.0);
+  std::printf("steps        %d accepted, %d rejected, %d evaluations (Dormand-Prince 5(4))\n", r.steps, r.rejected,
+              r.evaluations);
+  std::printf("energy       muscle work %.6g J, change of kinetic+gravity energy %.6g J\n", r.work, r.energy_change);
+  std::printf("output       %s/states.sto\n", out.c_str());
+  return 0;
+}
+
+int run(int argc, char** argv) {
+  CLI::App app{"Forward simulation of a wrapping scene (JSON): point masses, fixed and prescribed bodies,\n"
+               "elastic cables wrapping over NGV surfaces. Writes states.sto, cables.sto, paths.json and\n"
+               "summary.json into --out.",
+               "sinew simulate"};
+  std::string scene, out = "results/simulate";
+  double end_time = -1, accuracy = -1;
+  std::string integrator;
+  std::string model, controls, initial, tendon;
+  double start = 0;
+  bool activations = false, so_model = false;
+  app.add_option("scene", scene, "scene JSON file");
+  app.add_option("--model", model, "muscle-driven run: .osim model");
+  app.add_option("--controls", controls, "excitations: .sto (one column per muscle) or OpenSim ControlSet .xml");
+  app.add_option("--initial-states", initial, "initial q, u, activations (.sto; InitialStates or a motion)");
+  app.add_option("--start", start, "start time [s] (model run)");
+  app.add_option("--tendon", tendon, "rigid (elastic: not implemented)");
+  app.add_flag("--activations", activations, "treat the controls as activations (no activation dynamics)");
+  app.add_flag("--so-force-model", so_model,
+               "muscle force as static optimization assumes it: a*F(a=1) + passive, a unclamped");
+  app.add_option("--out", out, "output directory (default results/simulate)");
+  app.add_option("--end", end_time, "override the scene's end time [s]");
+  app.add_option("--accuracy", accuracy, "override the integrator accuracy");
+  app.add_option("--integrator", integrator, "override the integrator: rkm, rkf, rk3, verlet");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  if (!model.empty()) {
+    if (controls.empty()) throw sinew::engine::InputError("--model needs --controls");
+    return runModel(model, controls, initial, start, end_time > 0 ? end_time : start + 1.0, tendon, activations,
+                    so_model, accuracy, out == "results/simulate" ? "results/simulate-model" : out);
+  }
+  if (scene.empty()) throw sinew::engine::SimSceneError("give a scene JSON file or --model/--controls");
+  sinew::engine::SimSceneSpec spec = sinew::engine::readSimSceneFile(scene, &sinew::app::makeWrapShape);
+  if (end_time > 0) {
+    if (!(end_time > spec.start_time)) throw sinew::engine::SimSceneError("--end must be after the start time");
+    spec.end_time = end_time;
+  }
+  if (accuracy > 0) spec.integrator.accuracy = accuracy;
+  if (!integrator.empty()) spec.integrator.type = integrator;
+  if (!integrator.empty() && integrator != "rkm" && integrator != "rkf" && integrator != "rk3" && integrator != "verlet")
+    throw sinew::engine::SimSceneError("--integrator: unknown integrator '" + integrator + "' (rkm, rkf, rk3, verlet)");
+
+  sinew::engine::SceneSystem sys(spec);
+  const sinew::engine::SimRunStats st = sinew::engine::runSceneToFiles(sys, out);
+  std::printf("scene        %s\n", scene.c_str());
+  std::printf("integrator   %s, accuracy %.1e\n", spec.integrator.type.c_str(), spec.integrator.accuracy);
+  std::printf("simulated    %.6g s in %.3f s wall: real-time factor %.3g\n", st.sim_time, st.wall_seconds,
+              st.realTimeFactor());
+  std::printf("steps        %d taken, %d attempted, %d rejected (error test), %d realizations\n", st.steps_taken,
+              st.steps_attempted, st.error_test_failures, st.realizations);
+  std::printf("wrapping     %ld solves, %ld Newton iterations, %ld unconverged, %.3f s (%.1f%% of wall)\n",
+              st.wrap.solves, st.wrap.newton_iterations, st.wrap.failures, st.wrap.seconds,
+              st.wall_seconds > 0 ? 100 * st.wrap.seconds / st.wall_seconds : 0.0);
+  std::printf("output       %d frames -> %s/{states.sto, cables.sto, paths.json, summary.json}\n", st.output_frames,
+              out.c_str());
+  return 0;
+}
+
+const bool registered = sinew::app::registerCommand(
+    {"simulate", "forward simulation of a wrapping scene (JSON) with elastic cables", &run});
+
+}  // namespace
