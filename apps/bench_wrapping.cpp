@@ -372,6 +372,19 @@ void printTables(const json& j) {
 }
 
 int run(int argc, char** argv) {
+  // `sinew bench wrapping --complex ...` is the spelling of the
+  // `wrapping-complex` suite (Scholz2015 Sec. 6.2): forward the other arguments.
+  for (int i = 1; i < argc; ++i) {
+    if (std::string(argv[i]) != "--complex") continue;
+    for (const auto& suite : sinew::app::benchSuites()) {
+      if (suite.name != "wrapping-complex") continue;
+      std::string prog = "sinew bench wrapping-complex";
+      std::vector<char*> args{prog.data()};
+      for (int k = 1; k < argc; ++k)
+        if (k != i) args.push_back(argv[k]);
+      return suite.run(int(args.size()), args.data());
+    }
+  }
   Config cfg;
   CLI::App app{"Scholz2015 Sec. 6 wrapping benchmarks, weaving cylinders, Simbody CablePath comparison",
                "sinew bench wrapping"};

@@ -56,7 +56,7 @@ int run(int argc, char** argv) {
   std::string model_file = dataPath("arm26/arm26.osim");
   std::string motion_file = dataPath("arm26/arm26_InverseKinematics.mot");
   std::string reserves_file, lowpass = "6", in_degrees, out_dir = "sinew_id_results", format = "sto";
-  std::string criterion = "physiological", passive = "on", on = "child", in = "ground", joints = "all";
+  std::string criterion = "physiological", passive = "off", on = "child", in = "ground", joints = "all";
   std::optional<double> start, end;
   double exponent = 2;
   bool as_json = false, no_so = false;
@@ -72,7 +72,7 @@ int run(int argc, char** argv) {
   app.add_option("--format", format, "sto|csv")->check(CLI::IsMember({"sto", "csv"}))->capture_default_str();
   app.add_option("--criterion", criterion, "physiological|nonphysiological")
       ->check(CLI::IsMember({"physiological", "nonphysiological"}))->capture_default_str();
-  app.add_option("--passive", passive, "on|off: passive fibre force in SO")->check(CLI::IsMember({"on", "off"}));
+  app.add_option("--passive", passive, "on|off: passive fibre force in SO (default off, as OpenSim SO)")->check(CLI::IsMember({"on", "off"}));
   app.add_option("--exponent", exponent, "SO activation exponent p (>= 1)")->capture_default_str();
   app.add_flag("--no-so", no_so, "skip static optimization (reactions with zero muscle force)");
   app.add_option("--joints", joints, "reaction joints: all or j1,j2,...")->capture_default_str();

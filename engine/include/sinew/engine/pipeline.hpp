@@ -19,7 +19,7 @@ struct PipelineOptions {
   std::optional<double> start_time, end_time;
   bool run_static_optimization = true;
   bool physiological = true;                ///< force-length-velocity on (OpenSim use_muscle_physiology)
-  bool passive = true;                      ///< passive fibre force included in SO
+  bool passive = false;                     ///< passive fibre force in SO (off = OpenSim: SO overrides muscle force with a·F_active)
   double exponent = 2;                      ///< SO activation exponent
   std::vector<models::CoordinateActuator> reserves;
   std::vector<ReactionRequest> reactions{{"all", ReactionBody::Child, ReactionFrame::Ground}};
