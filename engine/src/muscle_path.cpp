@@ -234,16 +234,35 @@ void solveMusclePath(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::S
     wrapping::PathProblem& prob = ps.problems[k];
     prob.origin_G = toEigen(pA);
     prob.insertion_G = toEigen(stationG(B));
+    // An obstacle with a segment end point inside it cannot be wrapped (the
+    // path would start inside the surface): it is skipped for this frame, as
+    // OpenSim skips such a wrap, and the diagnostics say so.
+    std::vector<size_t>& used = ps.used_obstacles;
+    used.clear();
     prob.obstacles.resize(seg.obstacles.size());
+    size_t n_used = 0;
     for (size_t i = 0; i < seg.obstacles.size(); ++i) {
       const ObstacleDef& ob = def.obstacles[seg.obstacles[i]];
       const SimTK::Transform X_GS = matter.getMobilizedBody(ob.body).getBodyTransform(s) * ob.X_BS;
-      wrapping::Obstacle& o = prob.obstacles[i];
+      const Eigen::Isometry3d X_GS_e = toEigen(X_GS);
+      const Eigen::Isometry3d X_SG_e = X_GS_e.inverse();
+      if (ob.surface->signedDistance(X_SG_e * prob.origin_G) <= 0 ||
+          ob.surface->signedDistance(X_SG_e * prob.insertion_G) <= 0) {
+        ps.message += "segment " + std::to_string(k + 1) + ": end point inside wrap object '" + ob.name +
+                      "': wrap skipped; ";
+        continue;
+      }
+      wrapping::Obstacle& o = prob.obstacles[n_used++];
+      used.push_back(i);
       o.surface = ob.surface;
-      o.X_GS = toEigen(X_GS);
+      o.X_GS = X_GS_e;
       o.name = ob.name;
+      o.hint_G.reset();
       if (ob.hint_S) o.hint_G = toEigen(X_GS * *ob.hint_S);
     }
+    prob.obstacles.resize(n_used);
+    for (size_t i = 0; i < seg.obstacles.size(); ++i) ps.in_contact[seg.obstacles[i]] = false;
+    if (n_used == 0) continue;
     const wrapping::PathSolution sol = solver(prob, ps.warm[k], options);
     ps.iterations += sol.iterations;
     ps.path_error = std::max(ps.path_error, sol.path_error);
@@ -255,7 +274,7 @@ void solveMusclePath(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::S
     // Interior stations P_i, Q_i (owned by obstacle bodies); the edge P_i -> Q_i is a geodesic.
     for (size_t j = 1; j + 1 < sol.points_G.size(); ++j) {
       const int owner = sol.point_owner[j];
-      const ObstacleDef& ob = def.obstacles[seg.obstacles[owner]];
+      const ObstacleDef& ob = def.obstacles[seg.obstacles[used[size_t(owner)]]];
       const SimTK::Vec3 p_G = toSimTK(sol.points_G[j]);
       Station st;
       st.body = ob.body;
@@ -263,9 +282,9 @@ void solveMusclePath(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::S
       const bool next_is_same = j + 2 < sol.points_G.size() && sol.point_owner[j + 1] == owner;
       push(st, p_G, !next_is_same);
     }
-    for (size_t i = 0; i < seg.obstacles.size(); ++i) {
+    for (size_t i = 0; i < n_used; ++i) {
       const auto& os = sol.obstacles[i];
-      ps.in_contact[seg.obstacles[i]] = os.in_contact;
+      ps.in_contact[seg.obstacles[used[i]]] = os.in_contact;
       if (os.in_contact) ps.geodesic_length += os.geodesic_length;
     }
   }

@@ -107,6 +107,7 @@ struct MusclePathState {
   // One warm start per wrapped segment (indexed by segment).
   std::vector<wrapping::WarmStart> warm;
   std::vector<wrapping::PathProblem> problems;  // reused buffers
+  std::vector<size_t> used_obstacles;           // per solve: segment obstacles not skipped (end point inside)
 };
 
 /// Solves one path at the state's configuration (state realized to Position).
