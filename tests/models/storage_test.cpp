@@ -95,17 +95,19 @@ TEST(Storage, ReadsHeaderWithoutNameLine) {
 }
 
 TEST(Storage, EveryBundledStorageFileReads) {
-  size_t n = 0;
+  size_t n = 0, n_batch = 0;
   for (const auto& e : fs::recursive_directory_iterator(kData)) {
     const std::string ext = e.path().extension().string();
     if (ext != ".sto" && ext != ".mot") continue;
+    if (e.path().parent_path().filename() == "batch") ++n_batch;  // synthesized motions (issue 6)
     SCOPED_TRACE(e.path().string());
     const sm::Storage s = sm::readStorage(e.path().string());
     EXPECT_GE(s.rows(), 1u);
     EXPECT_FALSE(s.labels.empty());
     ++n;
   }
-  EXPECT_EQ(n, 10u);  // 4 inputs + 6 reference results
+  EXPECT_EQ(n - n_batch, 10u);  // 4 inputs + 6 reference results
+  EXPECT_GE(n_batch, 20u);      // data/arm26/batch: at least 20 synthesized motions
 }
 
 TEST(Storage, ConvertsDegreesToRadians) {
