@@ -21,7 +21,9 @@ if(SINEW_WERROR)
   add_compile_options(-Werror)
 endif()
 if(SINEW_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  # GCC 12 reports false maybe-uninitialized warnings inside libstdc++ (std::regex's
+  # std::function) under -fsanitize; they are not ours.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
