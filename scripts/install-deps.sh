@@ -5,7 +5,9 @@ set -euo pipefail
 PKGS=(build-essential cmake pkg-config
       libsimbody-dev libeigen3-dev libsundials-dev coinor-libipopt-dev
       libpugixml-dev libcli11-dev nlohmann-json3-dev libgtest-dev libgmock-dev
-      libbenchmark-dev liblapack-dev)
+      libbenchmark-dev liblapack-dev
+      python3 chromium fonts-dejavu-core libceres-dev libopenmpi-dev openmpi-bin
+      clang clang-tidy cppcheck)
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
