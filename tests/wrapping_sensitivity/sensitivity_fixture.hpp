@@ -19,14 +19,13 @@
 
 namespace sinew::wrapping::testing {
 
-/// Builds the surface of obstacle i for a given radius (sphere/cylinder) or returns
-/// the fixed surface (other shapes).
-using SurfaceFactory = std::function<std::shared_ptr<const Surface>(double radius)>;
+/// Builds the surface of obstacle i with its size `index` changed by `delta`
+/// (Radius = index 0).
+using SurfaceFactory = std::function<std::shared_ptr<const Surface>(int index, double delta)>;
 
 struct SensScene {
   PathProblem base;
   std::vector<SurfaceFactory> make;   // per obstacle
-  std::vector<double> radius;         // per obstacle (for factories)
   std::vector<CoordinateRates> coords;
   std::vector<PathParameter> params;
 };
@@ -48,9 +47,10 @@ inline PathProblem perturbed(const SensScene& sc, int p, double delta) {
       o.X_GS.linear() = R * o.X_GS.linear();
       break;
     }
-    case ParameterKind::Radius: {
+    case ParameterKind::Radius:
+    case ParameterKind::Dimension: {
       const std::size_t i = std::size_t(par.obstacle);
-      pb.obstacles[i].surface = sc.make[i](sc.radius[i] + delta);
+      pb.obstacles[i].surface = sc.make[i](par.kind == ParameterKind::Radius ? 0 : par.index, delta);
       break;
     }
   }

@@ -16,11 +16,27 @@ constexpr double kFdStep = 1e-5;   // [m] / [rad]; truncation ~h^2, round-off ~1
 constexpr double kFdTol = 1e-6;    // entry tolerance * (1 + |column|_inf)
 constexpr double kRelTarget = 1e-6;
 
-SurfaceFactory cylinderFactory() {
-  return [](double R) { return std::make_shared<const CylinderSurface>(R); };
+SurfaceFactory cylinderFactory(double R) {
+  return [R](int, double d) { return std::make_shared<const CylinderSurface>(R + d); };
 }
-SurfaceFactory sphereFactory() {
-  return [](double R) { return std::make_shared<const SphereSurface>(R); };
+SurfaceFactory sphereFactory(double R) {
+  return [R](int, double d) { return std::make_shared<const SphereSurface>(R + d); };
+}
+NumericShootOptions tightShooting() {
+  NumericShootOptions no;
+  no.rel_tol = 1e-13;
+  no.abs_tol = 1e-15;
+  return no;
+}
+SurfaceFactory ellipsoidFactory(const Eigen::Vector3d& radii) {
+  return [radii](int k, double d) {
+    return std::make_shared<const EllipsoidSurface>(radii + d * Eigen::Vector3d::Unit(k), tightShooting());
+  };
+}
+SurfaceFactory torusFactory(double R, double r) {
+  return [R, r](int k, double d) {
+    return std::make_shared<const TorusSurface>(R + (k == 0 ? d : 0.0), r + (k == 1 ? d : 0.0), tightShooting());
+  };
 }
 
 Obstacle makeObstacle(std::shared_ptr<const Surface> s, const Eigen::Vector3d& c, const Eigen::Matrix3d& R,
@@ -36,14 +52,13 @@ Obstacle makeObstacle(std::shared_ptr<const Surface> s, const Eigen::Vector3d& c
 
 SensScene cylinderScene(std::mt19937& rng) {
   SensScene sc;
-  sc.radius = {0.5};
-  sc.make = {cylinderFactory()};
+  sc.make = {cylinderFactory(0.5)};
   const Eigen::Matrix3d R = (Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()) *
                              Eigen::AngleAxisd(-0.2, Eigen::Vector3d::UnitY()))
                                 .toRotationMatrix();
   sc.base.origin_G = Eigen::Vector3d(-2.0, 0.2, -0.3);
   sc.base.insertion_G = Eigen::Vector3d(1.8, 0.1, 0.5);
-  sc.base.obstacles.push_back(makeObstacle(sc.make[0](0.5), Eigen::Vector3d(0.05, -0.1, 0.1), R,
+  sc.base.obstacles.push_back(makeObstacle(sc.make[0](0, 0.0), Eigen::Vector3d(0.05, -0.1, 0.1), R,
                                            Eigen::Vector3d(0, 1, 0), "cyl"));
   sc.coords = randomCoordinates(rng, 2, 1);
   sc.params = allParameters(1, true);
@@ -52,11 +67,10 @@ SensScene cylinderScene(std::mt19937& rng) {
 
 SensScene sphereScene(std::mt19937& rng) {
   SensScene sc;
-  sc.radius = {0.4};
-  sc.make = {sphereFactory()};
+  sc.make = {sphereFactory(0.4)};
   sc.base.origin_G = Eigen::Vector3d(-1.5, 0.1, 0.0);
   sc.base.insertion_G = Eigen::Vector3d(1.2, 0.2, 0.9);
-  sc.base.obstacles.push_back(makeObstacle(sc.make[0](0.4), Eigen::Vector3d(0.1, -0.05, 0.2),
+  sc.base.obstacles.push_back(makeObstacle(sc.make[0](0, 0.0), Eigen::Vector3d(0.1, -0.05, 0.2),
                                            Eigen::Matrix3d::Identity(), Eigen::Vector3d(0, 1, 0.3), "sph"));
   sc.coords = randomCoordinates(rng, 2, 1);
   sc.params = allParameters(1, true);
@@ -65,14 +79,13 @@ SensScene sphereScene(std::mt19937& rng) {
 
 SensScene chainScene(std::mt19937& rng) {
   SensScene sc;
-  sc.radius = {0.4, 0.35};
-  sc.make = {cylinderFactory(), sphereFactory()};
+  sc.make = {cylinderFactory(0.4), sphereFactory(0.35)};
   const Eigen::Matrix3d R = Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 0.3, 0).normalized()).toRotationMatrix();
   sc.base.origin_G = Eigen::Vector3d(-2.2, 0.0, 0.1);
   sc.base.insertion_G = Eigen::Vector3d(2.3, 0.1, 0.4);
   sc.base.obstacles.push_back(
-      makeObstacle(sc.make[0](0.4), Eigen::Vector3d(-0.8, -0.15, 0.0), R, Eigen::Vector3d(-0.8, 1, 0), "cyl"));
-  sc.base.obstacles.push_back(makeObstacle(sc.make[1](0.35), Eigen::Vector3d(0.8, 0.15, 0.2),
+      makeObstacle(sc.make[0](0, 0.0), Eigen::Vector3d(-0.8, -0.15, 0.0), R, Eigen::Vector3d(-0.8, 1, 0), "cyl"));
+  sc.base.obstacles.push_back(makeObstacle(sc.make[1](0, 0.0), Eigen::Vector3d(0.8, 0.15, 0.2),
                                            Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.8, -1, 0), "sph"));
   sc.coords = randomCoordinates(rng, 2, 2);
   sc.params = allParameters(2, true);
@@ -139,25 +152,43 @@ TEST(WrappingSensitivity, PlanarCylinderClosedForms) {
   EXPECT_NEAR(s.dmoment_arm(0, 0), s.moment_arm[0] > 0 ? 1.0 : -1.0, 1e-9);
 }
 
-// Numeric surfaces: pose and end-point parameters (rigid moves) work for any shape.
-TEST(WrappingSensitivity, EllipsoidPoseMatchesFiniteDifferences) {
+// Numeric surfaces: pose and end-point parameters are rigid moves (exact for any
+// shape); size parameters use the shoot-level central difference.
+TEST(WrappingSensitivity, EllipsoidPoseAndAxesMatchFiniteDifferences) {
   std::mt19937 rng(14);
   SensScene sc;
-  NumericShootOptions no;
-  no.rel_tol = 1e-13;
-  no.abs_tol = 1e-15;
-  auto ell = std::make_shared<const EllipsoidSurface>(Eigen::Vector3d(0.6, 0.4, 0.5), no);
-  sc.radius = {0};
-  sc.make = {[ell](double) { return ell; }};
+  const Eigen::Vector3d radii(0.6, 0.4, 0.5);
+  sc.make = {ellipsoidFactory(radii)};
   sc.base.origin_G = Eigen::Vector3d(-1.6, 0.1, 0.1);
   sc.base.insertion_G = Eigen::Vector3d(1.5, 0.15, 0.6);
-  sc.base.obstacles.push_back(makeObstacle(ell, Eigen::Vector3d(0, -0.05, 0.1),
+  sc.base.obstacles.push_back(makeObstacle(sc.make[0](0, 0.0), Eigen::Vector3d(0, -0.05, 0.1),
                                            Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()).toRotationMatrix(),
                                            Eigen::Vector3d(0, 1, 0), "ell"));
   sc.coords = randomCoordinates(rng, 2, 1);
   sc.params = allParameters(1, false);
-  const double worst = checkAgainstFd(sc, 1e-4, 1e-5, "ellipsoid pose");
-  std::printf("ellipsoid (numeric geodesics), pose + end points: worst relative error %.2e\n", worst);
+  for (int k = 0; k < 3; ++k) sc.params.push_back(PathParameter::dimension(0, k));
+  const double worst = checkAgainstFd(sc, 1e-4, 1e-5, "ellipsoid");
+  std::printf("ellipsoid (numeric geodesics), pose + end points + semi-axes: worst relative error %.2e\n", worst);
+  EXPECT_LT(worst, 1e-5);
+}
+
+TEST(WrappingSensitivity, TorusPoseAndRadiiMatchFiniteDifferences) {
+  std::mt19937 rng(17);
+  SensScene sc;
+  sc.make = {torusFactory(0.6, 0.2)};
+  // The path crosses the tube of a torus lying in the x-z plane (axis y).
+  sc.base.origin_G = Eigen::Vector3d(0.6, -1.2, -0.1);
+  sc.base.insertion_G = Eigen::Vector3d(0.55, 1.1, 0.3);
+  sc.base.obstacles.push_back(makeObstacle(sc.make[0](0, 0.0), Eigen::Vector3d(0, 0, 0.15),
+                                           Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix(),
+                                           Eigen::Vector3d(0.9, 0, 0.1), "torus"));
+  sc.coords = randomCoordinates(rng, 2, 1);
+  sc.params = allParameters(1, false);
+  for (int k = 0; k < 2; ++k) sc.params.push_back(PathParameter::dimension(0, k));
+  PathSensitivity s;
+  const double worst = checkAgainstFd(sc, 1e-4, 1e-5, "torus", &s);
+  EXPECT_EQ(s.active_contacts, 1);
+  std::printf("torus (numeric geodesics), pose + end points + radii: worst relative error %.2e\n", worst);
   EXPECT_LT(worst, 1e-5);
 }
 
@@ -209,8 +240,7 @@ TEST(WrappingSensitivity, NearLiftOff) {
   // FD-exact just before lift-off (step well below the distance to the boundary).
   SensScene sc;
   sc.base = make(y_star - 1e-3);
-  sc.radius = {R};
-  sc.make = {cylinderFactory()};
+  sc.make = {cylinderFactory(R)};
   sc.coords = coords;
   sc.params = params;
   const double worst = checkAgainstFd(sc, 1e-7, 1e-5, "near lift-off");
@@ -237,6 +267,8 @@ TEST(WrappingSensitivity, BadInputThrows) {
     EXPECT_NE(std::string(e.what()).find("r_ell"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("ellipsoid"), std::string::npos) << e.what();
   }
+  EXPECT_THROW(calcPathSensitivity(ell, warm, sc.coords, {PathParameter::dimension(0, 3)}), std::invalid_argument);
+  EXPECT_THROW(calcPathSensitivity(sc.base, warm, sc.coords, {PathParameter::dimension(0, 1)}), std::invalid_argument);
 }
 
 }  // namespace

@@ -32,6 +32,7 @@ const char* toString(ParameterKind k) {
     case ParameterKind::ObstacleTranslation: return "obstacle_translation";
     case ParameterKind::ObstacleRotation: return "obstacle_rotation";
     case ParameterKind::Radius: return "radius";
+    case ParameterKind::Dimension: return "dimension";
   }
   return "unknown";
 }
@@ -50,6 +51,9 @@ PathParameter PathParameter::rotation(int i, const Eigen::Vector3d& a, std::stri
 }
 PathParameter PathParameter::radius(int i, std::string n) {
   return {ParameterKind::Radius, i, Eigen::Vector3d::Zero(), std::move(n)};
+}
+PathParameter PathParameter::dimension(int i, int index, std::string n) {
+  return {ParameterKind::Dimension, i, Eigen::Vector3d::Zero(), std::move(n), index};
 }
 
 namespace {
@@ -91,6 +95,8 @@ void validateInput(const PathProblem& pb, const WarmStart& warm, const std::vect
         throw std::invalid_argument("calcPathSensitivity: " + paramLabel(p, j) +
                                     ": Radius needs a sphere or cylinder, got '" + s->typeName() + "'");
     }
+    if (p.kind == ParameterKind::Dimension)
+      detail::checkDimensionSupported(*pb.obstacles[std::size_t(p.obstacle)].surface, p.index, paramLabel(p, j));
   }
 }
 
@@ -198,13 +204,17 @@ PathSensitivity calcPathSensitivity(const PathProblem& pb, const WarmStart& warm
       case ParameterKind::InsertionPosition: dpts[std::size_t(npts - 1)] = par.direction_G; break;
       case ParameterKind::ObstacleTranslation:
       case ParameterKind::ObstacleRotation:
-      case ParameterKind::Radius: {
+      case ParameterKind::Radius:
+      case ParameterKind::Dimension: {
         k_var = slot[std::size_t(par.obstacle)];
         if (k_var < 0) break;  // not in contact: no explicit dependence
         const Obstacle& o = pb.obstacles[std::size_t(par.obstacle)];
         const ngv::GeodesicState& g = geos[std::size_t(k_var)];
         if (par.kind == ParameterKind::Radius) {
           detail::radiusVariation(o, g, paramLabel(par, std::size_t(p)), tv);
+        } else if (par.kind == ParameterKind::Dimension) {
+          detail::dimensionVariation(o, warm.geodesics[std::size_t(par.obstacle)], g, par.index,
+                                     paramLabel(par, std::size_t(p)), tv);
         } else {
           const bool tr = par.kind == ParameterKind::ObstacleTranslation;
           detail::rigidVariation(g, o.X_GS.translation(), tr ? par.direction_G : Vec3::Zero(),

@@ -27,4 +27,14 @@ void rigidVariation(const ngv::GeodesicState& g, const Eigen::Vector3d& o_G, con
 void radiusVariation(const Obstacle& o, const ngv::GeodesicState& g, const std::string& who,
                      TrihedronVariation& out);
 
+/// Size `index` variation of an ellipsoid (0..2 semi-axes) or torus (0 major, 1
+/// minor radius): central difference of two shoots at fixed chart coordinates
+/// (sensitivity_shape.cpp). Sphere / cylinder index 0 delegates to radiusVariation.
+/// Throws std::invalid_argument (naming `who`) for other shapes or indices.
+void dimensionVariation(const Obstacle& o, const GeodesicParams& g_S, const ngv::GeodesicState& g, int index,
+                        const std::string& who, TrihedronVariation& out);
+
+/// Throws std::invalid_argument unless dimensionVariation supports (surface, index).
+void checkDimensionSupported(const Surface& s, int index, const std::string& who);
+
 }  // namespace sinew::wrapping::detail

@@ -53,22 +53,29 @@ struct CoordinateRates {
 ///    everything fixed in S).
 ///  - ObstacleRotation: S rotates about its own origin with angular displacement
 ///    direction_G [rad] (e.g. a body-frame axis, or the axis of an Euler angle).
-///  - Radius: sphere or cylinder radius [m] (shape change, S fixed).
+///  - Radius: sphere or cylinder radius [m] (shape change, S fixed; closed form).
+///  - Dimension: size `index` of the surface [m] (S fixed): sphere / cylinder 0 =
+///    radius (closed form, as Radius); ellipsoid 0..2 = semi-axes A, B, C; torus
+///    0 = major, 1 = minor radius. Numeric surfaces: the explicit geodesic variation
+///    comes from a central difference of two single-geodesic shoots at fixed chart
+///    coordinates (accuracy ~ shooting tolerance / step); everything else is exact.
 /// For a body-frame component k of a position, pass direction_G = R_GB.col(k).
-enum class ParameterKind { OriginPosition, InsertionPosition, ObstacleTranslation, ObstacleRotation, Radius };
+enum class ParameterKind { OriginPosition, InsertionPosition, ObstacleTranslation, ObstacleRotation, Radius, Dimension };
 const char* toString(ParameterKind k);
 
 struct PathParameter {
   ParameterKind kind = ParameterKind::OriginPosition;
-  int obstacle = -1;  ///< obstacle index for Obstacle* and Radius kinds
-  Eigen::Vector3d direction_G = Eigen::Vector3d::UnitX();  ///< unused for Radius
+  int obstacle = -1;  ///< obstacle index for Obstacle*, Radius and Dimension kinds
+  Eigen::Vector3d direction_G = Eigen::Vector3d::UnitX();  ///< unused for Radius / Dimension
   std::string name;   ///< for messages / output
+  int index = 0;      ///< Dimension only: which size (see ParameterKind)
 
   static PathParameter origin(const Eigen::Vector3d& dir_G, std::string name = {});
   static PathParameter insertion(const Eigen::Vector3d& dir_G, std::string name = {});
   static PathParameter translation(int obstacle, const Eigen::Vector3d& dir_G, std::string name = {});
   static PathParameter rotation(int obstacle, const Eigen::Vector3d& axis_G, std::string name = {});
   static PathParameter radius(int obstacle, std::string name = {});
+  static PathParameter dimension(int obstacle, int index, std::string name = {});
 };
 
 struct SensitivityOptions {
@@ -96,8 +103,8 @@ struct PathSensitivity {
 /// Contacts are held fixed: at a lift-off / touch-down boundary the derivative is
 /// the one-sided derivative of the current contact set (a jump is expected there).
 /// Throws std::invalid_argument for inconsistent input (sizes, invalid warm start,
-/// bad obstacle index, Radius on a surface type other than sphere/cylinder) with a
-/// message naming the parameter / coordinate / obstacle.
+/// bad obstacle index, Radius / Dimension on an unsupported surface type or index)
+/// with a message naming the parameter / coordinate / obstacle.
 PathSensitivity calcPathSensitivity(const PathProblem& problem, const WarmStart& warm,
                                     const std::vector<CoordinateRates>& coordinates,
                                     const std::vector<PathParameter>& parameters,
