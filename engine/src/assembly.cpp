@@ -76,6 +76,13 @@ Assembly::Assembly(const models::Model& model)
 
     SimTK::MobilizedBody& parent = matter_.updMobilizedBody(info.parent_mobod);
     const SimTK::Body::Rigid rigid(massProperties(*body, file));
+    // F and M frames: the joint offset frames turned so that the mobilizer's own axis
+    // (z for Pin, x for Slider) lies along the OpenSim joint axis.
+    const auto alignMobilizerAxis = [&](const SimTK::CoordinateAxis& mobilizer_axis) {
+      const SimTK::Transform X_OJ(SimTK::Rotation(SimTK::UnitVec3(axis), mobilizer_axis));
+      info.X_PF = info.X_P_offset * X_OJ;
+      info.X_BM = info.X_B_offset * X_OJ;
+    };
     SimTK::MobilizedBodyIndex idx;
     switch (j.type) {
       case models::JointType::Weld: {
@@ -86,19 +93,13 @@ Assembly::Assembly(const models::Model& model)
         break;
       }
       case models::JointType::Pin: {
-        // Simbody's Pin rotates about z of F and M: align z with the joint axis.
-        const SimTK::Rotation R_OJ(SimTK::UnitVec3(axis), SimTK::ZAxis);
-        info.X_PF = info.X_P_offset * SimTK::Transform(R_OJ);
-        info.X_BM = info.X_B_offset * SimTK::Transform(R_OJ);
+        alignMobilizerAxis(SimTK::ZAxis);  // Simbody's Pin rotates about z of F and M
         SimTK::MobilizedBody::Pin mb(parent, info.X_PF, rigid, info.X_BM);
         idx = mb.getMobilizedBodyIndex();
         break;
       }
       case models::JointType::Slider: {
-        // Simbody's Slider translates along x of F.
-        const SimTK::Rotation R_OJ(SimTK::UnitVec3(axis), SimTK::XAxis);
-        info.X_PF = info.X_P_offset * SimTK::Transform(R_OJ);
-        info.X_BM = info.X_B_offset * SimTK::Transform(R_OJ);
+        alignMobilizerAxis(SimTK::XAxis);  // Simbody's Slider translates along x of F
         SimTK::MobilizedBody::Slider mb(parent, info.X_PF, rigid, info.X_BM);
         idx = mb.getMobilizedBodyIndex();
         break;
