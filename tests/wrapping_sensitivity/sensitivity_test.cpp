@@ -3,6 +3,7 @@
 // forms on a planar cylinder, behaviour near lift-off, bad input.
 #include "sensitivity_fixture.hpp"
 
+#include <sinew/wrapping/ngv.hpp>
 #include <sinew/wrapping/surfaces_shapes.hpp>
 
 #include <gtest/gtest.h>
@@ -120,6 +121,58 @@ TEST(WrappingSensitivity, TwoObstacleChainMatchesFiniteDifferences) {
   EXPECT_EQ(s.active_contacts, 2);
   std::printf("cylinder+sphere chain: worst relative error %.2e over %zu parameters\n", worst, sc.params.size());
   EXPECT_LT(worst, kRelTarget);
+}
+
+// d xi/d theta (forward solve, want_dxi): the contact points' total derivative
+// dP/dtheta = dP/dxi dxi/dtheta + explicit move must match FD of re-solved P_G, Q_G.
+TEST(WrappingSensitivity, NaturalVariationRatesMoveContactPoints) {
+  std::mt19937 rng(18);
+  const SensScene sc = chainScene(rng);
+  WarmStart warm;
+  ASSERT_EQ(solvePath(sc.base, warm, tightOptions()).status, SolveStatus::Converged);
+  SensitivityOptions so;
+  so.want_dxi = true;
+  const PathSensitivity s = calcPathSensitivity(sc.base, warm, sc.coords, sc.params, so);
+  ASSERT_EQ(s.dxi.rows(), 8);
+  ASSERT_EQ(s.dxi.cols(), Eigen::Index(sc.params.size()));
+  // Contact-point derivatives: dP/dxi from the NGV building blocks; the explicit
+  // moves are re-derived here from the parameter definitions (pose/end points only).
+  const auto Pgrad = [&](int p) {
+    Eigen::VectorXd d(12);
+    for (int k = 0; k < 2; ++k) {
+      ngv::GeodesicState g;
+      ngv::evalGeodesic(sc.base.obstacles[std::size_t(k)], warm.geodesics[std::size_t(k)], g);
+      Eigen::Vector3d dP = g.dP.x * s.dxi.block<4, 1>(4 * k, p);
+      Eigen::Vector3d dQ = g.dQ.x * s.dxi.block<4, 1>(4 * k, p);
+      const PathParameter& par = sc.params[std::size_t(p)];
+      if (par.obstacle == k && par.kind == ParameterKind::ObstacleTranslation) {
+        dP += par.direction_G;
+        dQ += par.direction_G;
+      }
+      const Eigen::Vector3d o = sc.base.obstacles[std::size_t(k)].X_GS.translation();
+      if (par.obstacle == k && par.kind == ParameterKind::ObstacleRotation) {
+        dP += par.direction_G.cross(g.P.x - o);
+        dQ += par.direction_G.cross(g.Q.x - o);
+      }
+      d.segment<3>(6 * k) = dP;
+      d.segment<3>(6 * k + 3) = dQ;
+    }
+    return d;
+  };
+  Eigen::MatrixXd A;
+  std::vector<int> cols;
+  for (int p = 0; p < int(sc.params.size()); ++p)
+    if (sc.params[std::size_t(p)].kind != ParameterKind::Radius) cols.push_back(p);
+  A.resize(12, Eigen::Index(cols.size()));
+  for (std::size_t c = 0; c < cols.size(); ++c) A.col(Eigen::Index(c)) = Pgrad(cols[c]);
+  const Residual f = [&](int c, double d) {
+    WarmStart w = warm;
+    const PathSolution r = solvePath(perturbed(sc, cols[std::size_t(c)], d), w, tightOptions());
+    Eigen::VectorXd y(12);
+    y << r.obstacles[0].P_G, r.obstacles[0].Q_G, r.obstacles[1].P_G, r.obstacles[1].Q_G;
+    return y;
+  };
+  expectMatchesFiniteDifference(A, f, kFdStep, kFdTol, "contact points");
 }
 
 // Planar wrap over a cylinder (axis z, O and I in z = 0): L(R) = sqrt(a^2 - R^2) +

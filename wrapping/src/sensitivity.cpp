@@ -191,17 +191,25 @@ PathSensitivity calcPathSensitivity(const PathProblem& pb, const WarmStart& warm
     }
 
   // Explicit variations per parameter: point moves, eps_theta, L_theta, rho_theta.
+  // A parameter moves at most two path points (O, I, or P_k and Q_k), which touch
+  // only the geodesics next to them: O(1) work per parameter.
   Eigen::MatrixXd eps_th = Eigen::MatrixXd::Zero(n, np), rho_th = Eigen::MatrixXd::Zero(nq, np);
   out.dlength = Eigen::RowVectorXd::Zero(np);
-  std::vector<Vec3> dpts(static_cast<std::size_t>(npts));
+  std::vector<Vec3> dpts(static_cast<std::size_t>(npts), Vec3::Zero());
   for (int p = 0; p < np; ++p) {
     const PathParameter& par = params[std::size_t(p)];
-    std::fill(dpts.begin(), dpts.end(), Vec3::Zero());
     detail::TrihedronVariation tv;
-    int k_var = -1;  // active geodesic whose trihedra move
+    int k_var = -1;       // active geodesic whose trihedra move
+    int q0 = 0, q1 = -1;  // moved points pts[q0..q1]
     switch (par.kind) {
-      case ParameterKind::OriginPosition: dpts[0] = par.direction_G; break;
-      case ParameterKind::InsertionPosition: dpts[std::size_t(npts - 1)] = par.direction_G; break;
+      case ParameterKind::OriginPosition:
+        q0 = q1 = 0;
+        dpts[0] = par.direction_G;
+        break;
+      case ParameterKind::InsertionPosition:
+        q0 = q1 = npts - 1;
+        dpts[std::size_t(q0)] = par.direction_G;
+        break;
       case ParameterKind::ObstacleTranslation:
       case ParameterKind::ObstacleRotation:
       case ParameterKind::Radius:
@@ -220,24 +228,26 @@ PathSensitivity calcPathSensitivity(const PathProblem& pb, const WarmStart& warm
           detail::rigidVariation(g, o.X_GS.translation(), tr ? par.direction_G : Vec3::Zero(),
                                  tr ? Vec3::Zero() : par.direction_G, tv);
         }
-        dpts[std::size_t(2 * k_var + 1)] = tv.xP;
-        dpts[std::size_t(2 * k_var + 2)] = tv.xQ;
+        q0 = 2 * k_var + 1;
+        q1 = q0 + 1;
+        dpts[std::size_t(q0)] = tv.xP;
+        dpts[std::size_t(q1)] = tv.xQ;
         break;
       }
     }
-    double dL = tv.dlength;  // envelope theorem: geodesic coordinates fixed
-    for (int s = 0; s <= m; ++s) {
-      const Seg& sg = seg[std::size_t(s)];
-      dL += sg.e.dot(dpts[std::size_t(2 * s + 1)] - dpts[std::size_t(2 * s)]);
+    if (q1 < q0) continue;  // obstacle not in contact: zero column
+    // L_theta (envelope theorem, geodesic coordinates fixed) and rho_theta.
+    double dL = tv.dlength;
+    for (int q = q0; q <= q1; ++q) {
+      const Seg& sg = seg[std::size_t(q / 2)];
+      dL += (q % 2 == 1 ? 1.0 : -1.0) * sg.e.dot(dpts[std::size_t(q)]);  // B_s odd, A_s even
+      for (int j = 0; j < nq; ++j) rho_th(j, p) += grad_rho[std::size_t(j)][std::size_t(q)].dot(dpts[std::size_t(q)]);
     }
     out.dlength[p] = dL;
-    for (int j = 0; j < nq; ++j) {
-      double r = 0;
-      for (int q = 0; q < npts; ++q) r += grad_rho[std::size_t(j)][std::size_t(q)].dot(dpts[std::size_t(q)]);
-      rho_th(j, p) = r;
-    }
-    // eps_theta: Eq. (14) differentiated with the explicit moves (Eqs. 59-62 for de).
-    for (int k = 0; k < m; ++k) {
+    // eps_theta: Eq. (14) differentiated with the explicit moves (Eqs. 59-62 for de),
+    // on the geodesics whose segments end at a moved point.
+    const int k_lo = std::max(0, q0 / 2 - 1), k_hi = std::min(m - 1, q1 / 2);
+    for (int k = k_lo; k <= k_hi; ++k) {
       const ngv::GeodesicState& g = geos[std::size_t(k)];
       const Seg &si = seg[std::size_t(k)], &so = seg[std::size_t(k) + 1];
       const Vec3 dei = projected(dpts[std::size_t(2 * k + 1)] - dpts[std::size_t(2 * k)], si);
@@ -248,10 +258,14 @@ PathSensitivity calcPathSensitivity(const PathProblem& pb, const WarmStart& warm
       eps_th(4 * k + 2, p) = deo.dot(g.Q.N) + (own ? so.e.dot(tv.NQ) : 0.0);
       eps_th(4 * k + 3, p) = deo.dot(g.Q.B) + (own ? so.e.dot(tv.BQ) : 0.0);
     }
+    for (int q = q0; q <= q1; ++q) dpts[std::size_t(q)].setZero();
   }
 
-  // Implicit part: J dxi/dtheta = -eps_theta, one banded LU for all parameters.
-  Eigen::MatrixXd dxi = Eigen::MatrixXd::Zero(n, np);
+  // Implicit part with one banded LU of J (LAPACK dgbtrf):
+  //   d rho/d theta = rho_theta + rho_xi dxi/dtheta,  J dxi/dtheta = -eps_theta,
+  // evaluated in adjoint form, J^T Lambda = rho_xi^T (n_q solves instead of P):
+  //   d rho/d theta = rho_theta - Lambda^T eps_theta.
+  Eigen::MatrixXd lambda = Eigen::MatrixXd::Zero(n, nq), dxi;
   out.ok = true;
   if (n > 0 && np > 0) {
     const int kl = J.lower(), ku = J.upper(), ldab = 2 * kl + ku + 1;
@@ -262,29 +276,35 @@ PathSensitivity calcPathSensitivity(const PathProblem& pb, const WarmStart& warm
     std::vector<int> ipiv(static_cast<std::size_t>(n));
     int info = 0;
     dgbtrf_(&n, &n, &kl, &ku, ab.data(), &ldab, ipiv.data(), &info);
-    if (info == 0) {
+    if (info == 0 && nq > 0) {
+      lambda = rho_xi.transpose();
+      const char trans = 'T';
+      dgbtrs_(&trans, &n, &kl, &ku, &nq, ab.data(), &ldab, ipiv.data(), lambda.data(), &n, &info);
+    }
+    if (info == 0 && opt.want_dxi) {
       dxi = -eps_th;
       const char trans = 'N';
       dgbtrs_(&trans, &n, &kl, &ku, &np, ab.data(), &ldab, ipiv.data(), dxi.data(), &n, &info);
     }
-    if (info != 0 || !dxi.allFinite()) {
+    if (info != 0 || !lambda.allFinite() || (opt.want_dxi && !dxi.allFinite())) {
       out.ok = false;
       out.message = "singular path-error Jacobian (contact at a switching boundary?): implicit term dropped";
-      dxi.setZero();
+      lambda.setZero();
+      dxi.setZero(n, np);
     }
   }
   if (!std::isfinite(L) || !rho.allFinite()) {
     out.ok = false;
     out.message = "non-finite path quantities";
   }
-  out.dmoment_arm = -(rho_th + rho_xi * dxi);
+  out.dmoment_arm = -(rho_th - lambda.transpose() * eps_th);
   if (!out.dmoment_arm.allFinite() || !out.dlength.allFinite()) {
     out.ok = false;
     out.message = "non-finite derivative (degenerate path)";
     out.dmoment_arm.setZero(nq, np);
     out.dlength.setZero(np);
   }
-  if (opt.want_dxi) out.dxi = dxi;
+  if (opt.want_dxi) out.dxi = dxi.size() ? dxi : Eigen::MatrixXd::Zero(n, np);
   return out;
 }
 

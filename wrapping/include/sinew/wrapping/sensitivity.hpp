@@ -11,7 +11,8 @@
 //  * d rho_j/dtheta: implicit differentiation of eps(xi, theta) = 0 (Eq. 16):
 //    d xi/d theta = -J^{-1} eps_theta with J the banded path-error Jacobian
 //    (Eqs. 53-62, factored once by LAPACK dgbtrf for all parameters), then
-//    d rho/d theta = rho_theta + rho_xi d xi/d theta.
+//    d rho/d theta = rho_theta + rho_xi d xi/d theta, evaluated in adjoint form
+//    (J^T Lambda = rho_xi^T: n_q triangular solve pairs, not P).
 //
 // Frames: everything in ground G. No Simbody: the caller describes each
 // generalized coordinate by the rigid velocity fields it induces on the bodies that
