@@ -15,6 +15,7 @@
 
 #include <sinew/wrapping/surfaces_numeric.hpp>
 
+#include <cmath>
 #include <string>
 
 namespace sinew::wrapping::detail {
@@ -56,6 +57,29 @@ struct OdeTolerances {
   long max_steps = 20000;
   OdeMethod method = OdeMethod::RkTable;
 };
+
+inline OdeTolerances toOdeTolerances(const NumericShootOptions& o) {
+  return OdeTolerances{o.rel_tol, o.abs_tol, o.max_steps, toOdeMethod(o.integrator)};
+}
+
+/// The start direction t_S projected into the tangent plane with normal N, normalised;
+/// throws GeodesicShootingError (naming `surface`) if it is not tangent or the length is
+/// not finite.
+inline Eigen::Vector3d tangentStart(const std::string& surface, const Eigen::Vector3d& t_S,
+                                    const Eigen::Vector3d& N, double length) {
+  const Eigen::Vector3d t = t_S - t_S.dot(N) * N;
+  if (!(t.norm() > 1e-12) || !std::isfinite(length))
+    throw GeodesicShootingError(surface +
+                                ": geodesic start direction is not tangent to the surface "
+                                "or the length is not finite");
+  return t.normalized();
+}
+
+[[noreturn]] inline void throwShootingFailed(const std::string& surface, double length,
+                                             const std::string& why) {
+  throw GeodesicShootingError(surface + ": geodesic shooting (length " +
+                              std::to_string(length) + ") failed: " + why);
+}
 
 /// Outcome of one call to CvodeRun::advance.
 enum class AdvanceStatus { Reached, Root, Failed };

@@ -150,12 +150,7 @@ void ImplicitSurface::shoot(const GeodesicParams& g, GeodesicEnds& out,
                             std::vector<Vector3d>* samples) const {
   const Vector3d p = projectToSurface(g.p_S);
   const Vector3d N = normal(p);
-  Vector3d t = g.t_S - g.t_S.dot(N) * N;
-  if (!(t.norm() > 1e-12) || !std::isfinite(g.length))
-    throw GeodesicShootingError(typeName() +
-                                ": geodesic start direction is not tangent to the surface "
-                                "or the length is not finite");
-  t.normalize();
+  const Vector3d t = detail::tangentStart(typeName(), g.t_S, N, g.length);
   out.length = g.length;
   fillImplicitEnd(*this, p, t, out.P, out.kn_P, out.tau_P, out.kn_perp_P);
   std::array<double, 10> y{p[0], p[1], p[2], t[0], t[1], t[2], 1.0, 0.0, 0.0, 1.0};
@@ -163,16 +158,14 @@ void ImplicitSurface::shoot(const GeodesicParams& g, GeodesicEnds& out,
   const double L = g.length;
   if (std::abs(L) > 0) {
     ImplicitGeodesicOde ode(*this);
-    const detail::OdeTolerances tol{options_.rel_tol, options_.abs_tol, options_.max_steps,
-                                    detail::toOdeMethod(options_.integrator)};
+    const detail::OdeTolerances tol = detail::toOdeTolerances(options_);
     detail::CvodeRun run(ode, 0.0, y.data(), L, tol);
     const int n_targets = samples != nullptr ? options_.sample_count - 1 : 1;
     for (int k = 1; k <= n_targets; ++k) {
       const double target = k == n_targets ? L : L * k / n_targets;
       double s = 0;
       if (run.advance(target, y.data(), s) == detail::AdvanceStatus::Failed)
-        throw GeodesicShootingError(typeName() + ": geodesic shooting (length " +
-                                    std::to_string(L) + ") failed: " + run.error());
+        detail::throwShootingFailed(typeName(), L, run.error());
       if (samples != nullptr) samples->push_back(Vector3d(y[0], y[1], y[2]));
     }
   } else if (samples != nullptr) {

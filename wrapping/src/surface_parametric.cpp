@@ -228,12 +228,7 @@ void ParametricSurface::shoot(const GeodesicParams& g, GeodesicEnds& out,
   SurfacePointDerivs d;
   evaluate(chart, uv[0], uv[1], d);
   FundamentalForms f = calcFundamentalForms(d);
-  Vector3d t = g.t_S - g.t_S.dot(f.normal) * f.normal;
-  if (!(t.norm() > 1e-12) || !std::isfinite(g.length))
-    throw GeodesicShootingError(typeName() +
-                                ": geodesic start direction is not tangent to the surface "
-                                "or the length is not finite");
-  t.normalize();
+  const Vector3d t = detail::tangentStart(typeName(), g.t_S, f.normal, g.length);
   Vector2d uvp = tangentComponents(d, f, t);
   out.length = g.length;
   fillEnd(d, f, uvp, out.P, out.kn_P, out.tau_P, out.kn_perp_P);
@@ -243,8 +238,7 @@ void ParametricSurface::shoot(const GeodesicParams& g, GeodesicEnds& out,
   const double L = g.length;
   if (std::abs(L) > 0) {
     ParametricGeodesicOde ode(*this, chart);
-    const detail::OdeTolerances tol{options_.rel_tol, options_.abs_tol, options_.max_steps,
-                                    detail::toOdeMethod(options_.integrator)};
+    const detail::OdeTolerances tol = detail::toOdeTolerances(options_);
     detail::CvodeRun run(ode, 0.0, y.data(), L, tol);
     const int n_targets = samples != nullptr ? options_.sample_count - 1 : 1;
     for (int k = 1; k <= n_targets; ++k) {
@@ -253,8 +247,7 @@ void ParametricSurface::shoot(const GeodesicParams& g, GeodesicEnds& out,
       for (int guard = 0;; ++guard) {
         const detail::AdvanceStatus st = run.advance(target, y.data(), s);
         if (st == detail::AdvanceStatus::Failed)
-          throw GeodesicShootingError(typeName() + ": geodesic shooting (length " +
-                                      std::to_string(L) + ") failed: " + run.error());
+          detail::throwShootingFailed(typeName(), L, run.error());
         if (st == detail::AdvanceStatus::Reached) break;
         if (guard > 1000)
           throw GeodesicShootingError(typeName() + ": too many chart switches");
