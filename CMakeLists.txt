@@ -15,6 +15,7 @@ option(SINEW_WERROR "Treat compiler warnings as errors" OFF)
 option(SINEW_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(SINEW_BUILD_TESTS "Build tests" ON)
 option(SINEW_BUILD_BENCHMARKS "Build Google Benchmark targets" ON)
+option(SINEW_FUZZ "Build only the parser libraries + libFuzzer targets (clang; fuzz/)" OFF)
 
 add_compile_options(-Wall -Wextra)
 if(SINEW_WERROR)
@@ -55,6 +56,10 @@ target_include_directories(sinew_simbody INTERFACE ${Simbody_INCLUDE_DIR})
 target_link_libraries(sinew_simbody INTERFACE ${Simbody_LIBRARIES})
 
 include(cmake/SinewHelpers.cmake)
+if(SINEW_FUZZ)  # fuzz/CMakeLists.txt: libFuzzer build, nothing else
+  add_subdirectory(fuzz)
+  return()
+endif()
 
 if(SINEW_BUILD_TESTS)
   enable_testing()

@@ -51,7 +51,7 @@ int run(int argc, char** argv) {
                "in_degrees, static_optimization (ran, failed_frames), path_failures, max_path_error, "
                "max_newton_iterations, peak_reactions {joint: max |F| [N]}, wrap_assignments, warnings, "
                "timing_s {kinematics, paths, inverse_dynamics, static_optimization, ipopt, reactions, "
-               "total, wall}, files, out",
+               "total, wall} (--json only, not in summary.json), files, out",
                argv[0]);
   std::string model_file = dataPath("arm26/arm26.osim");
   std::string motion_file = dataPath("arm26/arm26_InverseKinematics.mot");
@@ -163,7 +163,11 @@ int run(int argc, char** argv) {
                    {"total", r.timing.total}};
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   s["timing_s"]["wall"] = wall;
-  const auto files = sinew::engine::writePipelineOutputs(r, out_dir, format == "csv", s.dump(2));
+  // Timings differ from run to run: stdout (--json) only, so result files are
+  // byte-identical for identical inputs (docs/reliability.md).
+  json file_summary = s;
+  file_summary.erase("timing_s");
+  const auto files = sinew::engine::writePipelineOutputs(r, out_dir, format == "csv", file_summary.dump(2));
   s["files"] = files;
 
   if (as_json) {

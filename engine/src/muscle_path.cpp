@@ -159,7 +159,7 @@ std::vector<MusclePathDef> buildMusclePaths(const Assembly& assembly, const SimT
                          std::to_string(n_seg + 1) + ", or -1 -1)");
       // Pick the candidate the obstacle intersects or lies nearest to at the default pose.
       const SimTK::Transform X_GS = matter.getMobilizedBody(ob.body).getBodyTransform(s) * ob.X_BS;
-      int best = -1;
+      int best = a - 1;  // first candidate: stays valid even if every distance is NaN
       double best_d = std::numeric_limits<double>::infinity(), best_lambda = 0;
       for (int k = a - 1; k <= b - 2; ++k) {
         const auto& A = def.points[k];

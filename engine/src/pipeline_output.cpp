@@ -47,6 +47,7 @@ std::vector<std::string> writePipelineOutputs(const PipelineResult& r, const std
     {
       std::ofstream js(tmp / "summary.json");
       js << summary_json << "\n";
+      js.close();  // buffered bytes are written here: check after closing (disk full)
       if (!js) throw models::WriteError((tmp / "summary.json").string() + ": write failed");
     }
     names.push_back("summary.json");

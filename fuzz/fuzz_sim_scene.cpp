@@ -1,0 +1,21 @@
+// libFuzzer target: `sinew simulate` scene JSON (engine::readSimSceneFile with
+// the `sinew wrap` shape registry), parsing only (no Simbody system is built).
+#include "fuzz_common.hpp"
+
+#include "wrap_scene.hpp"
+
+#include <sinew/engine/simulate.hpp>
+
+using namespace sinew;
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const std::string path = fuzz::writeTemp(data, size, ".json");
+  engine::SimSceneSpec spec;
+  if (!fuzz::expectTypedError<engine::SimSceneError>(path, [&] {
+        spec = engine::readSimSceneFile(path, &app::makeWrapShape);
+      }))
+    return 0;
+  fuzz::require(spec.end_time > spec.start_time && spec.output_interval > 0, "bad time range accepted");
+  for (const auto& s : spec.surfaces) fuzz::require(s.surface != nullptr, "surface without geometry: " + s.name);
+  return 0;
+}

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Static checks (docs/reliability.md): cppcheck over all sources, clang-tidy
+# (.clang-tidy: bugprone-*, performance-*) over the library and app sources
+# using build-tidy/compile_commands.json. Exits non-zero on any finding.
+#   scripts/static_checks.sh            everything
+#   scripts/static_checks.sh --no-simbody   clang-tidy only on TUs that do not
+#                                       include Simbody (wrapping, muscles, models, parsers)
+set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+"$ROOT/scripts/install-deps.sh"
+cd "$ROOT"
+t0=$SECONDS
+cppcheck --quiet --std=c++17 --language=c++ --enable=warning,performance,portability \
+  --inline-suppr --suppressions-list=.cppcheck-suppressions --error-exitcode=1 -j "$JOBS" \
+  -I wrapping/include -I muscles/include -I models/include -I engine/include -I apps \
+  wrapping/src muscles/src models/src engine/src apps
+echo "cppcheck: clean ($((SECONDS - t0)) s)"
+
+t0=$SECONDS
+cmake -S "$ROOT" -B "$ROOT/build-tidy" -DSINEW_BUILD_BENCHMARKS=OFF -DSINEW_BUILD_TESTS=OFF >/dev/null
+files=(wrapping/src/*.cpp muscles/src/*.cpp models/src/*.cpp apps/wrap_scene.cpp apps/wrap_shapes_numeric.cpp
+       engine/src/batch_manifest.cpp)
+if [ "${1:-}" != "--no-simbody" ]; then
+  files=(wrapping/src/*.cpp muscles/src/*.cpp models/src/*.cpp engine/src/*.cpp apps/*.cpp)
+fi
+printf '%s\n' "${files[@]}" | xargs -P "$JOBS" -n 4 clang-tidy -p "$ROOT/build-tidy" --quiet 2>/dev/null \
+  | tee "$ROOT/build-tidy/clang-tidy.log" | grep -E "(error|warning):" && { echo "clang-tidy: findings (build-tidy/clang-tidy.log)"; exit 1; }
+echo "clang-tidy: clean on ${#files[@]} files ($((SECONDS - t0)) s)"
