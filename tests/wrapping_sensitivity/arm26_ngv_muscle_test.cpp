@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 
 using namespace sinew;
@@ -109,6 +110,37 @@ void checkMuscle(const std::string& name, const Eigen::Vector2d& qv, double h, d
 TEST(Arm26NgvMuscle, TRIlongDerivativesMatchFiniteDifferences) { checkMuscle("TRIlong", {0.3, 1.2}, 1e-6, 1e-6); }
 TEST(Arm26NgvMuscle, BRADerivativesMatchFiniteDifferences) { checkMuscle("BRA", {0.2, 0.3}, 1e-6, 1e-6); }
 TEST(Arm26NgvMuscle, BIClongDerivativesMatchFiniteDifferences) { checkMuscle("BIClong", {0.5, 1.0}, 1e-7, 1e-6); }
+
+// The least-squares block: zero residual on targets from the engine itself; after
+// moving the parameters, the residual is first-order predicted by the Jacobian.
+TEST(Arm26NgvMuscle, MomentArmFitBlock) {
+  const models::Model model = models::readOsim(kArm26);
+  engine::Engine e(model);
+  const int bra = 5;
+  ASSERT_EQ(e.muscleNames()[bra], "BRA");
+  Eigen::MatrixXd Q(6, 2), T(6, 2);
+  for (int n = 0; n < 6; ++n) {
+    Q.row(n) << 0.1 * n, 0.3 * n;
+    e.setFrame(0, Q.row(n).transpose(), Eigen::VectorXd::Zero(2));
+    T.row(n) = e.momentArms().col(bra).transpose();
+  }
+  T(0, 0) = std::nan("");  // masked row
+  const wrapping::MuscleDescription d = engine::describeNgvMuscle(model, "BRA");
+  const auto params = wrapping::allMuscleParameters(d);
+  wrapping::MuscleSensitivityEvaluator ev(d);
+  const wrapping::MomentArmFit f0 = wrapping::calcMomentArmFit(ev, Q, T, params);
+  ASSERT_TRUE(f0.ok) << f0.message;
+  EXPECT_LT(f0.cost, 1e-24);
+  EXPECT_EQ(f0.jacobian.row(0).norm(), 0.0);
+  Eigen::VectorXd dth = Eigen::VectorXd::Zero(Eigen::Index(params.size()));
+  for (Eigen::Index p = 0; p < dth.size(); ++p) dth[p] = 1e-5 * std::sin(1.0 + double(p));
+  ev.setDescription(wrapping::withMuscleParameterValues(d, params, wrapping::getMuscleParameterValues(d, params) + dth));
+  const wrapping::MomentArmFit f1 = wrapping::calcMomentArmFit(ev, Q, T, params);
+  const Eigen::VectorXd predicted = f0.residual + f0.jacobian * dth;
+  EXPECT_GT((f1.residual - f0.residual).norm(), 1e-8);
+  EXPECT_LT((f1.residual - predicted).norm(), 1e-3 * (f1.residual - f0.residual).norm());
+  EXPECT_THROW(wrapping::calcMomentArmFit(ev, Q, T.leftCols(1), params), std::invalid_argument);
+}
 
 TEST(Arm26NgvMuscle, ApplyWritesParametersBack) {
   models::Model model = models::readOsim(kArm26);

@@ -5,6 +5,7 @@
 #include <sinew/wrapping/surfaces_shapes.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -321,6 +322,33 @@ MuscleSensitivity MuscleSensitivityEvaluator::evaluate(const Eigen::VectorXd& q,
   }
   reproject_ = false;
   return out;
+}
+
+MomentArmFit calcMomentArmFit(MuscleSensitivityEvaluator& ev, const Eigen::MatrixXd& Q,
+                              const Eigen::MatrixXd& r_target, const std::vector<MuscleParameter>& params) {
+  const MuscleDescription& d = ev.description();
+  const Eigen::Index N = Q.rows(), nq = d.num_coordinates, np = Eigen::Index(params.size());
+  if (Q.cols() != nq || r_target.rows() != N || r_target.cols() != nq)
+    throw std::invalid_argument("muscle '" + d.muscle + "': configurations " + std::to_string(Q.rows()) + "x" +
+                                std::to_string(Q.cols()) + " and targets " + std::to_string(r_target.rows()) + "x" +
+                                std::to_string(r_target.cols()) + ", expected N x " + std::to_string(nq) + " both");
+  MomentArmFit fit;
+  fit.residual = Eigen::VectorXd::Zero(N * nq);
+  fit.jacobian = Eigen::MatrixXd::Zero(N * nq, np);
+  for (Eigen::Index n = 0; n < N; ++n) {
+    const MuscleSensitivity s = ev.evaluate(Q.row(n).transpose(), params);
+    if (!s.ok && fit.ok) {
+      fit.ok = false;
+      fit.message = "configuration " + std::to_string(n) + ": " + s.message;
+    }
+    for (Eigen::Index j = 0; j < nq; ++j) {
+      if (std::isnan(r_target(n, j))) continue;
+      fit.residual[n * nq + j] = r_target(n, j) - s.moment_arm[j];
+      fit.jacobian.row(n * nq + j) = -s.dmoment_arm.row(j);
+    }
+  }
+  fit.cost = fit.residual.squaredNorm();
+  return fit;
 }
 
 }  // namespace sinew::wrapping

@@ -120,6 +120,22 @@ class MuscleSensitivityEvaluator {
   bool reproject_ = false;       // description changed since the last evaluate()
 };
 
+/// Moment-arm least-squares block of one muscle over N configurations (issue 8,
+/// Eq. 1 of seed 002 with NGV paths): residual[n * n_q + j] = r_target(n, j) -
+/// r_j(q_n, theta), jacobian = d residual / d theta = -d r/d theta (N n_q x P).
+/// Rows whose target is NaN are zero in both (coordinates a muscle does not
+/// cross can be masked that way). Configurations are visited in order (warm starts).
+struct MomentArmFit {
+  bool ok = true;
+  std::string message;          ///< first problem met (configuration index named)
+  Eigen::VectorXd residual;
+  Eigen::MatrixXd jacobian;
+  double cost = 0;              ///< sum of squared residuals
+};
+/// Q: N x n_q configurations; r_target: N x n_q. Throws std::invalid_argument on size mismatch.
+MomentArmFit calcMomentArmFit(MuscleSensitivityEvaluator& evaluator, const Eigen::MatrixXd& Q,
+                              const Eigen::MatrixXd& r_target, const std::vector<MuscleParameter>& params);
+
 /// Rotation of body-fixed X-Y-Z Euler angles: R = Rx(a0) Ry(a1) Rz(a2).
 Eigen::Matrix3d bodyFixedXYZ(const Eigen::Vector3d& a);
 
