@@ -225,6 +225,39 @@ TEST(WrappingSensitivity, EllipsoidPoseAndAxesMatchFiniteDifferences) {
   EXPECT_LT(worst, 1e-5);
 }
 
+// With the default shooting tolerance (rel_tol 1e-10, what the engine uses) the
+// semi-analytic size columns (shoot-level central difference, step 1e-5 x size)
+// are compared with the tight-tolerance result validated above: the shooting
+// error is smooth in the size, so little is lost.
+TEST(WrappingSensitivity, EllipsoidAxesAtDefaultShootingTolerance) {
+  std::mt19937 rng(14);
+  const Eigen::Vector3d radii(0.6, 0.4, 0.5);
+  auto build = [&](const NumericShootOptions& no) {
+    PathProblem pb;
+    pb.origin_G = Eigen::Vector3d(-1.6, 0.1, 0.1);
+    pb.insertion_G = Eigen::Vector3d(1.5, 0.15, 0.6);
+    pb.obstacles.push_back(makeObstacle(std::make_shared<const EllipsoidSurface>(radii, no), Eigen::Vector3d(0, -0.05, 0.1),
+                                        Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()).toRotationMatrix(),
+                                        Eigen::Vector3d(0, 1, 0), "ell"));
+    return pb;
+  };
+  const std::vector<CoordinateRates> coords = randomCoordinates(rng, 2, 1);
+  std::vector<PathParameter> params;
+  for (int k = 0; k < 3; ++k) params.push_back(PathParameter::dimension(0, k));
+  Eigen::MatrixXd D[2];
+  for (int t = 0; t < 2; ++t) {
+    const PathProblem pb = build(t == 0 ? tightShooting() : NumericShootOptions{});
+    WarmStart w;
+    ASSERT_EQ(solvePath(pb, w, tightOptions()).status, SolveStatus::Converged);
+    const PathSensitivity s = calcPathSensitivity(pb, w, coords, params);
+    D[t].resize(3, 3);
+    D[t] << s.dlength, s.dmoment_arm;
+  }
+  const double rel = (D[1] - D[0]).lpNorm<Eigen::Infinity>() / D[0].lpNorm<Eigen::Infinity>();
+  std::printf("ellipsoid semi-axis columns at default shooting tolerance: relative error %.2e\n", rel);
+  EXPECT_LT(rel, 1e-6);  // measured 2.1e-8 when written
+}
+
 TEST(WrappingSensitivity, TorusPoseAndRadiiMatchFiniteDifferences) {
   std::mt19937 rng(17);
   SensScene sc;
