@@ -7,3 +7,13 @@ target_link_libraries(sinew PRIVATE sinew_engine nlohmann_json::nlohmann_json Th
 if(TARGET CLI11::CLI11)
   target_link_libraries(sinew PRIVATE CLI11::CLI11)
 endif()
+
+# `mpirun -np K sinew batch` (OpenMPI): on when MPI is found (sources in apps/mpi/, batch helper).
+find_package(MPI QUIET COMPONENTS CXX)
+option(SINEW_WITH_MPI "sinew batch across MPI ranks (mpirun -np K)" ${MPI_CXX_FOUND})
+if(SINEW_WITH_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  target_sources(sinew PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/mpi/batch_mpi.cpp)
+  target_link_libraries(sinew PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(sinew PRIVATE SINEW_WITH_MPI=1)
+endif()

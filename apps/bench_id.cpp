@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "bench.hpp"
+#include "cli_common.hpp"
 #include "sinew/engine/engine.hpp"
 #include "sinew/engine/joint_reactions.hpp"
 #include "sinew/engine/kinematics.hpp"
@@ -41,6 +42,8 @@
 #include "sinew/models/storage.hpp"
 
 namespace {
+
+using sinew::app::dataPath;
 
 namespace fs = std::filesystem;
 namespace se = sinew::engine;
@@ -62,18 +65,6 @@ double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const size_t n = v.size();
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-// Bundled data: $SINEW_DATA_DIR, ./data, or a data/ folder above the executable.
-std::string dataPath(const std::string& rel) {
-  if (const char* env = std::getenv("SINEW_DATA_DIR")) return (fs::path(env) / rel).string();
-  if (fs::exists(fs::path("data") / rel)) return (fs::path("data") / rel).string();
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec)
-    for (fs::path p = exe.parent_path(); !p.empty() && p != p.root_path(); p = p.parent_path())
-      if (fs::exists(p / "data" / rel)) return (p / "data" / rel).string();
-  return (fs::path("data") / rel).string();
 }
 
 struct RepTiming {

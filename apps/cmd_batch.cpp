@@ -6,18 +6,26 @@
 #include <sinew/engine/errors.hpp>
 
 #include <glob.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "cli_common.hpp"
+#ifdef SINEW_WITH_MPI
+#include "mpi/batch_mpi.hpp"
+#endif
 #include "command.hpp"
 
 namespace {
+
+using sinew::app::parseLowpass;
 
 std::vector<std::string> expandGlob(const std::string& pattern) {
   glob_t g{};
@@ -30,15 +38,21 @@ std::vector<std::string> expandGlob(const std::string& pattern) {
   return out;  // glob() sorts
 }
 
-std::optional<double> parseLowpass(const std::string& s) {
-  if (s == "none" || s == "off") return std::nullopt;
-  try {
-    size_t pos = 0;
-    const double v = std::stod(s, &pos);
-    if (pos == s.size() && v > 0 && std::isfinite(v)) return v;
-  } catch (const std::exception&) {
-  }
-  throw std::invalid_argument("--lowpass: expected a cutoff in Hz (> 0) or 'none', got '" + s + "'");
+volatile std::sig_atomic_t g_stop = 0;  // signal number of SIGINT/SIGTERM
+
+void onBatchStopSignal(int sig) {
+  if (g_stop == 0) g_stop = sig;
+}
+
+// SIGINT/SIGTERM stop the batch cleanly (runBatch polls g_stop); no SA_RESTART,
+// so a waiting poll() returns at once.
+void installStopHandlers() {
+  struct sigaction sa {};
+  sa.sa_handler = onBatchStopSignal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = 0;
+  ::sigaction(SIGINT, &sa, nullptr);
+  ::sigaction(SIGTERM, &sa, nullptr);
 }
 
 std::string formatSeconds(double s) {
@@ -51,16 +65,17 @@ std::string formatSeconds(double s) {
 }
 
 int run(int argc, char** argv) {
-  CLI::App app("Run the `sinew id` pipeline (ID, SO, joint reactions) over many trials on a thread pool.\n"
+  CLI::App app("Run the `sinew id` pipeline (ID, SO, joint reactions) over many trials in worker processes.\n"
                "Writes OUT/<trial>/ (the sinew id files + batch_metrics.json + input_hash.txt), "
-               "OUT/summary.csv and OUT/summary.json. Completed trials with unchanged inputs are skipped "
-               "unless --force. Exit status 2 if any trial failed.",
+               "OUT/summary.csv, OUT/summary.json and OUT/report.html. Completed trials with unchanged inputs are "
+               "skipped unless --force. Exit status 2 if any trial failed; SIGINT/SIGTERM keep finished trials, "
+               "discard running ones and exit 128+signal.",
                argv[0]);
   std::string manifest, model, motions, reserves, out, lowpass = "6", criterion = "physiological";
   std::optional<double> start, end;
   double exponent = 2;
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  bool force = false, quiet = false;
+  bool force = false, quiet = false, in_process = false, no_report = false;
   app.add_option("--manifest", manifest, "manifest CSV (trial,model,motion,reserves,start,end,lowpass,criterion,exponent)");
   app.add_option("--model", model, "model (.osim) for --motions");
   app.add_option("--motions", motions, "glob of motion files, e.g. 'dir/*.mot' (quote it)");
@@ -72,7 +87,9 @@ int run(int argc, char** argv) {
       ->check(CLI::IsMember({"physiological", "nonphysiological"}));
   app.add_option("--exponent", exponent, "SO activation exponent (--motions)")->capture_default_str();
   app.add_option("--out", out, "output directory")->required();
-  app.add_option("--jobs,-j", jobs, "worker threads")->capture_default_str();
+  app.add_option("--jobs,-j", jobs, "worker processes")->capture_default_str();
+  app.add_flag("--in-process", in_process, "run the trials one after another in this process (no workers)");
+  app.add_flag("--no-report", no_report, "do not write OUT/report.html");
   app.add_flag("--force", force, "rerun trials even if their outputs are complete and inputs unchanged");
   app.add_flag("--quiet,-q", quiet, "no progress on stderr");
   try {
@@ -103,6 +120,9 @@ int run(int argc, char** argv) {
   opt.out_dir = out;
   opt.jobs = jobs;
   opt.force = force;
+  opt.in_process = in_process;
+  opt.report = !no_report;
+  opt.stop = &g_stop;
   const bool tty = ::isatty(2);
   if (!quiet)
     opt.progress = [tty](int done, int total, int failed, int skipped, double elapsed) {
@@ -112,7 +132,28 @@ int run(int argc, char** argv) {
                    tty ? (done == total ? "\n" : "   ") : "\n");
       std::fflush(stderr);
     };
+#ifdef SINEW_WITH_MPI
+  int rank = 0;
+  const bool mpi = sinew::app::launchedByMpirun();
+  if (!mpi) installStopHandlers();  // under mpirun, mpirun handles signals
+  const auto s = mpi ? sinew::app::runBatchMpi(trials, opt, rank) : sinew::engine::runBatch(trials, opt);
+  if (rank != 0) return s.failed ? 2 : 0;  // rank 0 reports for all
+  if (mpi) jobs = 1;                         // one in-process worker per rank
+#else
+  installStopHandlers();
   const auto s = sinew::engine::runBatch(trials, opt);
+#endif
+  if (s.interrupted) {
+    int finished = 0;
+    for (const auto& t : s.trials)
+      finished += t.status != sinew::engine::TrialResult::Status::Failed ? 1 : 0;
+    std::fprintf(stderr,
+                 "\nsinew batch: interrupted by %s: %d of %zu trials complete in %s (kept), running trials "
+                 "discarded; summary and report not updated. Rerun the same command to resume.\n",
+                 s.interrupted == SIGINT ? "SIGINT" : s.interrupted == SIGTERM ? "SIGTERM" : "a signal", finished,
+                 s.trials.size(), out.c_str());
+    return 128 + s.interrupted;
+  }
 
   int flagged = 0;
   for (const auto& t : s.trials)
@@ -124,7 +165,8 @@ int run(int argc, char** argv) {
   for (const auto& t : s.trials)
     if (t.status == sinew::engine::TrialResult::Status::Failed)
       std::printf("  FAILED %s: %s\n", t.trial.id.c_str(), t.error.c_str());
-  std::printf("  summary: %s/summary.csv, %s/summary.json\n", out.c_str(), out.c_str());
+  std::printf("  summary: %s/summary.csv, %s/summary.json%s\n", out.c_str(), out.c_str(),
+              no_report ? "" : (", report: " + out + "/report.html").c_str());
   return s.failed ? 2 : 0;
 }
 

@@ -13,22 +13,14 @@
 #include <optional>
 #include <stdexcept>
 
+#include "cli_common.hpp"
 #include "command.hpp"
 
 namespace {
 
-namespace fs = std::filesystem;
+using sinew::app::parseLowpass;
 
-std::optional<double> parseLowpass(const std::string& s) {
-  if (s == "none" || s == "off") return std::nullopt;
-  try {
-    size_t pos = 0;
-    const double v = std::stod(s, &pos);
-    if (pos == s.size() && v > 0 && std::isfinite(v)) return v;
-  } catch (const std::exception&) {
-  }
-  throw std::invalid_argument("--lowpass: expected a cutoff in Hz (> 0) or 'none', got '" + s + "'");
-}
+namespace fs = std::filesystem;
 
 int run(int argc, char** argv) {
   CLI::App app("Joint reaction loads (OpenSim JointReaction semantics): q, u from --states as they are or from "

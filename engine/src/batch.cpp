@@ -1,4 +1,4 @@
-// `sinew batch` runner: manifest, input hashes, thread pool, atomic per-trial output.
+// `sinew batch` runner: input hashes, atomic per-trial output, worker processes, resume.
 #include <sinew/engine/batch.hpp>
 #include <sinew/engine/errors.hpp>
 #include <sinew/engine/pipeline.hpp>
@@ -6,14 +6,13 @@
 #include <sinew/models/storage.hpp>
 
 #include "batch_internal.hpp"
+#include "batch_workers.hpp"
 
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <cerrno>
+#include <csignal>
 
 #include <algorithm>
-#include <atomic>
 #include <cctype>
 #include <chrono>
 #include <cmath>
@@ -23,10 +22,8 @@
 #include <fstream>
 #include <map>
 #include <memory>
-#include <mutex>
 #include <set>
 #include <sstream>
-#include <thread>
 
 namespace sinew::engine {
 
@@ -136,59 +133,29 @@ TrialResult runOne(const BatchTrial& t, const models::Model& model, const fs::pa
   return res;
 }
 
-// Ipopt's MUMPS (Debian libmumps-seq) is not thread-safe: two concurrent SO
-// solves abort in DMUMPS_LOAD_INIT. With jobs > 1 each trial therefore runs in
-// a fork()ed child process (the worker thread waits for it); the child writes
-// OUT/<trial>/ atomically as in runOne and reports an error through a file.
-// The model description is read once before forking and shared copy-on-write.
-TrialResult runInChild(const BatchTrial& t, const models::Model& model, const fs::path& out, bool force) {
-  TrialResult res;
-  res.trial = t;
-  const std::string hash = trialInputHash(t);
-  const fs::path dir = out / t.id;
-  if (!force && trialComplete(dir, hash)) {
-    res.status = TrialResult::Status::Skipped;
-    batch_detail::readMetrics((dir / "batch_metrics.json").string(), res);
-    return res;
-  }
-  const fs::path err = out / ("." + t.id + ".error");
+void removeTree(const fs::path& p) {
   std::error_code ec;
-  fs::remove(err, ec);
-  std::fflush(nullptr);
-  const pid_t pid = ::fork();
-  if (pid < 0) throw InputError("batch: fork() failed for trial '" + t.id + "'");
-  if (pid == 0) {
-    int code = 0;
-    try {
-      runOne(t, model, out, true);
-    } catch (const std::exception& e) {
-      std::ofstream f(err, std::ios::binary);
-      f << e.what();
-      code = 1;
-    } catch (...) {
-      code = 1;
+  fs::remove_all(p, ec);
+}
+
+// Leftovers of an interrupted batch: temporary trial dirs (all, or only those of
+// the given worker pids) and error notes of the old fork-per-trial runner.
+void removeLeftovers(const fs::path& out, const std::vector<pid_t>* pids) {
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(out, ec)) {
+    const std::string n = e.path().filename().string();
+    if (n.empty() || n[0] != '.') continue;
+    const size_t tmp = n.find(".tmp-");
+    bool match = false;
+    if (tmp != std::string::npos) {
+      match = pids == nullptr;
+      if (pids)
+        for (pid_t pid : *pids) match = match || n.compare(tmp + 5, std::string::npos, std::to_string(pid)) == 0;
+    } else if (pids == nullptr && n.size() > 6 && n.compare(n.size() - 6, 6, ".error") == 0) {
+      match = true;
     }
-    ::_exit(code);
+    if (match) removeTree(e.path());
   }
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    std::string what;
-    if (fs::exists(err)) {
-      std::ifstream f(err, std::ios::binary);
-      std::ostringstream ss;
-      ss << f.rdbuf();
-      what = ss.str();
-      fs::remove(err, ec);
-    }
-    if (what.empty())
-      what = WIFSIGNALED(status) ? "trial process killed by signal " + std::to_string(WTERMSIG(status))
-                                 : "trial process exited with status " + std::to_string(WEXITSTATUS(status));
-    throw InputError(what);
-  }
-  batch_detail::readMetrics((dir / "batch_metrics.json").string(), res);
-  return res;
 }
 
 }  // namespace
@@ -206,17 +173,10 @@ BatchSummary runBatch(const std::vector<BatchTrial>& trials, const BatchOptions&
   std::set<std::string> ids;
   for (const auto& t : trials)
     if (!ids.insert(t.id).second) throw InputError("batch: duplicate trial id '" + t.id + "'");
-  // Leftovers of an interrupted batch (temporary trial dirs, error notes) are removed.
-  for (const auto& e : fs::directory_iterator(out)) {
-    const std::string n = e.path().filename().string();
-    if (!n.empty() && n[0] == '.' && (n.find(".tmp-") != std::string::npos ||
-                                      (n.size() > 6 && n.compare(n.size() - 6, 6, ".error") == 0))) {
-      std::error_code ec;
-      fs::remove_all(e.path(), ec);
-    }
-  }
+  if (options.remove_leftovers) removeLeftovers(out, nullptr);
 
-  // Shared, immutable model descriptions: one per distinct model file, read up front.
+  // Shared, immutable model descriptions: one per distinct model file, read up
+  // front (before any worker is forked, so workers share them copy-on-write).
   std::map<std::string, std::shared_ptr<const models::Model>> models_by_file;
   std::map<std::string, std::string> model_errors;
   for (const auto& t : trials) {
@@ -228,47 +188,111 @@ BatchSummary runBatch(const std::vector<BatchTrial>& trials, const BatchOptions&
     }
   }
 
-  const int jobs = std::max(1, std::min<int>(options.jobs, static_cast<int>(std::max<size_t>(1, trials.size()))));
   BatchSummary summary;
   summary.trials.resize(trials.size());
-  std::atomic<size_t> next{0};
-  std::mutex mu;
   int done = 0;
-  auto worker = [&] {
-    for (;;) {
-      const size_t i = next.fetch_add(1);
-      if (i >= trials.size()) return;
-      const BatchTrial& t = trials[i];
-      const auto w0 = std::chrono::steady_clock::now();
-      TrialResult res;
-      try {
-        const auto me = model_errors.find(t.model);
-        if (me != model_errors.end()) throw InputError(me->second);
-        res = jobs > 1 ? runInChild(t, *models_by_file.at(t.model), out, options.force)
-                       : runOne(t, *models_by_file.at(t.model), out, options.force);
-      } catch (const std::exception& e) {
-        res = TrialResult{};
-        res.trial = t;
-        res.status = TrialResult::Status::Failed;
-        res.error = e.what();
-      }
-      res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
-      std::lock_guard<std::mutex> lock(mu);
-      summary.trials[i] = std::move(res);
-      ++done;
-      if (summary.trials[i].status == TrialResult::Status::Failed) ++summary.failed;
-      if (summary.trials[i].status == TrialResult::Status::Skipped) ++summary.skipped;
-      if (options.progress)
-        options.progress(done, static_cast<int>(trials.size()), summary.failed, summary.skipped, elapsed());
-    }
+  auto finish = [&](size_t i, TrialResult res) {
+    summary.trials[i] = std::move(res);
+    ++done;
+    if (summary.trials[i].status == TrialResult::Status::Failed) ++summary.failed;
+    if (summary.trials[i].status == TrialResult::Status::Skipped) ++summary.skipped;
+    if (options.progress)
+      options.progress(done, static_cast<int>(trials.size()), summary.failed, summary.skipped, elapsed());
   };
-  std::vector<std::thread> pool;
-  for (int k = 1; k < jobs; ++k) pool.emplace_back(worker);
-  worker();
-  for (auto& th : pool) th.join();
+  auto failed = [&](size_t i, const std::string& what) {
+    TrialResult r;
+    r.trial = trials[i];
+    r.status = TrialResult::Status::Failed;
+    r.error = what;
+    return r;
+  };
+
+  // Decide per trial in the parent: model error, unchanged (skip) or to run.
+  std::vector<size_t> todo;
+  for (size_t i = 0; i < trials.size(); ++i) {
+    const BatchTrial& t = trials[i];
+    try {
+      const auto me = model_errors.find(t.model);
+      if (me != model_errors.end()) throw InputError(me->second);
+      const fs::path dir = out / t.id;
+      if (!options.force && trialComplete(dir, trialInputHash(t))) {
+        TrialResult r;
+        r.trial = t;
+        r.status = TrialResult::Status::Skipped;
+        batch_detail::readMetrics((dir / "batch_metrics.json").string(), r);
+        finish(i, std::move(r));
+      } else {
+        todo.push_back(i);
+      }
+    } catch (const std::exception& e) {
+      finish(i, failed(i, e.what()));
+    }
+  }
+  const volatile std::sig_atomic_t* stop = options.stop;
+  auto stopped = [&] { return stop && *stop; };
+
+  if (options.in_process) {
+    // Sequential in this process (MPI ranks, debugging); stops between trials.
+    for (size_t i : todo) {
+      if (stopped()) break;
+      const auto w0 = std::chrono::steady_clock::now();
+      TrialResult r;
+      try {
+        r = runOne(trials[i], *models_by_file.at(trials[i].model), out, true);
+      } catch (const std::exception& e) {
+        r = failed(i, e.what());
+      }
+      r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+      finish(i, std::move(r));
+    }
+  } else if (!todo.empty()) {
+    // Persistent worker processes (MUMPS is not thread-safe; see batch_workers.hpp).
+    const int jobs = std::max(1, std::min<int>(options.jobs, static_cast<int>(todo.size())));
+    batch_detail::WorkerPool pool(jobs, [&](size_t i) {
+      runOne(trials[i], *models_by_file.at(trials[i].model), out, true);
+    });
+    size_t next = 0;
+    while (next < todo.size() || pool.busyWorkers() > 0) {
+      while (next < todo.size() && pool.idleWorkers() > 0 && !stopped()) pool.submit(todo[next++]);
+      batch_detail::WorkerReport rep;
+      if (!pool.next(rep, stop)) {
+        // Interrupted: running trials are discarded (their temporary dirs removed).
+        const std::vector<pid_t> busy = pool.killAll();
+        removeLeftovers(out, &busy);
+        break;
+      }
+      TrialResult r;
+      if (rep.ok) {
+        try {
+          r.trial = trials[rep.index];
+          batch_detail::readMetrics((out / trials[rep.index].id / "batch_metrics.json").string(), r);
+        } catch (const std::exception& e) {
+          r = failed(rep.index, e.what());
+        }
+      } else {
+        r = failed(rep.index, rep.error);
+      }
+      r.wall_s = rep.wall_s;
+      r.cpu_s = rep.cpu_s;
+      finish(rep.index, std::move(r));
+    }
+  }
   summary.wall_s = elapsed();
-  writeBatchSummary(summary, out.string());
+  if (stopped() && done < static_cast<int>(trials.size())) {
+    summary.interrupted = static_cast<int>(*stop);
+    for (size_t i = 0; i < trials.size(); ++i)
+      if (summary.trials[i].trial.id.empty()) summary.trials[i] = failed(i, "not run (interrupted)");
+    return summary;  // summary files and report are left as they were
+  }
+  if (options.write_summary) {
+    writeBatchSummary(summary, out.string());
+    if (options.report) writeBatchReport(out.string());
+  }
   return summary;
+}
+
+void readTrialMetrics(const std::string& out_dir, TrialResult& r) {
+  batch_detail::readMetrics((fs::path(out_dir) / r.trial.id / "batch_metrics.json").string(), r);
 }
 
 }  // namespace sinew::engine

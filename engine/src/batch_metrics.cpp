@@ -222,7 +222,7 @@ void writeBatchSummary(const BatchSummary& s, const std::string& dir) {
   for (const auto& t : s.trials) {
     json jt = {{"trial", t.trial.id},        {"status", statusName(t.status)}, {"model", t.trial.model},
                {"motion", t.trial.motion},   {"frames", t.frames},             {"so_failures", t.so_failures},
-               {"path_failures", t.path_failures}, {"wall_s", t.wall_s}};
+               {"path_failures", t.path_failures}, {"wall_s", t.wall_s}, {"cpu_s", t.cpu_s}};
     if (!t.error.empty()) jt["error"] = t.error;
     jt["joints"] = json::parse(batch_detail::metricsJson(t)).at("joints");
     js["trials"].push_back(jt);

@@ -66,19 +66,27 @@ class BatchTest : public ::testing::Test {
   fs::path root_;
 };
 
+// jobs = 0: in-process (no worker processes).
 BatchSummary run(const std::vector<BatchTrial>& t, const fs::path& out, int jobs, bool force = false) {
   BatchOptions o;
   o.out_dir = out.string();
-  o.jobs = jobs;
+  o.jobs = std::max(1, jobs);
+  o.in_process = jobs == 0;
   o.force = force;
   return runBatch(t, o);
 }
 
+size_t count(const std::string& hay, const std::string& needle) {
+  size_t n = 0;
+  for (size_t p = hay.find(needle); p != std::string::npos; p = hay.find(needle, p + 1)) ++n;
+  return n;
+}
+
 }  // namespace
 
-TEST_F(BatchTest, OneAndTwoJobsGiveByteIdenticalTrialFiles) {
+TEST_F(BatchTest, InProcessAndTwoWorkersGiveByteIdenticalTrialFiles) {
   const auto trials = smallTrials();
-  const auto s1 = run(trials, root_ / "j1", 1);
+  const auto s1 = run(trials, root_ / "j1", 0);
   const auto s2 = run(trials, root_ / "j2", 2);
   ASSERT_EQ(s1.failed, 0) << s1.trials[0].error;
   ASSERT_EQ(s2.failed, 0);
@@ -87,7 +95,7 @@ TEST_F(BatchTest, OneAndTwoJobsGiveByteIdenticalTrialFiles) {
   ASSERT_EQ(f1.size(), f2.size());
   for (const auto& [name, bytes] : f1) {
     ASSERT_TRUE(f2.count(name)) << name;
-    EXPECT_TRUE(bytes == f2.at(name)) << name << " differs between --jobs 1 and --jobs 2";
+    EXPECT_TRUE(bytes == f2.at(name)) << name << " differs between in-process and 2 worker processes";
   }
   // Metrics are physical: elbow reaction positive, peak >= mean, weight = forearm+hand.
   const auto model = sinew::models::readOsim(kData + "/arm26/arm26.osim");
@@ -108,6 +116,24 @@ TEST_F(BatchTest, OneAndTwoJobsGiveByteIdenticalTrialFiles) {
   EXPECT_TRUE(saw_elbow);
   EXPECT_TRUE(fs::exists(root_ / "j1" / "summary.csv"));
   EXPECT_TRUE(fs::exists(root_ / "j1" / "summary.json"));
+  // Worker processes report their CPU time; the in-process run does not measure it.
+  for (const auto& t : s2.trials) EXPECT_GT(t.cpu_s, 0) << t.trial.id;
+
+  // The report: per reaction 4 time charts (|F|, Fx, Fy, Fz), one bar chart, one
+  // activation chart per arm26 muscle (6), one moment-arm chart per coordinate (2).
+  const std::string html = slurp(root_ / "j2" / "report.html");
+  const size_t reactions = s2.trials[0].joints.size();
+  ASSERT_GE(reactions, 2u);
+  EXPECT_EQ(count(html, "data-kind=\"reaction\""), 4 * reactions);
+  EXPECT_EQ(count(html, "data-kind=\"peak\""), 1u);
+  EXPECT_EQ(count(html, "data-kind=\"activation\""), 6u);
+  EXPECT_EQ(count(html, "data-kind=\"momentarm\""), 2u);
+  EXPECT_EQ(html.find("NaN"), std::string::npos);
+  EXPECT_EQ(html.find("http://"), html.find("http://www.w3.org/2000/svg"));  // only the SVG namespace
+  EXPECT_EQ(html.find("https://"), std::string::npos);
+  // `sinew report` regenerates the same bytes from the files.
+  const std::string again = (fs::remove(root_ / "j2" / "report.html"), writeBatchReport((root_ / "j2").string()));
+  EXPECT_EQ(slurp(again), html);
 }
 
 TEST_F(BatchTest, BadTrialIsRecordedAndOthersSucceed) {

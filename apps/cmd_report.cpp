@@ -1,0 +1,32 @@
+// `sinew report DIR`: regenerates DIR/report.html from the results of a `sinew batch` run.
+#include <CLI/CLI.hpp>
+
+#include <sinew/engine/batch.hpp>
+
+#include <cstdio>
+#include <string>
+
+#include "command.hpp"
+
+namespace {
+
+int run(int argc, char** argv) {
+  CLI::App app("Regenerate OUT/report.html (self-contained HTML + SVG charts) from the outputs of `sinew batch` "
+               "in OUT (summary.json and the per-trial tables); nothing is recomputed.",
+               argv[0]);
+  std::string dir;
+  app.add_option("DIR", dir, "output directory of sinew batch (holds summary.json)")->required();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  const std::string path = sinew::engine::writeBatchReport(dir);
+  std::printf("sinew report: wrote %s\n", path.c_str());
+  return 0;
+}
+
+const bool registered = sinew::app::registerCommand(
+    {"report", "regenerate OUT/report.html of a sinew batch run from its existing results", &run});
+
+}  // namespace
