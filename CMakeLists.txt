@@ -37,6 +37,8 @@ find_package(CLI11 CONFIG QUIET)
 find_package(Simbody REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 find_package(LAPACK REQUIRED)
+# Ceres Solver (Debian libceres-dev 2.1): muscle-path calibration least squares.
+find_package(Ceres REQUIRED)
 
 # SUNDIALS (CVODE) from Debian: plain library files.
 find_library(SUNDIALS_CVODE_LIB sundials_cvode REQUIRED)
@@ -73,6 +75,7 @@ add_subdirectory(wrapping)
 add_subdirectory(muscles)
 add_subdirectory(models)
 add_subdirectory(engine)
+add_subdirectory(calibration)
 add_subdirectory(apps)
 if(SINEW_BUILD_TESTS)
   add_subdirectory(tests)

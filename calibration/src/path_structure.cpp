@@ -1,0 +1,257 @@
+// Parameter structures per muscle (see path_structure.hpp).
+#include <sinew/calibration/path_structure.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+#include <stdexcept>
+
+namespace sinew::calibration {
+
+namespace {
+
+constexpr double kAnchorBoundMm = 30.0;   // Chen2025 §II-C: origin/insertion within +-30 mm
+constexpr double kMinRadiusMm = 0.5;      // R in R+ (Chen2025 §II-A); keeps the tangent formulas regular
+constexpr double kMaxRadiusMm = 500.0;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+Eigen::Vector3d toE(const models::Vec3& v) { return {v[0], v[1], v[2]}; }
+
+void addAnchorParams(MusclePath& mp, AnchorDef& a, const Eigen::Vector3d& loc_m) {
+  a.param = mp.dim;
+  const char* ax[3] = {".x", ".y", ".z"};
+  for (int k = 0; k < 3; ++k) {
+    mp.param_names.push_back(a.name + ax[k]);
+    mp.p_initial[mp.dim + k] = 1e3 * loc_m[k];
+    mp.lower.push_back(a.bounded ? 1e3 * loc_m[k] - kAnchorBoundMm : -kInf);
+    mp.upper.push_back(a.bounded ? 1e3 * loc_m[k] + kAnchorBoundMm : kInf);
+  }
+  mp.dim += 3;
+}
+
+void addCylinderParams(MusclePath& mp, CylinderDef& c, double R_m, const Eigen::Vector3d& centre_m, double alpha,
+                       double beta) {
+  c.param = mp.dim;
+  const char* nm[6] = {".R", ".cx", ".cy", ".cz", ".alpha", ".beta"};
+  const double v[6] = {1e3 * R_m, 1e3 * centre_m[0], 1e3 * centre_m[1], 1e3 * centre_m[2], alpha, beta};
+  for (int k = 0; k < 6; ++k) {
+    mp.param_names.push_back(c.name + nm[k]);
+    mp.p_initial[mp.dim + k] = v[k];
+    mp.lower.push_back(k == 0 ? kMinRadiusMm : -kInf);
+    mp.upper.push_back(k == 0 ? kMaxRadiusMm : kInf);
+  }
+  mp.dim += 6;
+}
+
+// Distance from x to the segment a-b.
+double pointSegmentDistance(const Eigen::Vector3d& x, const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const Eigen::Vector3d d = b - a;
+  const double t = std::clamp(d.squaredNorm() > 0 ? (x - a).dot(d) / d.squaredNorm() : 0.0, 0.0, 1.0);
+  return (a + t * d - x).norm();
+}
+
+}  // namespace
+
+StructureKind parseStructureKind(const std::string& s) {
+  if (s == "original") return StructureKind::Original;
+  if (s == "modified") return StructureKind::Modified;
+  if (s == "single-cylinder") return StructureKind::SingleCylinder;
+  if (s == "double-cylinder") return StructureKind::DoubleCylinder;
+  throw std::invalid_argument("--structure: expected original, modified, single-cylinder or double-cylinder, got '" +
+                              s + "'");
+}
+
+const char* toString(StructureKind k) {
+  switch (k) {
+    case StructureKind::Original: return "original";
+    case StructureKind::Modified: return "modified";
+    case StructureKind::SingleCylinder: return "single-cylinder";
+    case StructureKind::DoubleCylinder: return "double-cylinder";
+  }
+  return "?";
+}
+
+Eigen::Vector3d cylinderAxis(double alpha, double beta) {
+  return {std::sin(beta), -std::sin(alpha) * std::cos(beta), std::cos(alpha) * std::cos(beta)};
+}
+
+MusclePath buildMusclePath(const models::Model& model, const Chain& chain, const std::string& name,
+                           StructureKind kind, const std::map<std::string, int>& segment_of_wrap) {
+  const models::Muscle* m = model.findMuscle(name);
+  const std::string who = (model.source_file.empty() ? model.name : model.source_file) + ": muscle '" + name + "'";
+  if (!m) throw std::invalid_argument(who + ": not in the model");
+  if (m->path.size() < 2) throw std::invalid_argument(who + ": a path needs at least 2 points");
+  const int np = static_cast<int>(m->path.size()), nseg = np - 1;
+  std::vector<int> body(np);
+  for (int i = 0; i < np; ++i) {
+    body[i] = chain.bodyIndex(m->path[i].body);
+    if (body[i] < 0) throw std::invalid_argument(who + ": path point " + std::to_string(i + 1) + ": unknown body '" +
+                                                 m->path[i].body + "'");
+  }
+  const ChainPose pose0 = chain.calcPose(chain.defaultQ());
+  auto pointG = [&](int b, const Eigen::Vector3d& p) -> Eigen::Vector3d { return pose0.R_GB[b] * p + pose0.p_GB[b]; };
+  auto toBody = [&](int b, const Eigen::Vector3d& pG) -> Eigen::Vector3d {
+    return pose0.R_GB[b].transpose() * (pG - pose0.p_GB[b]);
+  };
+
+  MusclePath mp;
+  mp.muscle = name;
+  mp.kind = kind;
+  mp.p_initial = Eigen::VectorXd::Zero(np * 3 + 6 * (static_cast<int>(m->wraps.size()) + 2));
+  std::set<int> coords;
+
+  if (kind == StructureKind::Original) {
+    // Obstacles per segment (engine assignment, else range, else nearest at the default pose).
+    std::vector<std::vector<const models::WrapObject*>> seg_obst(nseg);
+    for (const auto& pw : m->wraps) {
+      const models::WrapObject* w = model.findWrapObject(pw.wrap_object);
+      if (!w) throw std::invalid_argument(who + ": PathWrap '" + pw.name + "': unknown wrap object '" + pw.wrap_object + "'");
+      if (!w->active) continue;
+      int seg = -1;
+      if (auto it = segment_of_wrap.find(pw.name); it != segment_of_wrap.end()) seg = it->second;
+      else if (pw.range[0] > 0 && pw.range[1] == pw.range[0] + 1) seg = pw.range[0] - 1;
+      else {
+        const int wb = chain.bodyIndex(w->body);
+        if (wb < 0) throw std::invalid_argument(who + ": wrap object '" + w->name + "': unknown body '" + w->body + "'");
+        const Eigen::Vector3d c = pointG(wb, toE(w->translation));
+        double best = kInf;
+        for (int k = 0; k < nseg; ++k) {
+          const double d = pointSegmentDistance(c, pointG(body[k], toE(m->path[k].location)),
+                                                pointG(body[k + 1], toE(m->path[k + 1].location)));
+          if (d < best) best = d, seg = k;
+        }
+      }
+      if (seg < 0 || seg >= nseg) throw std::invalid_argument(who + ": PathWrap '" + pw.name + "': bad segment");
+      if (w->shape == models::WrapShape::Torus)
+        throw std::invalid_argument(who + ": wrap object '" + w->name + "': WrapTorus has no obstacle-set form");
+      seg_obst[seg].push_back(w);
+    }
+    // A segment whose end points and obstacles are rigidly connected has a constant
+    // length: it adds nothing to any moment arm and its points are left fixed.
+    std::vector<int> anchor_of(np, -1);
+    for (int k = 0; k < nseg; ++k) {
+      bool active = !chain.rigidlyConnected(body[k], body[k + 1]);
+      for (const auto* w : seg_obst[k]) active = active || !chain.rigidlyConnected(body[k], chain.bodyIndex(w->body));
+      if (!active) {
+        if (!seg_obst[k].empty())
+          mp.notes.push_back("segment " + std::to_string(k + 1) + "-" + std::to_string(k + 2) +
+                             " is rigid (constant length): its wrap objects are not calibrated");
+        continue;
+      }
+      if (seg_obst[k].size() > 2)
+        throw std::invalid_argument(who + ": segment " + std::to_string(k + 1) + "-" + std::to_string(k + 2) + " has " +
+                                    std::to_string(seg_obst[k].size()) + " obstacles (the obstacle-set forms take 1 or 2)");
+      SegmentDef sd;
+      for (int e : {k, k + 1}) {
+        if (anchor_of[e] < 0) {
+          AnchorDef a;
+          a.name = name + "-P" + std::to_string(e + 1);
+          a.body = body[e];
+          a.model_point = e;
+          a.bounded = (e == 0 || e == np - 1);
+          anchor_of[e] = static_cast<int>(mp.anchors.size());
+          addAnchorParams(mp, a, toE(m->path[e].location));
+          mp.anchors.push_back(a);
+        }
+      }
+      sd.anchor_a = anchor_of[k];
+      sd.anchor_b = anchor_of[k + 1];
+      for (const auto* w : seg_obst[k]) {
+        CylinderDef c;
+        c.name = w->name + "_" + name;
+        c.body = chain.bodyIndex(w->body);
+        c.source = w->name;
+        c.segment_first_point = k + 1;
+        const Eigen::Matrix3d Rw = bodyFixedXYZ(toE(w->xyz_body_rotation));
+        Eigen::Vector3d axis = Rw.col(2);
+        double R = w->radius;
+        if (w->shape == models::WrapShape::Ellipsoid) {
+          int big = 0;
+          for (int i = 1; i < 3; ++i)
+            if (w->dimensions[i] > w->dimensions[big]) big = i;
+          axis = Rw.col(big);
+          R = 0.5 * (w->dimensions[(big + 1) % 3] + w->dimensions[(big + 2) % 3]);
+          mp.notes.push_back("WrapEllipsoid '" + w->name + "' replaced by a cylinder along its longest semi-axis "
+                             "(the obstacle-set forms are cylinders): the reference path is not reproducible exactly");
+        } else if (w->shape == models::WrapShape::Sphere) {
+          mp.notes.push_back("WrapSphere '" + w->name + "' replaced by a cylinder of the same radius");
+        }
+        const double beta = std::asin(std::clamp(axis[0], -1.0, 1.0));
+        const double alpha = std::atan2(-axis[1], axis[2]);
+        if (c.body < 0) throw std::invalid_argument(who + ": wrap object '" + w->name + "': unknown body '" + w->body + "'");
+        addCylinderParams(mp, c, R, toE(w->translation), alpha, beta);
+        sd.cylinders.push_back(static_cast<int>(mp.cylinders.size()));
+        mp.cylinders.push_back(c);
+      }
+      // Obstacles of one segment in their order along it at the default pose.
+      if (sd.cylinders.size() == 2) {
+        const Eigen::Vector3d a = pointG(body[k], toE(m->path[k].location));
+        auto along = [&](int ci) {
+          const auto& c = mp.cylinders[ci];
+          return (pointG(c.body, mp.p_initial.segment<3>(c.param + 1) * 1e-3) - a).norm();
+        };
+        if (along(sd.cylinders[1]) < along(sd.cylinders[0])) std::swap(sd.cylinders[0], sd.cylinders[1]);
+      }
+      mp.segments.push_back(sd);
+    }
+    mp.has_reference = true;
+    for (int i = 0; i < np; ++i)
+      if (anchor_of[i] < 0 && i > 0 && i < np - 1)
+        mp.notes.push_back("path point " + std::to_string(i + 1) + " only joins rigidly connected points: kept fixed");
+  } else {
+    // Origin, insertion, cylinders at the crossed joints (Chen2025 §II-C, modified structure).
+    AnchorDef o, s;
+    o.name = name + "-origin";
+    o.body = body[0];
+    o.model_point = 0;
+    o.bounded = true;
+    s.name = name + "-insertion";
+    s.body = body[np - 1];
+    s.model_point = np - 1;
+    s.bounded = true;
+    addAnchorParams(mp, o, toE(m->path[0].location));
+    addAnchorParams(mp, s, toE(m->path[np - 1].location));
+    mp.anchors = {o, s};
+    const std::vector<int> crossed = chain.coordinatesBetween(body[0], body[np - 1]);
+    if (crossed.empty()) throw std::invalid_argument(who + ": origin and insertion are rigidly connected (no moment arm)");
+    std::vector<int> cyl_bodies;
+    if (kind == StructureKind::Modified)
+      for (int c : crossed) cyl_bodies.push_back(chain.parentBodyOf(c));
+    else if (kind == StructureKind::SingleCylinder)
+      cyl_bodies.push_back(chain.parentBodyOf(crossed.back()));
+    else
+      cyl_bodies = {chain.parentBodyOf(crossed.front()), chain.parentBodyOf(crossed.back())};
+    if (cyl_bodies.size() > 2) {
+      cyl_bodies = {cyl_bodies.front(), cyl_bodies.back()};
+      mp.notes.push_back("more than two crossed joints: cylinders at the first and last only");
+    }
+    SegmentDef sd;
+    sd.anchor_a = 0;
+    sd.anchor_b = 1;
+    const Eigen::Vector3d a = pointG(o.body, toE(m->path[0].location));
+    const Eigen::Vector3d b = pointG(s.body, toE(m->path[np - 1].location));
+    for (size_t i = 0; i < cyl_bodies.size(); ++i) {
+      CylinderDef c;
+      c.body = cyl_bodies[i];
+      c.name = "cyl" + std::to_string(i + 1) + "_" + name;
+      c.segment_first_point = 1;
+      const double lambda = (i + 1.0) / (cyl_bodies.size() + 1.0);
+      addCylinderParams(mp, c, 0.015, toBody(c.body, a + lambda * (b - a)), 0, 0);
+      sd.cylinders.push_back(static_cast<int>(mp.cylinders.size()));
+      mp.cylinders.push_back(c);
+    }
+    mp.segments.push_back(sd);
+  }
+  for (const auto& sd : mp.segments) {
+    for (int c : chain.coordinatesBetween(mp.anchors[sd.anchor_a].body, mp.anchors[sd.anchor_b].body)) coords.insert(c);
+    for (int ci : sd.cylinders)
+      for (int c : chain.coordinatesBetween(mp.anchors[sd.anchor_a].body, mp.cylinders[ci].body)) coords.insert(c);
+  }
+  mp.coordinates.assign(coords.begin(), coords.end());
+  mp.p_initial.conservativeResize(mp.dim);
+  if (mp.has_reference) mp.p_reference = mp.p_initial;
+  return mp;
+}
+
+}  // namespace sinew::calibration

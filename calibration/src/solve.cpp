@@ -1,0 +1,127 @@
+// One local least-squares solve with Ceres (see calibrate.hpp).
+#include <sinew/calibration/calibrate.hpp>
+
+#include <ceres/ceres.h>
+#include <ceres/dynamic_numeric_diff_cost_function.h>
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <memory>
+
+namespace sinew::calibration {
+
+namespace {
+
+bool allFinite(const double* x, size_t n) {
+  for (size_t i = 0; i < n; ++i)
+    if (!std::isfinite(x[i])) return false;
+  return true;
+}
+
+// Exact Jacobian (Jets): one evaluation per call, counted as one function evaluation.
+class AnalyticCost final : public ceres::CostFunction {
+ public:
+  AnalyticCost(const MuscleProblem& prob, long* count) : prob_(prob), count_(count) {
+    set_num_residuals(static_cast<int>(prob.poses.size() * prob.path->coordinates.size()));
+    mutable_parameter_block_sizes()->push_back(prob.path->dim);
+  }
+  bool Evaluate(double const* const* params, double* res, double** jac) const override {
+    ++*count_;
+    evalResiduals(prob_, params[0], res, jac ? jac[0] : nullptr);
+    const size_t m = static_cast<size_t>(num_residuals());
+    return allFinite(res, m) && (!jac || !jac[0] || allFinite(jac[0], m * static_cast<size_t>(prob_.path->dim)));
+  }
+
+ private:
+  const MuscleProblem& prob_;
+  long* count_;
+};
+
+// Residuals only; Ceres forms the forward-difference Jacobian (dim + 1 calls).
+struct NumericFunctor {
+  const MuscleProblem* prob;
+  long* count;
+  bool operator()(double const* const* params, double* res) const {
+    ++*count;
+    evalResiduals(*prob, params[0], res, nullptr);
+    return allFinite(res, prob->poses.size() * prob->path->coordinates.size());
+  }
+};
+
+class HistoryCallback final : public ceres::IterationCallback {
+ public:
+  HistoryCallback(std::vector<IterationRecord>* out, const long* count) : out_(out), count_(count) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
+    out_->push_back({s.iteration, 2.0 * s.cost, *count_, s.cumulative_time_in_seconds});
+    return ceres::SOLVER_CONTINUE;
+  }
+
+ private:
+  std::vector<IterationRecord>* out_;
+  const long* count_;
+};
+
+}  // namespace
+
+const char* toString(Algorithm a) { return a == Algorithm::LevenbergMarquardt ? "levenberg-marquardt" : "dogleg"; }
+const char* toString(Gradient g) { return g == Gradient::Analytic ? "analytic" : "numeric"; }
+
+SolveResult solveFrom(const MuscleProblem& prob, const Eigen::VectorXd& p0, const SolveOptions& opt) {
+  const MusclePath& mp = *prob.path;
+  SolveResult out;
+  out.p = p0;
+  if (opt.bounds)
+    for (int i = 0; i < mp.dim; ++i) out.p[i] = std::min(std::max(out.p[i], mp.lower[i]), mp.upper[i]);
+  long count = 0;
+  ceres::Problem::Options popt;
+  ceres::Problem problem(popt);
+  ceres::CostFunction* cost = nullptr;
+  if (opt.gradient == Gradient::Analytic) {
+    cost = new AnalyticCost(prob, &count);
+  } else {
+    auto* nd = new ceres::DynamicNumericDiffCostFunction<NumericFunctor, ceres::FORWARD>(
+        new NumericFunctor{&prob, &count});
+    nd->AddParameterBlock(mp.dim);
+    nd->SetNumResiduals(static_cast<int>(prob.poses.size() * mp.coordinates.size()));
+    cost = nd;
+  }
+  problem.AddResidualBlock(cost, nullptr, out.p.data());
+  if (opt.bounds)
+    for (int i = 0; i < mp.dim; ++i) {
+      if (std::isfinite(mp.lower[i])) problem.SetParameterLowerBound(out.p.data(), i, mp.lower[i]);
+      if (std::isfinite(mp.upper[i])) problem.SetParameterUpperBound(out.p.data(), i, mp.upper[i]);
+    }
+  ceres::Solver::Options so;
+  so.minimizer_type = ceres::TRUST_REGION;
+  so.trust_region_strategy_type =
+      opt.algorithm == Algorithm::LevenbergMarquardt ? ceres::LEVENBERG_MARQUARDT : ceres::DOGLEG;
+  so.linear_solver_type = ceres::DENSE_QR;
+  so.max_num_iterations = opt.max_iterations;
+  so.function_tolerance = opt.function_tolerance;
+  so.gradient_tolerance = opt.gradient_tolerance;
+  so.parameter_tolerance = opt.parameter_tolerance;
+  so.num_threads = 1;
+  so.logging_type = ceres::SILENT;
+  so.minimizer_progress_to_stdout = false;
+  std::unique_ptr<HistoryCallback> cb;
+  if (opt.record_history) {
+    cb = std::make_unique<HistoryCallback>(&out.history, &count);
+    so.callbacks.push_back(cb.get());
+  }
+  ceres::Solver::Summary summary;
+  const auto t0 = std::chrono::steady_clock::now();
+  ceres::Solve(so, &problem, &summary);
+  out.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.cost_initial = 2.0 * summary.initial_cost;
+  out.cost = 2.0 * summary.final_cost;
+  out.iterations = static_cast<int>(summary.iterations.size()) - 1;
+  out.fevals = count;
+  out.hit_iteration_limit = summary.termination_type == ceres::NO_CONVERGENCE;
+  out.termination = ceres::TerminationTypeToString(summary.termination_type);
+  if (summary.termination_type == ceres::FAILURE || !std::isfinite(out.cost))
+    out.cost = std::numeric_limits<double>::infinity();
+  return out;
+}
+
+}  // namespace sinew::calibration

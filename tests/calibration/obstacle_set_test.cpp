@@ -1,0 +1,172 @@
+// Chain kinematics and the obstacle-set path against the engine (Simbody + NGV),
+// smooth vs non-smooth, and the exact Jacobian against central differences.
+#include <gtest/gtest.h>
+
+#include <sinew/calibration/calibrate.hpp>
+#include <sinew/calibration/obstacle_set.hpp>
+#include <sinew/engine/engine.hpp>
+#include <sinew/models/model.hpp>
+
+#include "wrapping/fd_check.hpp"
+
+#include <cmath>
+#include <random>
+
+namespace cal = sinew::calibration;
+
+namespace {
+
+const sinew::models::Model& arm26() {
+  static const sinew::models::Model m = sinew::models::readOsim(SINEW_DATA_DIR "/arm26/arm26.osim");
+  return m;
+}
+
+std::vector<Eigen::VectorXd> sampleQ(int n) {
+  std::vector<Eigen::VectorXd> qs;
+  for (int i = 0; i < n; ++i) {
+    Eigen::VectorXd q(2);
+    q << -0.4 + 1.6 * std::fmod(0.618 * i, 1.0), 0.05 + 2.1 * std::fmod(0.414 * i + 0.1, 1.0);
+    qs.push_back(q);
+  }
+  return qs;
+}
+
+struct Fixture {
+  cal::Chain chain{arm26()};
+  cal::MusclePath path;
+  cal::MuscleProblem prob;
+  Eigen::MatrixXd engine_r_mm;   // N x ncoords
+  Eigen::VectorXd engine_L;
+  Fixture(const std::string& muscle, cal::StructureKind kind, int n) {
+    sinew::engine::Engine e(arm26());
+    std::map<std::string, int> seg;
+    for (const auto& a : e.wrapAssignments())
+      if (a.muscle == muscle) seg[a.pathwrap] = a.segment;
+    path = cal::buildMusclePath(arm26(), chain, muscle, kind, seg);
+    prob.path = &path;
+    prob.chain = &chain;
+    const int mi = [&] {
+      for (int i = 0; i < e.numMuscles(); ++i)
+        if (e.muscleNames()[i] == muscle) return i;
+      return -1;
+    }();
+    const auto qs = sampleQ(n);
+    engine_r_mm.resize(n, static_cast<Eigen::Index>(path.coordinates.size()));
+    engine_L.resize(n);
+    for (int i = 0; i < n; ++i) {
+      e.setFrame(0, qs[i], Eigen::VectorXd::Zero(2));
+      prob.poses.push_back(chain.calcPose(qs[i]));
+      for (size_t k = 0; k < path.coordinates.size(); ++k)
+        engine_r_mm(i, static_cast<Eigen::Index>(k)) = 1e3 * e.momentArms()(path.coordinates[k], mi);
+      engine_L[i] = e.muscleLengths()[mi];
+    }
+    prob.target_mm = engine_r_mm;
+  }
+};
+
+cal::Smoothing hard() {
+  cal::Smoothing s;
+  s.smooth = false;
+  return s;
+}
+
+// Flip every cylinder axis where that fits the targets better (the obstacle set
+// wraps counter-clockwise about z; the model's cylinders do not say which way).
+Eigen::VectorXd orientedReference(const Fixture& f) {
+  Eigen::VectorXd best = f.path.p_reference;
+  double best_cost = cal::costJ(f.prob, best, hard());
+  const int nc = static_cast<int>(f.path.cylinders.size());
+  for (int mask = 1; mask < (1 << nc); ++mask) {
+    Eigen::VectorXd p = f.path.p_reference;
+    for (int c = 0; c < nc; ++c)
+      if (mask & (1 << c)) {
+        const int i = f.path.cylinders[c].param;
+        p[i + 4] += M_PI;
+        p[i + 5] = -p[i + 5];
+      }
+    const double J = cal::costJ(f.prob, p, hard());
+    if (J < best_cost) best_cost = J, best = p;
+  }
+  return best;
+}
+
+}  // namespace
+
+TEST(Chain, StraightPathMatchesEngine) {
+  // BICshort has no wrapping: lengths and moment arms must equal the engine's.
+  Fixture f("BICshort", cal::StructureKind::Original, 12);
+  ASSERT_EQ(f.path.coordinates.size(), 2u);
+  const Eigen::MatrixXd r = cal::evalMomentArmsMm(f.prob, f.path.p_reference, hard());
+  EXPECT_LT((r - f.engine_r_mm).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_GT(f.engine_r_mm.cwiseAbs().maxCoeff(), 1.0);  // not vacuous: moment arms of mm size
+  // Lengths include the rigid segments the structure leaves out: compare differences.
+  const Eigen::VectorXd L = cal::evalLengths(f.prob, f.path.p_reference, hard());
+  const Eigen::VectorXd dL = L - f.engine_L;
+  EXPECT_LT(dL.maxCoeff() - dL.minCoeff(), 1e-12);
+}
+
+TEST(ObstacleSet, CylinderPathsMatchEngineGeodesics) {
+  // On a cylinder the obstacle-set wrap is the geodesic NGV finds: moment arms agree.
+  for (const char* m : {"TRIlat", "TRImed", "BRA"}) {
+    Fixture f(m, cal::StructureKind::Original, 16);
+    ASSERT_EQ(f.path.cylinders.size(), 1u) << m;
+    const Eigen::VectorXd p = orientedReference(f);
+    const Eigen::MatrixXd r = cal::evalMomentArmsMm(f.prob, p, hard());
+    EXPECT_LT((r - f.engine_r_mm).cwiseAbs().maxCoeff(), 1e-5) << m << "\n" << r << "\n--\n" << f.engine_r_mm;
+    // The smooth form differs from the non-smooth one by far less than the 0.01 mm target.
+    const Eigen::MatrixXd rs = cal::evalMomentArmsMm(f.prob, p, cal::Smoothing{});
+    EXPECT_LT((rs - r).cwiseAbs().maxCoeff(), 1e-3) << m;
+  }
+}
+
+TEST(ObstacleSet, ExactJacobianMatchesCentralDifferences) {
+  // Random parameter sets put anchors next to cylinder surfaces, where the tangent
+  // length sqrt(rho^2 - R^2) bends sharply, and the residuals carry ~1e-10 mm of
+  // rounding: no single difference step is clean everywhere. Each column is
+  // therefore compared with the five-point central difference (through the shared
+  // helper's finiteDifference) at the best of several steps.
+  int columns = 0;
+  // Single-cylinder paths at the calibration's random initial points; paths with a
+  // two-cylinder segment near their initial values (the two-cylinder sweep is a
+  // contraction only for separated cylinders, see obstacle_set.hpp).
+  std::mt19937 rng(3);
+  for (auto [m, kind] : {std::pair{"TRIlat", cal::StructureKind::Original}, std::pair{"BRA", cal::StructureKind::Modified},
+                         std::pair{"TRIlong", cal::StructureKind::Original}, std::pair{"BIClong", cal::StructureKind::Modified}}) {
+    Fixture f(m, kind, 8);
+    const bool two = f.path.cylinders.size() > 1;
+    for (int s = 0; s < 4; ++s) {
+      Eigen::VectorXd p = cal::randomInitialPoint(f.path, f.chain, 7, s);
+      if (two) {
+        p = f.path.p_initial;
+        for (int i = 0; i < f.path.dim; ++i) p[i] += std::uniform_real_distribution<double>(-2, 2)(rng) * (i % 6 >= 4 ? 0.05 : 1.0);
+      }
+      const int nres = static_cast<int>(f.prob.poses.size() * f.path.coordinates.size());
+      Eigen::VectorXd res(nres);
+      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> jac(nres, f.path.dim);
+      cal::evalResiduals(f.prob, p.data(), res.data(), jac.data());
+      ASSERT_TRUE(jac.allFinite()) << m;
+      auto at = [&](int j, double d) {
+        Eigen::VectorXd q = p, out(nres);
+        q[j] += d;
+        cal::evalResiduals(f.prob, q.data(), out.data(), nullptr);
+        return out;
+      };
+      // (f(h) - f(-h)) / 2h of f = (8 r(h/2) - r(h)) / 3 is the five-point stencil of r.
+      auto five = [&](int j, double d) -> Eigen::VectorXd { return (8 * at(j, d / 2) - at(j, d)) / 3; };
+      std::vector<Eigen::MatrixXd> fds;
+      for (double h : {1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5})
+        fds.push_back(sinew::wrapping::testing::finiteDifference(five, f.path.dim, h));
+      for (int j = 0; j < f.path.dim; ++j) {
+        const double scale = 1.0 + jac.col(j).lpNorm<Eigen::Infinity>();
+        double best = 1e300;
+        for (const auto& fd : fds) best = std::min(best, (fd.col(j) - jac.col(j)).lpNorm<Eigen::Infinity>() / scale);
+        EXPECT_LT(best, 1e-6) << m << " start " << s << " column " << j << " (" << f.path.param_names[j] << ")";
+        if (jac.col(j).lpNorm<Eigen::Infinity>() > 1e-8) {
+          ++columns;
+          EXPECT_GT((at(j, 1e-3) - at(j, -1e-3)).lpNorm<Eigen::Infinity>(), 0.0) << "perturbation had no effect";
+        }
+      }
+    }
+  }
+  EXPECT_GT(columns, 100);  // not vacuous
+}
