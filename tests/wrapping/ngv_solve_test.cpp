@@ -435,5 +435,38 @@ TEST(NgvSolve, InvalidInputThrowsAndBadWarmStartNeverGivesNaN) {
   EXPECT_EQ(s2.status, SolveStatus::Converged) << s2.message;
 }
 
+TEST(NgvSolve, WarmStartSurvivesResizedObstacles) {
+  // Calibration resizes obstacles between solves: the kept start points then lie off
+  // the new surfaces and must be put back on them (the sphere and cylinder radii each
+  // change by up to 20 %); the warm solve must reach the cold solve's path.
+  for (const bool sphere : {false, true}) {
+    for (const double factor : {1.2, 0.8, 1.05}) {
+      PathProblem pb;
+      pb.origin_G = Eigen::Vector3d(-2.0, 0.3, 0.2);
+      pb.insertion_G = Eigen::Vector3d(2.0, 0.1, -0.3);
+      Obstacle o;
+      o.X_GS = Eigen::Isometry3d::Identity();
+      const auto make = [&](double R) -> std::shared_ptr<const Surface> {
+        if (sphere) return std::make_shared<SphereSurface>(R);
+        return std::make_shared<CylinderSurface>(R);
+      };
+      o.surface = make(0.5);
+      o.hint_G = Eigen::Vector3d(0, 1, 0);
+      pb.obstacles = {o};
+      WarmStart warm;
+      ASSERT_EQ(solvePath(pb, warm, {}).status, SolveStatus::Converged);
+      pb.obstacles[0].surface = make(0.5 * factor);
+      const PathSolution s = solvePath(pb, warm, {});
+      WarmStart cold_ws;
+      const PathSolution c = solvePath(pb, cold_ws, {});
+      ASSERT_EQ(c.status, SolveStatus::Converged) << c.message;
+      EXPECT_EQ(s.status, SolveStatus::Converged) << (sphere ? "sphere " : "cylinder ") << factor
+                                                  << ": " << s.message;
+      EXPECT_TRUE(s.obstacles[0].in_contact);
+      EXPECT_NEAR(s.length, c.length, 1e-10) << (sphere ? "sphere " : "cylinder ") << factor;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace sinew::wrapping

@@ -58,6 +58,25 @@ void loadActive(const WarmStart& warm, Workspace& ws) {
     }
 }
 
+// A warm start kept from another surface (the caller resized or reshaped an obstacle
+// between solves, e.g. during calibration) may hold start points off the surface: put
+// them back on it, with the start direction made tangent, so Newton starts from a
+// geodesic of the current surface instead of failing its first line search.
+void reprojectWarmStart(const PathProblem& pb, WarmStart& warm, double tol) {
+  for (std::size_t i = 0; i < warm.in_contact.size(); ++i) {
+    if (!warm.in_contact[i]) continue;
+    const Surface& s = *pb.obstacles[i].surface;
+    GeodesicParams& g = warm.geodesics[i];
+    if (!(std::abs(s.signedDistance(g.p_S)) > tol)) continue;
+    const Eigen::Vector3d p = s.projectToSurface(g.p_S);
+    const Eigen::Vector3d N = s.normal(p);
+    const Eigen::Vector3d t = g.t_S - g.t_S.dot(N) * N;
+    if (!p.allFinite() || !(t.norm() > 1e-12)) continue;  // leave it to the repair rounds
+    g.p_S = p;
+    g.t_S = t.normalized();
+  }
+}
+
 void storeActive(WarmStart& warm, const Workspace& ws) {
   for (std::size_t k = 0; k < ws.active.size(); ++k)
     warm.geodesics[std::size_t(ws.active[k])] = ws.params[k];
@@ -221,6 +240,7 @@ PathSolution solvePathUnguarded(const PathProblem& pb, WarmStart& warm, const So
   if (had_previous) {
     ws.saved_geodesics = warm.geodesics;
     ws.saved_in_contact = warm.in_contact;
+    reprojectWarmStart(pb, warm, 1e3 * tol_len);
   } else {
     coldStart(pb, warm, tol_len);
   }
