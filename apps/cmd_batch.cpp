@@ -133,15 +133,16 @@ int run(int argc, char** argv) {
       std::fflush(stderr);
     };
 #ifdef SINEW_WITH_MPI
-  int rank = 0;
+  int rank = 0, ranks = 1;
   const bool mpi = sinew::app::launchedByMpirun();
   if (!mpi) installStopHandlers();  // under mpirun, mpirun handles signals
-  const auto s = mpi ? sinew::app::runBatchMpi(trials, opt, rank) : sinew::engine::runBatch(trials, opt);
+  const auto s = mpi ? sinew::app::runBatchMpi(trials, opt, rank, ranks) : sinew::engine::runBatch(trials, opt);
   if (rank != 0) return s.failed ? 2 : 0;  // rank 0 reports for all
-  if (mpi) jobs = 1;                         // one in-process worker per rank
+  const std::string workers = mpi ? std::to_string(ranks) + " MPI rank(s)" : std::to_string(jobs) + " job(s)";
 #else
   installStopHandlers();
   const auto s = sinew::engine::runBatch(trials, opt);
+  const std::string workers = std::to_string(opt.in_process ? 1 : jobs) + " job(s)";
 #endif
   if (s.interrupted) {
     int finished = 0;
@@ -158,9 +159,9 @@ int run(int argc, char** argv) {
   int flagged = 0;
   for (const auto& t : s.trials)
     for (const auto& j : t.joints) flagged += j.reserve_flag ? 1 : 0;
-  std::printf("sinew batch: %zu trials (%d ok, %d skipped, %d failed) with %d job(s) in %.2f s -> %s\n",
-              s.trials.size(), static_cast<int>(s.trials.size()) - s.failed - s.skipped, s.skipped, s.failed, jobs,
-              s.wall_s, out.c_str());
+  std::printf("sinew batch: %zu trials (%d ok, %d skipped, %d failed) with %s in %.2f s -> %s\n",
+              s.trials.size(), static_cast<int>(s.trials.size()) - s.failed - s.skipped, s.skipped, s.failed,
+              workers.c_str(), s.wall_s, out.c_str());
   if (flagged) std::printf("  %d trial-joint(s) with max |reserve| > 10%% of the peak joint moment\n", flagged);
   for (const auto& t : s.trials)
     if (t.status == sinew::engine::TrialResult::Status::Failed)

@@ -21,12 +21,17 @@ bool launchedByMpirun() {
 }
 
 engine::BatchSummary runBatchMpi(const std::vector<engine::BatchTrial>& trials, engine::BatchOptions options,
-                                 int& rank) {
+                                 int& rank, int& ranks) {
   const auto t0 = std::chrono::steady_clock::now();
   MPI_Init(nullptr, nullptr);
+  int initialized = 0;
+  MPI_Initialized(&initialized);
+  if (!initialized)  // MPI_Init bound to MUMPS's sequential stub (link order, see apps/CMakeLists.txt)
+    throw engine::InputError("batch: MPI_Init did not initialize OpenMPI (a stub MPI_Init shadows it)");
   int size = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &size);
+  ranks = size;
 
   // Rank 0 clears leftovers of an interrupted run before anyone starts a trial.
   if (rank == 0) {

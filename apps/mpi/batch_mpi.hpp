@@ -18,6 +18,6 @@ bool launchedByMpirun();
 /// report.html. MPI_Finalize before returning. `rank` receives this rank.
 /// The returned summary is complete on rank 0 (this rank's share elsewhere).
 engine::BatchSummary runBatchMpi(const std::vector<engine::BatchTrial>& trials, engine::BatchOptions options,
-                                 int& rank);
+                                 int& rank, int& ranks);
 
 }  // namespace sinew::app

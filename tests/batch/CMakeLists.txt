@@ -41,3 +41,11 @@ if(Python3_FOUND AND TARGET sinew)
                    ${_data} ${CMAKE_CURRENT_BINARY_DIR}/interrupt_term --signal TERM --jobs 1)
   set_tests_properties(batch.interrupt_resume_sigint batch.interrupt_resume_sigterm PROPERTIES TIMEOUT 180)
 endif()
+
+# MPI: `mpirun -np 2 sinew batch` == single-process run (when built with SINEW_WITH_MPI).
+if(SINEW_WITH_MPI AND MPIEXEC_EXECUTABLE AND Python3_FOUND AND TARGET sinew)
+  add_test(NAME batch.mpi_matches_single_process
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mpi_compare.py ${MPIEXEC_EXECUTABLE}
+                   $<TARGET_FILE:sinew> ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/mpi_compare)
+  set_tests_properties(batch.mpi_matches_single_process PROPERTIES TIMEOUT 300)
+endif()
