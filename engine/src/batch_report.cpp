@@ -175,7 +175,8 @@ void peakSection(std::ostringstream& o, const std::vector<ReportTrial>& trials) 
     }
     c.category_highlight.push_back(any);
   }
-  c.width = std::max(640, 90 + 38 * static_cast<int>(c.categories.size()) * std::max<int>(1, joints.size()) / 2);
+  // ~14 px per bar, within a 640..1220 px wide chart (fits a 1280 px window).
+  c.width = std::clamp(90 + 14 * static_cast<int>(c.categories.size() * std::max<size_t>(1, joints.size())), 640, 1220);
   o << "<h2 id=\"peaks\">Peak reaction force per trial</h2>\n" << svg::renderBarChart(c) << "\n";
 }
 

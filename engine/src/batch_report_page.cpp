@@ -35,7 +35,8 @@ h3{font-size:14px;margin:14px 0 4px}
 .grid{display:flex;flex-wrap:wrap;gap:10px}
 svg.chart{border:1px solid #ddd;background:#fff}
 table{border-collapse:collapse;font-size:12px}
-th,td{border:1px solid #ccc;padding:2px 6px;text-align:right}
+.tablebox{max-height:430px;max-width:100%;overflow:auto;display:inline-block;border:1px solid #ccc}
+th,td{border:1px solid #ccc;padding:2px 6px;text-align:right;white-space:nowrap}
 th{background:#f1f1f1;position:sticky;top:0} td.l{text-align:left}
 td.flag{background:#ffd6d6;color:#a00;font-weight:bold}
 tr.failed td{background:#fff0e0}
@@ -86,7 +87,7 @@ void summaryTable(std::ostringstream& o, const std::vector<ReportTrial>& trials)
        "distal to it; max |reserve| = largest reserve-actuator generalized force on the joint's coordinate, "
        "share = that / peak |ID joint moment|; <b>red: share &gt; 10 %</b> (OpenSim's rule of thumb: the "
        "muscles do not explain the motion well enough). \"resumed\": unchanged trial kept from an earlier run.</p>\n"
-       "<table id=\"summary\"><thead><tr><th>trial</th><th>status</th><th>joint</th><th>peak |F| [N]</th>"
+       "<div class=\"tablebox\"><table id=\"summary\"><thead><tr><th>trial</th><th>status</th><th>joint</th><th>peak |F| [N]</th>"
        "<th>at [s]</th><th>peak ×W</th><th>mean |F| [N]</th><th>peak |M| [N·m]</th><th>coordinate</th>"
        "<th>peak |ID moment| [N·m]</th><th>max |reserve| [N·m]</th><th>reserve share [%]</th>"
        "<th>SO failures</th><th>frames</th><th>wall [s]</th></tr></thead><tbody>\n";
@@ -112,7 +113,7 @@ void summaryTable(std::ostringstream& o, const std::vector<ReportTrial>& trials)
         << "</td><td>" << r.frames << "</td><td>" << fmt("%.2f", r.wall_s) << "</td></tr>\n";
     }
   }
-  o << "</tbody></table>\n";
+  o << "</tbody></table></div>\n";
 }
 
 }  // namespace
