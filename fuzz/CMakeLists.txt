@@ -46,4 +46,4 @@ sinew_add_fuzzer(fuzz_sim_scene ${PROJECT_SOURCE_DIR}/engine/src/simulate_scene.
 target_include_directories(fuzz_sim_scene PRIVATE ${PROJECT_SOURCE_DIR}/engine/include)
 target_include_directories(fuzz_sim_scene SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
 target_compile_options(fuzz_sim_scene PRIVATE -UNDEBUG)
-target_link_libraries(fuzz_sim_scene PRIVATE sinew_fuzz_scene)
+target_link_libraries(fuzz_sim_scene PRIVATE sinew_fuzz_scene sinew_models)

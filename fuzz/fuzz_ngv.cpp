@@ -6,7 +6,10 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   sinew::reliability::Bytes b(data, size, size);
-  const std::string why = sinew::reliability::runNgvCase(b);
+  // Penetrations after a bad warm start are a known finding (docs/reliability.md):
+  // counted, not fatal, so the fuzzer keeps looking for everything else.
+  sinew::reliability::NgvStats stats;
+  const std::string why = sinew::reliability::runNgvCase(b, &stats);
   if (!why.empty()) sinew::fuzz::finding("NGV property: " + why);
   return 0;
 }

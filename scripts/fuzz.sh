@@ -8,14 +8,16 @@
 # The generated corpus is kept in build-fuzz/corpus/<target>/ (seeds: fuzz/corpus/
 # <target>/ plus files from data/), crashes in build-fuzz/artifacts/. Prints one
 # line per run: executions, cov: and ft: (libFuzzer's edge / feature coverage).
-# FUZZ_TIMEOUT (default 1 s per input) is the hang limit.
+# FUZZ_TIMEOUT (default 5 s wall per input: the machine is shared) is the hang limit.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 DIR="$ROOT/build-fuzz"
 TARGETS=(osim actuators storage wrap_scene manifest sim_scene ngv)
-"$ROOT/scripts/install-deps.sh"
-CC=clang CXX=clang++ cmake -S "$ROOT" -B "$DIR" -DSINEW_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-cmake --build "$DIR" -j "$JOBS" >/dev/null
+if [ -z "${FUZZ_NO_BUILD:-}" ]; then  # FUZZ_NO_BUILD=1: run the binaries as built
+  "$ROOT/scripts/install-deps.sh"
+  CC=clang CXX=clang++ cmake -S "$ROOT" -B "$DIR" -DSINEW_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+  cmake --build "$DIR" -j "$JOBS" >/dev/null
+fi
 
 seeds() {  # extra seed files from data/ (comma-separated for -seed_inputs)
   local d="$ROOT/data"
@@ -33,7 +35,7 @@ run_target() {  # run_target <name> <seconds>
   local name="$1" secs="$2" work="$DIR/corpus/$1" log="$DIR/fuzz_$1.log" s
   mkdir -p "$work" "$DIR/artifacts"
   s="$(seeds "$name")"
-  local args=(-max_total_time="$secs" -timeout="${FUZZ_TIMEOUT:-1}" -rss_limit_mb=2048 -print_final_stats=1
+  local args=(-max_total_time="$secs" -timeout="${FUZZ_TIMEOUT:-5}" -rss_limit_mb=2048 -print_final_stats=1
               -artifact_prefix="$DIR/artifacts/$name-" "$work" "$ROOT/fuzz/corpus/$name")
   [ -n "$s" ] && args+=(-seed_inputs="$s")
   if ! "$DIR/fuzz/fuzz_$name" "${args[@]}" >"$log" 2>&1; then

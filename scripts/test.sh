@@ -1,12 +1,17 @@
 #!/usr/bin/env bash
 # Installs dependencies, builds Sinew with warnings as errors and runs the test
-# suite (ctest). `--sanitize` builds and tests under ASan + UBSan in build-asan/.
+# suite (ctest). `--sanitize` builds and tests under ASan + UBSan in build-asan/
+# (RelWithDebInfo, no benchmarks; any UBSan report or leak fails the test;
+# docs/reliability.md). Extra arguments go to ctest (e.g. -R models).
 # Works from any directory; reuses the build folder if present.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 DIR="$ROOT/build"; EXTRA=(-DCMAKE_BUILD_TYPE=Release)
 if [ "${1:-}" = "--sanitize" ]; then
   DIR="$ROOT/build-asan"; EXTRA=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DSINEW_SANITIZE=ON -DSINEW_BUILD_BENCHMARKS=OFF)
+  export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}"
+  export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+  export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$ROOT/tests/reliability/lsan.supp:print_suppressions=0}"
   shift
 fi
 sinew_build "$DIR" -DSINEW_WERROR=ON "${EXTRA[@]}"

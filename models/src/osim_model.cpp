@@ -2,6 +2,7 @@
 // gravity, markers, the sets sinew does not model (warned about or rejected),
 // the separate actuator files, and Model's lookup helpers.
 #include <cmath>
+#include <functional>
 #include <set>
 
 #include "file_io.hpp"
@@ -18,6 +19,56 @@ using detail::XmlContext;
 constexpr int kOldestTestedVersion = 10901;
 constexpr int kNewestTestedVersion = 40000;
 
+// Length of the valid UTF-8 sequence at s[i] (RFC 3629: no overlongs, no
+// surrogates, <= U+10FFFF), 0 if invalid.
+size_t utf8SequenceLength(const std::string& s, size_t i) {
+  const auto b = [&](size_t k) { return static_cast<unsigned char>(s[k]); };
+  const unsigned c = b(i);
+  if (c < 0x80) return 1;
+  size_t n = c >= 0xC2 && c <= 0xDF ? 2 : c >= 0xE0 && c <= 0xEF ? 3 : c >= 0xF0 && c <= 0xF4 ? 4 : 0;
+  if (n == 0 || i + n > s.size()) return 0;
+  for (size_t k = 1; k < n; ++k)
+    if ((b(i + k) & 0xC0) != 0x80) return 0;
+  const unsigned c1 = b(i + 1);
+  if ((c == 0xE0 && c1 < 0xA0) || (c == 0xED && c1 > 0x9F) || (c == 0xF0 && c1 < 0x90) || (c == 0xF4 && c1 > 0x8F))
+    return 0;
+  return n;
+}
+
+// pugixml passes UTF-8 bytes through unchecked; names and values end up in
+// JSON and .sto labels, so invalid UTF-8 is rejected here (found by fuzz_osim).
+void checkUtf8(pugi::xml_document& doc, const std::string& text, const std::string& source) {
+  auto valid = [](const char* p) {
+    const std::string v(p);
+    for (size_t i = 0; i < v.size();) {
+      const size_t n = utf8SequenceLength(v, i);
+      if (n == 0) return false;
+      i += n;
+    }
+    return true;
+  };
+  struct Walker : pugi::xml_tree_walker {
+    std::function<bool(const char*)> ok;
+    pugi::xml_node bad;
+    bool for_each(pugi::xml_node& n) override {
+      if (n.type() == pugi::node_comment) return true;  // never read: any bytes allowed
+      bool good = ok(n.name()) && ok(n.value());
+      for (const pugi::xml_attribute& a : n.attributes()) good = good && ok(a.name()) && ok(a.value());
+      if (!good) bad = n;
+      return good;
+    }
+  } w;
+  w.ok = valid;
+  doc.traverse(w);
+  if (!w.bad) return;
+  int line = 1;
+  const ptrdiff_t off = w.bad.offset_debug();
+  for (ptrdiff_t i = 0; i < off && i < static_cast<ptrdiff_t>(text.size()); ++i) line += text[static_cast<size_t>(i)] == '\n';
+  const pugi::xml_node el = w.bad.type() == pugi::node_element ? w.bad : w.bad.parent();
+  const std::string name = valid(el.name()) ? std::string(el.name()).substr(0, 64) : "?";
+  throw ParseError(source + ":" + std::to_string(line) + ": invalid UTF-8 in <" + name + "> (expected UTF-8 text)");
+}
+
 pugi::xml_document parseXml(const std::string& text, const std::string& source) {
   pugi::xml_document doc;
   const pugi::xml_parse_result res = doc.load_buffer(text.data(), text.size(), pugi::parse_default, pugi::encoding_auto);
@@ -29,6 +80,7 @@ pugi::xml_document parseXml(const std::string& text, const std::string& source) 
     }
     throw ParseError(source + ":" + std::to_string(line) + ": malformed XML: " + res.description());
   }
+  checkUtf8(doc, text, source);
   return doc;
 }
 

@@ -1,0 +1,28 @@
+// NGV property test with a fixed seed list (the libFuzzer twin is
+// fuzz/fuzz_ngv.cpp): random obstacles, then a warm start perturbed by large
+// angles; see ngv_property.hpp for the properties checked.
+#include "ngv_property.hpp"
+
+#include <gtest/gtest.h>
+
+namespace {
+
+TEST(NgvProperty, RandomScenesAndBadWarmStarts) {
+  constexpr int kCases = 400;
+  sinew::reliability::NgvStats stats;
+  for (int seed = 1; seed <= kCases; ++seed) {
+    sinew::reliability::Bytes b(nullptr, 0, uint64_t(seed));
+    const std::string why = sinew::reliability::runNgvCase(b, &stats);
+    EXPECT_TRUE(why.empty()) << "seed " << seed << ": " << why;
+  }
+  // The property must not hold vacuously: most random scenes are solvable.
+  EXPECT_GT(stats.converged, kCases / 2) << stats.converged << " of " << kCases << " cold solves converged";
+  RecordProperty("cold_converged", stats.converged);
+  // Known finding (docs/reliability.md, fuzz_ngv finding 2): from a warm start
+  // perturbed by large angles, solvePath returned a Converged path through an
+  // obstacle in 3 of these 400 cases (seeds 2, 175, 354). Guard: not more.
+  RecordProperty("warm_penetrations", stats.warm_penetrations);
+  EXPECT_LE(stats.warm_penetrations, 3) << stats.last_warm_penetration;
+}
+
+}  // namespace
