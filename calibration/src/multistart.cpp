@@ -124,6 +124,18 @@ MultiStartResult calibrateMultiStart(const MuscleProblem& prob, const MultiStart
     }
     if (!out.stage) out.stage = 5;
   }
+  // Polish the best point with the longer iteration limit (the multi-start's
+  // early exit accepts J/(N m) < k; the validation target needs the local optimum).
+  {
+    SolveOptions so = opt.solve;
+    so.max_iterations = opt.final_max_iterations;
+    SolveResult polished = solveFrom(prob, results[best].p, so);
+    out.cpu_time_s += polished.time_s;
+    if (polished.cost <= results[best].cost) {
+      polished.history.insert(polished.history.begin(), results[best].history.begin(), results[best].history.end());
+      results[best] = polished;
+    }
+  }
   out.starts_run = ran;
   out.best_start = best < ran ? best : -1;
   out.best = results[best];

@@ -1,0 +1,155 @@
+// `sinew calibrate` data (see calibrate_io.hpp).
+#include "calibrate_io.hpp"
+
+#include <sinew/engine/engine.hpp>
+
+#include <filesystem>
+#include <random>
+#include <regex>
+#include <stdexcept>
+
+namespace sinew::app::calib {
+
+namespace fs = std::filesystem;
+
+TargetSet readTargets(const models::Model& model, const std::string& motion_file,
+                      const std::vector<std::string>& arm_files) {
+  TargetSet t;
+  t.motion = models::readStorage(motion_file);
+  models::convertToRadiansIfInDegrees(t.motion, model.rotationalCoordinateNames());
+  std::vector<std::string> coords;
+  for (const auto* c : model.coordinates()) coords.push_back(c->name);
+  const std::regex re(".*MomentArm_(.+)\\.(sto|mot)$");
+  for (const auto& f : arm_files) {
+    models::Storage s = models::readStorage(f);
+    std::smatch m;
+    const std::string base = fs::path(f).filename().string();
+    std::string coord;
+    if (std::regex_match(base, m, re)) coord = m[1];
+    for (const auto& c : coords)
+      if (base.size() > c.size() + 4 && base.find("MomentArm_" + c + ".") != std::string::npos) coord = c;
+    if (std::find(coords.begin(), coords.end(), coord) == coords.end() && s.name.rfind("MomentArm_", 0) == 0)
+      coord = s.name.substr(10);
+    if (std::find(coords.begin(), coords.end(), coord) == coords.end())
+      throw std::invalid_argument(f + ": cannot tell the coordinate (expected a name ending in MomentArm_<coord>.sto "
+                                  "with <coord> one of the model's coordinates)");
+    if (s.rows() != t.motion.rows())
+      throw std::invalid_argument(f + ": " + std::to_string(s.rows()) + " rows, expected " +
+                                  std::to_string(t.motion.rows()) + " (one per row of " + motion_file + ")");
+    for (size_t i = 0; i < s.rows(); ++i)
+      if (std::abs(s.time[i] - t.motion.time[i]) > 1e-6)
+        throw std::invalid_argument(f + ": row " + std::to_string(i + 1) + ": time " + std::to_string(s.time[i]) +
+                                    " differs from the motion's " + std::to_string(t.motion.time[i]));
+    t.arms[coord] = std::move(s);
+  }
+  return t;
+}
+
+TargetSet makeTargets(const models::Model& model, int n, std::uint64_t seed, int* rejected) {
+  engine::Engine e(model);
+  const auto& names = e.coordinateNames();
+  const int nc = e.numCoordinates(), nm = e.numMuscles();
+  std::mt19937_64 rng(seed);
+  TargetSet t;
+  t.motion.name = "Coordinates";
+  t.motion.labels = names;
+  t.motion.in_degrees = false;
+  for (int j = 0; j < nc; ++j) {
+    models::Storage s;
+    s.name = "MomentArm_" + names[j];
+    s.labels = e.muscleNames();
+    s.in_degrees = false;
+    t.arms[names[j]] = s;
+  }
+  const auto coords = model.coordinates();
+  int rej = 0;
+  for (int row = 0; row < n;) {
+    Eigen::VectorXd q(nc);
+    for (int j = 0; j < nc; ++j) {
+      double lo = coords[j]->range_min, hi = coords[j]->range_max;
+      if (lo < -1e3 || hi > 1e3) lo = -3.14159, hi = 3.14159;  // unbounded coordinate
+      q[j] = std::uniform_real_distribution<double>(lo, hi)(rng);
+    }
+    e.setFrame(row, q, Eigen::VectorXd::Zero(nc));
+    bool ok = true;
+    for (int i = 0; i < nm; ++i) ok = ok && e.pathDiagnostics(i).converged;
+    if (!ok) {
+      if (++rej > 50 * n) throw std::runtime_error("--make-targets: too many configurations where a path fails");
+      continue;
+    }
+    t.motion.time.push_back(row);
+    t.motion.data.emplace_back(q.data(), q.data() + nc);
+    for (int j = 0; j < nc; ++j) {
+      auto& s = t.arms[names[j]];
+      s.time.push_back(row);
+      std::vector<double> r(nm);
+      for (int i = 0; i < nm; ++i) r[i] = e.momentArms()(j, i);
+      s.data.push_back(r);
+    }
+    ++row;
+  }
+  if (rejected) *rejected = rej;
+  return t;
+}
+
+std::vector<std::string> writeTargets(const TargetSet& t, const std::string& dir, const std::string& stem) {
+  fs::create_directories(dir);
+  std::vector<std::string> out;
+  const std::string mot = (fs::path(dir) / (stem + "_q.mot")).string();
+  models::writeStorage(t.motion, mot);
+  out.push_back(mot);
+  for (const auto& [c, s] : t.arms) {
+    const std::string f = (fs::path(dir) / (stem + "_MuscleAnalysis_MomentArm_" + c + ".sto")).string();
+    models::writeStorage(s, f);
+    out.push_back(f);
+  }
+  return out;
+}
+
+calibration::MuscleProblem makeProblem(const calibration::MusclePath& path, const calibration::Chain& chain,
+                                       const TargetSet& t, double noise_rel, double noise_abs_mm,
+                                       std::uint64_t noise_seed) {
+  calibration::MuscleProblem prob;
+  prob.path = &path;
+  prob.chain = &chain;
+  const int nc = chain.numCoordinates();
+  std::vector<int> col(nc, -1);
+  for (int j = 0; j < nc; ++j) col[j] = t.motion.columnIndex(chain.coordinateNames()[j]);
+  const Eigen::VectorXd q0 = chain.defaultQ();
+  const size_t n = t.motion.rows();
+  prob.target_mm.resize(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(path.coordinates.size()));
+  std::mt19937_64 rng(noise_seed);
+  auto U = [&](double a) { return a > 0 ? std::uniform_real_distribution<double>(-a, a)(rng) : 0.0; };
+  for (size_t k = 0; k < path.coordinates.size(); ++k) {
+    const std::string& cname = chain.coordinateNames()[path.coordinates[k]];
+    auto it = t.arms.find(cname);
+    if (it == t.arms.end())
+      throw std::invalid_argument("muscle '" + path.muscle + "' crosses '" + cname +
+                                  "': give its MomentArm_" + cname + " file with --moment-arms");
+    const int mc = it->second.columnIndex(path.muscle);
+    if (mc < 0)
+      throw std::invalid_argument((it->second.source_file.empty() ? "MomentArm_" + cname : it->second.source_file) +
+                                  ": no column for muscle '" + path.muscle + "'");
+    for (size_t i = 0; i < n; ++i) {
+      const double r = 1e3 * it->second.data[i][static_cast<size_t>(mc)];
+      prob.target_mm(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)) = r * (1 + U(noise_rel)) + U(noise_abs_mm);
+    }
+  }
+  for (size_t i = 0; i < n; ++i) {
+    Eigen::VectorXd q = q0;
+    for (int j = 0; j < nc; ++j)
+      if (col[j] >= 0) q[j] = t.motion.data[i][static_cast<size_t>(col[j])];
+    prob.poses.push_back(chain.calcPose(q));
+  }
+  return prob;
+}
+
+std::map<std::string, int> engineWrapSegments(const models::Model& model, const std::string& muscle) {
+  engine::Engine e(model);
+  std::map<std::string, int> out;
+  for (const auto& a : e.wrapAssignments())
+    if (a.muscle == muscle) out[a.pathwrap] = a.segment;
+  return out;
+}
+
+}  // namespace sinew::app::calib

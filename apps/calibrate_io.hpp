@@ -1,0 +1,47 @@
+// `sinew calibrate` data: target generation from the engine (original model) and
+// reading motions + OpenSim MuscleAnalysis moment-arm files (one per coordinate,
+// one column per muscle, [m]) into per-muscle calibration problems.
+#pragma once
+
+#include <sinew/calibration/calibrate.hpp>
+#include <sinew/models/model.hpp>
+#include <sinew/models/storage.hpp>
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace sinew::app::calib {
+
+/// Configurations (rows) and moment arms per coordinate, all in SI ([rad], [m]).
+struct TargetSet {
+  models::Storage motion;                        ///< radians
+  std::map<std::string, models::Storage> arms;   ///< coordinate -> MomentArm storage
+};
+
+/// Reads a motion (degrees honoured as `sinew id` does) and moment-arm files
+/// (coordinate from the file name "...MomentArm_<coord>.sto" or the header name
+/// "MomentArm_<coord>"). Throws std::invalid_argument naming the file when rows
+/// differ from the motion's or the coordinate is unknown.
+TargetSet readTargets(const models::Model& model, const std::string& motion_file,
+                      const std::vector<std::string>& arm_files);
+
+/// --make-targets: `n` configurations uniform over the coordinate ranges (seeded),
+/// engine moment arms of the original model; configurations where any path fails
+/// to converge are replaced (count returned in `rejected`).
+TargetSet makeTargets(const models::Model& model, int n, std::uint64_t seed, int* rejected);
+
+/// Writes <dir>/<stem>_q.mot and <dir>/<stem>_MuscleAnalysis_MomentArm_<coord>.sto; returns the paths.
+std::vector<std::string> writeTargets(const TargetSet& t, const std::string& dir, const std::string& stem);
+
+/// Per-muscle poses and targets [mm] in path->coordinates order. Noise
+/// (Chen2025 §II-C): r (1 + U(-rel, rel)) + U(-abs, abs) [mm], seeded.
+calibration::MuscleProblem makeProblem(const calibration::MusclePath& path, const calibration::Chain& chain,
+                                       const TargetSet& t, double noise_rel, double noise_abs_mm,
+                                       std::uint64_t noise_seed);
+
+/// Engine segment assignment of each PathWrap of a muscle (0-based segment).
+std::map<std::string, int> engineWrapSegments(const models::Model& model, const std::string& muscle);
+
+}  // namespace sinew::app::calib

@@ -1,0 +1,316 @@
+// `sinew calibrate`: muscle-path calibration from moment arms (Chen et al., IEEE
+// TBME 2025): smoothed obstacle-set paths, exact Jacobian, Ceres, multi-start,
+// validation with the non-smooth method (Eq. 17) and with the engine on the
+// written .osim.
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <sinew/calibration/calibrate.hpp>
+#include <sinew/calibration/osim_output.hpp>
+#include <sinew/engine/engine.hpp>
+#include <sinew/models/model.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+#include "calibrate_io.hpp"
+#include "command.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace cal = sinew::calibration;
+using nlohmann::json;
+
+void writeText(const fs::path& f, const std::string& text) {
+  const fs::path tmp = f.string() + ".tmp";
+  {
+    std::ofstream os(tmp);
+    os << text;
+    if (!os) throw std::runtime_error(f.string() + ": write failed");
+  }
+  fs::rename(tmp, f);
+}
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const double pos = q * static_cast<double>(v.size() - 1);
+  const size_t i = static_cast<size_t>(pos);
+  const double f = pos - static_cast<double>(i);
+  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
+}
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  for (std::string x; std::getline(ss, x, sep);)
+    if (!x.empty()) out.push_back(x);
+  return out;
+}
+
+json historyJson(const std::vector<cal::IterationRecord>& h) {
+  json a = json::array();
+  for (const auto& r : h) a.push_back({r.iteration, r.cost, r.fevals, r.time_s});
+  return a;
+}
+
+int run(int argc, char** argv) {
+  CLI::App app("Muscle-path calibration from moment arms (Chen et al. 2025): smoothed obstacle-set paths, exact "
+               "Jacobian, Ceres LM / dogleg, multi-start, validation (Eq. 17). Outputs in --out: "
+               "<model>_calibrated.osim, calibration.json, summary.md, cost_history.csv.",
+               argv[0]);
+  std::string model_file, motion_file, muscles_arg = "all", structure = "original", method = "obstacle-set";
+  std::string noise, algorithm = "dogleg", gradient = "analytic", out_dir = "sinew_calibration";
+  std::vector<std::string> arm_files, validate;
+  std::string make_targets;
+  int starts = 0, jobs = 2, compare = 0;
+  double threshold = 0.01;
+  std::uint64_t seed = 1;
+  app.add_option("--model", model_file, "OpenSim model (.osim)")->required();
+  app.add_option("--muscle", muscles_arg, "muscle name, comma list or 'all'")->capture_default_str();
+  app.add_option("--motion", motion_file, "configurations (.mot/.sto), one row per target");
+  app.add_option("--moment-arms", arm_files, "MuscleAnalysis MomentArm_<coord>.sto files (one per coordinate)");
+  app.add_option("--structure", structure, "original|modified|single-cylinder|double-cylinder")->capture_default_str();
+  app.add_option("--method", method, "obstacle-set|ngv")->check(CLI::IsMember({"obstacle-set", "ngv"}));
+  app.add_option("--noise", noise, "REL,ABS_MM: uniform target noise, e.g. 0.2,2 (Chen2025: +-20 % + +-2 mm)");
+  app.add_option("--starts", starts, "initial points per muscle (0: 14 dim(p))")->capture_default_str();
+  app.add_option("--jobs", jobs, "parallel threads")->capture_default_str();
+  app.add_option("--threshold", threshold, "k: early exit when J/(N m) < k [mm^2]")->capture_default_str();
+  app.add_option("--algorithm", algorithm, "dogleg|lm")->check(CLI::IsMember({"dogleg", "lm"}));
+  app.add_option("--gradient", gradient, "analytic|numeric")->check(CLI::IsMember({"analytic", "numeric"}));
+  app.add_option("--compare-gradients", compare,
+                 "also run K starts per muscle with analytic and numeric Jacobians, LM and dogleg (Figs. 2-4)");
+  app.add_option("--validate", validate, "held-out motion followed by its moment-arm files");
+  app.add_option("--seed", seed, "random seed (initial points, noise, targets)")->capture_default_str();
+  app.add_option("--make-targets", make_targets,
+                 "N[,M]: write N calibration and M validation configurations with the engine's moment arms of "
+                 "--model to --out, then exit");
+  app.add_option("--out", out_dir, "output directory")->capture_default_str();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  const sinew::models::Model model = sinew::models::readOsim(model_file);
+  fs::create_directories(out_dir);
+
+  if (!make_targets.empty()) {
+    const auto nm = split(make_targets, ',');
+    const int n = std::stoi(nm.at(0)), m = nm.size() > 1 ? std::stoi(nm[1]) : 25;
+    int rej = 0, rej2 = 0;
+    const auto t = sinew::app::calib::makeTargets(model, n, seed, &rej);
+    for (const auto& f : sinew::app::calib::writeTargets(t, out_dir, "calibration")) std::printf("wrote %s\n", f.c_str());
+    const auto v = sinew::app::calib::makeTargets(model, m, seed + 7919, &rej2);
+    for (const auto& f : sinew::app::calib::writeTargets(v, out_dir, "validation")) std::printf("wrote %s\n", f.c_str());
+    std::printf("%d + %d configurations (%d rejected: a path did not converge)\n", n, m, rej + rej2);
+    return 0;
+  }
+  if (method == "ngv")
+    throw std::invalid_argument("--method ngv: not implemented yet (needs the NGV path sensitivities of "
+                                "sinew/wrapping/sensitivity.hpp); use --method obstacle-set");
+  if (motion_file.empty() || arm_files.empty()) throw std::invalid_argument("--motion and --moment-arms are required");
+  double noise_rel = 0, noise_abs = 0;
+  if (!noise.empty()) {
+    const auto v = split(noise, ',');
+    if (v.size() != 2) throw std::invalid_argument("--noise: expected REL,ABS_MM (e.g. 0.2,2), got '" + noise + "'");
+    noise_rel = std::stod(v[0]);
+    noise_abs = std::stod(v[1]);
+  }
+  const cal::StructureKind kind = cal::parseStructureKind(structure);
+  const auto targets = sinew::app::calib::readTargets(model, motion_file, arm_files);
+  std::unique_ptr<sinew::app::calib::TargetSet> vtargets;
+  if (!validate.empty()) {
+    vtargets = std::make_unique<sinew::app::calib::TargetSet>(sinew::app::calib::readTargets(
+        model, validate[0], std::vector<std::string>(validate.begin() + 1, validate.end())));
+  }
+  std::vector<std::string> muscles;
+  if (muscles_arg == "all")
+    for (const auto& m : model.muscles) muscles.push_back(m.name);
+  else
+    muscles = split(muscles_arg, ',');
+
+  const cal::Chain chain(model);
+  cal::MultiStartOptions mo;
+  mo.solve.algorithm = algorithm == "lm" ? cal::Algorithm::LevenbergMarquardt : cal::Algorithm::Dogleg;
+  mo.solve.gradient = gradient == "numeric" ? cal::Gradient::Numeric : cal::Gradient::Analytic;
+  mo.solve.record_history = true;
+  mo.starts = starts;
+  mo.jobs = jobs;
+  mo.threshold = threshold;
+  mo.seed = seed;
+
+  json report = {{"model", model_file}, {"motion", motion_file}, {"structure", structure},
+                 {"noise", {{"relative", noise_rel}, {"absolute_mm", noise_abs}}}, {"algorithm", algorithm},
+                 {"gradient", gradient}, {"jobs", jobs}, {"seed", seed}, {"threshold_mm2", threshold}};
+  std::ostringstream hist;
+  hist << "muscle,run,algorithm,gradient,start,iteration,cost_mm2,fevals,time_s\n";
+  std::vector<std::unique_ptr<cal::MusclePath>> paths;
+  std::vector<cal::CalibratedMuscle> calibrated;
+  std::vector<double> val_errors, engine_errors;
+  std::ostringstream table;
+  table << "| muscle | dim(p) | N x m | starts | stage | J/(N m) [mm^2] | wall [s] | validation mean |e| per moment arm [mm] |\n"
+           "|---|---|---|---|---|---|---|---|\n";
+  double total_wall = 0, total_cpu = 0;
+  json jm = json::array();
+  for (size_t mi = 0; mi < muscles.size(); ++mi) {
+    const std::string& name = muscles[mi];
+    paths.push_back(std::make_unique<cal::MusclePath>(cal::buildMusclePath(
+        model, chain, name, kind,
+        kind == cal::StructureKind::Original ? sinew::app::calib::engineWrapSegments(model, name)
+                                             : std::map<std::string, int>{})));
+    const cal::MusclePath& path = *paths.back();
+    const cal::MuscleProblem prob =
+        sinew::app::calib::makeProblem(path, chain, targets, noise_rel, noise_abs, seed * 977 + mi);
+    const auto ms = cal::calibrateMultiStart(prob, mo);
+    total_wall += ms.time_s;
+    total_cpu += ms.cpu_time_s;
+    calibrated.push_back({&path, ms.best.p});
+    json j = {{"muscle", name}, {"dim", path.dim}, {"coordinates", json::array()}, {"configurations", prob.poses.size()},
+              {"starts_run", ms.starts_run}, {"starts_available", ms.starts_available}, {"stage", ms.stage},
+              {"cost_mm2", ms.best.cost}, {"normalized_cost_mm2", ms.normalized_cost}, {"wall_s", ms.time_s},
+              {"cpu_s", ms.cpu_time_s}, {"best_start", ms.best_start}, {"iterations", ms.best.iterations},
+              {"termination", ms.best.termination}, {"notes", path.notes}, {"history", historyJson(ms.best.history)}};
+    for (int c : path.coordinates) j["coordinates"].push_back(chain.coordinateNames()[c]);
+    json params = json::object();
+    for (int i = 0; i < path.dim; ++i) params[path.param_names[i]] = ms.best.p[i];
+    j["parameters"] = params;
+    if (path.has_reference) {
+      cal::Smoothing hard;
+      hard.smooth = false;
+      j["reference_cost_mm2"] = cal::costJ(prob, path.p_reference, hard);
+    }
+    for (const auto& r : ms.best.history)
+      hist << name << ",best," << algorithm << "," << gradient << "," << ms.best_start << "," << r.iteration << ","
+           << r.cost << "," << r.fevals << "," << r.time_s << "\n";
+    std::string vtxt = "-";
+    if (vtargets) {
+      const cal::MuscleProblem vp = sinew::app::calib::makeProblem(path, chain, *vtargets, 0, 0, 0);
+      const cal::ValidationResult v = cal::validate(vp, ms.best.p);  // Eq. (17)
+      json vj = json::object();
+      std::ostringstream vs;
+      for (size_t k = 0; k < path.coordinates.size(); ++k) {
+        const double e = v.mean_abs_mm[static_cast<Eigen::Index>(k)];
+        val_errors.push_back(e);
+        vj[chain.coordinateNames()[path.coordinates[k]]] = e;
+        vs << (k ? ", " : "") << chain.coordinateNames()[path.coordinates[k]] << " " << e;
+      }
+      j["validation_mean_abs_mm"] = vj;
+      j["validation_max_abs_mm"] = v.max_abs_mm;
+      vtxt = vs.str();
+    }
+    // Gradient comparison (Chen2025 Figs. 2-4): same initial points, 4 solver variants.
+    if (compare > 0) {
+      json cj = json::array();
+      for (auto alg : {cal::Algorithm::LevenbergMarquardt, cal::Algorithm::Dogleg})
+        for (auto grad : {cal::Gradient::Analytic, cal::Gradient::Numeric}) {
+          cal::SolveOptions so = mo.solve;
+          so.algorithm = alg;
+          so.gradient = grad;
+          double t = 0, it = 0, fe = 0, cost = 0;
+          for (int s = 0; s < compare; ++s) {
+            const auto r = cal::solveFrom(prob, cal::randomInitialPoint(path, chain, seed, s), so);
+            t += r.time_s;
+            it += std::max(1, r.iterations);
+            fe += static_cast<double>(r.fevals);
+            cost += r.cost;
+            for (const auto& h : r.history)
+              hist << name << ",compare," << cal::toString(alg) << "," << cal::toString(grad) << "," << s << ","
+                   << h.iteration << "," << h.cost << "," << h.fevals << "," << h.time_s << "\n";
+          }
+          cj.push_back({{"algorithm", cal::toString(alg)}, {"gradient", cal::toString(grad)}, {"starts", compare},
+                        {"time_per_iteration_s", t / it}, {"fevals_per_iteration", fe / it},
+                        {"mean_final_cost_mm2", cost / compare}});
+        }
+      j["gradient_comparison"] = cj;
+    }
+    std::printf("%-10s dim %2d  starts %3d/%3d  stage %d  J/(Nm) %.3g mm^2  %.2f s  validation: %s\n", name.c_str(),
+                path.dim, ms.starts_run, ms.starts_available, ms.stage, ms.normalized_cost, ms.time_s, vtxt.c_str());
+    table << "| " << name << " | " << path.dim << " | " << prob.poses.size() << " x " << path.coordinates.size()
+          << " | " << ms.starts_run << " | " << ms.stage << " | " << ms.normalized_cost << " | " << ms.time_s << " | "
+          << vtxt << " |\n";
+    jm.push_back(j);
+  }
+  report["muscles"] = jm;
+  report["time_s"] = {{"wall", total_wall}, {"cpu", total_cpu}};
+
+  const std::string stem = model.name.empty() ? "model" : model.name;
+  const fs::path osim = fs::path(out_dir) / (stem + "_calibrated.osim");
+  std::vector<std::string> body_names = chain.bodyNames();
+  cal::writeCalibratedOsim(model_file, calibrated, body_names, osim.string());
+  report["calibrated_osim"] = osim.string();
+
+  // The written model in the engine (NGV wrapping) at the held-out configurations.
+  if (vtargets) {
+    const sinew::models::Model cm = sinew::models::readOsim(osim.string());
+    sinew::engine::Engine e(cm);
+    const auto& vt = *vtargets;
+    json ej = json::object();
+    for (const auto& p : paths) {
+      const int mi = static_cast<int>(std::find(e.muscleNames().begin(), e.muscleNames().end(), p->muscle) -
+                                      e.muscleNames().begin());
+      for (int c : p->coordinates) {
+        const std::string& cn = chain.coordinateNames()[c];
+        const auto& s = vt.arms.at(cn);
+        const int col = s.columnIndex(p->muscle);
+        double sum = 0;
+        for (size_t i = 0; i < vt.motion.rows(); ++i) {
+          Eigen::VectorXd q = chain.defaultQ();
+          for (int j = 0; j < chain.numCoordinates(); ++j) {
+            const int mc = vt.motion.columnIndex(chain.coordinateNames()[j]);
+            if (mc >= 0) q[j] = vt.motion.data[i][static_cast<size_t>(mc)];
+          }
+          e.setFrame(0, q, Eigen::VectorXd::Zero(q.size()));
+          sum += 1e3 * std::abs(e.momentArms()(c, mi) - s.data[i][static_cast<size_t>(col)]);
+        }
+        const double mean = sum / static_cast<double>(vt.motion.rows());
+        engine_errors.push_back(mean);
+        ej[p->muscle + "/" + cn] = mean;
+      }
+    }
+    report["engine_validation_mean_abs_mm"] = ej;
+  }
+  auto stats = [](const std::vector<double>& v) {
+    const double mx = v.empty() ? 0 : *std::max_element(v.begin(), v.end());
+    return json{{"median", percentile(v, 0.5)}, {"p95", percentile(v, 0.95)}, {"max", mx},
+                {"count_over_5mm", std::count_if(v.begin(), v.end(), [](double x) { return x > 5; })},
+                {"count_over_10mm", std::count_if(v.begin(), v.end(), [](double x) { return x > 10; })},
+                {"moment_arms", v.size()}};
+  };
+  std::ostringstream md;
+  md << "# sinew calibrate: " << model_file << "\n\nstructure " << structure << ", noise " << noise_rel << " rel + "
+     << noise_abs << " mm, " << algorithm << " (" << gradient << " Jacobian), jobs " << jobs << "\n\n"
+     << table.str() << "\n";
+  if (vtargets) {
+    report["validation"] = stats(val_errors);
+    report["engine_validation"] = stats(engine_errors);
+    const json& v = report["validation"];
+    const json& ev = report["engine_validation"];
+    md << "| Param. struct. | Calib. data | serial [s] | parallel [s] | median [mm] | 95-pct [mm] | max [mm] | >5 mm | >10 mm |\n"
+          "|---|---|---|---|---|---|---|---|---|\n"
+       << "| " << structure << " | " << (noise.empty() ? "noise-free" : "noisy " + noise) << " | " << total_cpu << " | "
+       << total_wall << " | " << v["median"] << " | " << v["p95"] << " | " << v["max"] << " | " << v["count_over_5mm"]
+       << " | " << v["count_over_10mm"] << " |\n\nEngine (NGV) on the calibrated .osim, same held-out configurations: median "
+       << ev["median"] << " mm, 95-pct " << ev["p95"] << " mm, max " << ev["max"] << " mm\n";
+    std::printf("validation (Eq. 17, %zu moment arms): median %.3g mm, 95-pct %.3g mm, max %.3g mm; engine on the "
+                "calibrated .osim: median %.3g, max %.3g mm\n",
+                val_errors.size(), v["median"].get<double>(), v["p95"].get<double>(), v["max"].get<double>(),
+                ev["median"].get<double>(), ev["max"].get<double>());
+  }
+  std::printf("time: %.2f s wall, %.2f s summed over solves; wrote %s\n", total_wall, total_cpu, out_dir.c_str());
+  writeText(fs::path(out_dir) / "calibration.json", report.dump(1) + "\n");
+  writeText(fs::path(out_dir) / "summary.md", md.str());
+  writeText(fs::path(out_dir) / "cost_history.csv", hist.str());
+  return 0;
+}
+
+const bool registered =
+    sinew::app::registerCommand({"calibrate", "muscle-path calibration from moment arms (Chen 2025, Ceres)", &run});
+
+}  // namespace

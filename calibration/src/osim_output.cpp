@@ -1,0 +1,121 @@
+// Calibrated .osim output (see osim_output.hpp).
+#include <sinew/calibration/osim_output.hpp>
+
+#include <pugixml.hpp>
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+
+namespace sinew::calibration {
+
+namespace {
+
+std::string vec3(double a, double b, double c) {
+  std::ostringstream os;
+  os.precision(17);
+  os << a << " " << b << " " << c;
+  return os.str();
+}
+
+void setChild(pugi::xml_node n, const char* name, const std::string& text) {
+  pugi::xml_node c = n.child(name);
+  if (!c) c = n.append_child(name);
+  c.text().set(text.c_str());
+}
+
+pugi::xml_node findNamed(pugi::xml_node root, const char* xpath_fmt, const std::string& name) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf, xpath_fmt, name.c_str());
+  return root.select_node(buf).node();
+}
+
+}  // namespace
+
+void writeCalibratedOsim(const std::string& in_osim, const std::vector<CalibratedMuscle>& muscles,
+                         const std::vector<std::string>& body_names, const std::string& out_osim) {
+  pugi::xml_document doc;
+  const pugi::xml_parse_result pr = doc.load_file(in_osim.c_str(), pugi::parse_default | pugi::parse_comments);
+  if (!pr) throw std::runtime_error(in_osim + ": cannot parse XML: " + pr.description());
+  pugi::xml_node model = doc.child("OpenSimDocument").child("Model");
+  if (!model) throw std::runtime_error(in_osim + ": no <OpenSimDocument><Model>");
+  for (const auto& cm : muscles) {
+    const MusclePath& mp = *cm.path;
+    const std::string who = in_osim + ": muscle '" + mp.muscle + "'";
+    pugi::xml_node mus = findNamed(model, "ForceSet/objects/*[@name='%s']", mp.muscle);
+    if (!mus) throw std::runtime_error(who + ": not found under ForceSet/objects");
+    pugi::xml_node gp = mus.child("GeometryPath");
+    pugi::xml_node pts = gp.child("PathPointSet").child("objects");
+    if (!pts) throw std::runtime_error(who + ": no GeometryPath/PathPointSet/objects (OpenSim 4 layout expected)");
+    std::vector<pugi::xml_node> points;
+    for (pugi::xml_node c = pts.first_child(); c; c = c.next_sibling())
+      if (c.type() == pugi::node_element) points.push_back(c);
+    for (const auto& a : mp.anchors) {
+      if (a.model_point < 0 || a.model_point >= static_cast<int>(points.size()))
+        throw std::runtime_error(who + ": path point " + std::to_string(a.model_point + 1) + " not in the file");
+      const Eigen::Vector3d u = 1e-3 * cm.p.segment<3>(a.param);
+      setChild(points[a.model_point], "location", vec3(u[0], u[1], u[2]));
+    }
+    const bool drop_via = mp.kind != StructureKind::Original;
+    if (drop_via)
+      for (size_t i = 1; i + 1 < points.size(); ++i) pts.remove_child(points[i]);
+    // PathWraps: replaced by one per calibrated cylinder; others of the model stay
+    // only if their segment was not calibrated (original structure, rigid segments).
+    pugi::xml_node pws = gp.child("PathWrapSet");
+    if (!pws) pws = gp.append_child("PathWrapSet");
+    pugi::xml_node pwo = pws.child("objects");
+    if (!pwo) pwo = pws.append_child("objects");
+    std::vector<pugi::xml_node> old;
+    for (pugi::xml_node c = pwo.first_child(); c; c = c.next_sibling())
+      if (c.type() == pugi::node_element) old.push_back(c);
+    for (auto& c : old) {
+      bool replaced = drop_via;
+      for (const auto& cd : mp.cylinders) replaced = replaced || cd.source == c.child_value("wrap_object");
+      if (replaced) pwo.remove_child(c);
+    }
+    for (size_t ci = 0; ci < mp.cylinders.size(); ++ci) {
+      const CylinderDef& cd = mp.cylinders[ci];
+      const std::string& bname = body_names.at(static_cast<size_t>(cd.body));
+      pugi::xml_node body = findNamed(model, "BodySet/objects/Body[@name='%s']", bname);
+      if (!body) body = findNamed(model, "Ground[@name='%s']", bname);
+      if (!body) throw std::runtime_error(in_osim + ": body '" + bname + "' not found (for " + cd.name + ")");
+      pugi::xml_node wos = body.child("WrapObjectSet");
+      if (!wos) {
+        wos = body.append_child("WrapObjectSet");
+        wos.append_attribute("name") = "wrapobjectset";
+      }
+      pugi::xml_node wobj = wos.child("objects");
+      if (!wobj) wobj = wos.append_child("objects");
+      if (pugi::xml_node prev = findNamed(wobj, "WrapCylinder[@name='%s']", cd.name)) wobj.remove_child(prev);
+      pugi::xml_node wc = wobj.append_child("WrapCylinder");
+      wc.append_attribute("name") = cd.name.c_str();
+      const double* q = cm.p.data() + cd.param;
+      setChild(wc, "active", "true");
+      setChild(wc, "xyz_body_rotation", vec3(q[4], q[5], 0));
+      setChild(wc, "translation", vec3(1e-3 * q[1], 1e-3 * q[2], 1e-3 * q[3]));
+      setChild(wc, "quadrant", "all");
+      std::ostringstream r, len;
+      r.precision(17);
+      r << 1e-3 * q[0];
+      len << kWrittenCylinderLength;
+      setChild(wc, "radius", r.str());
+      setChild(wc, "length", len.str());
+      pugi::xml_node pw = pwo.append_child("PathWrap");
+      pw.append_attribute("name") = ("pathwrap_" + cd.name).c_str();
+      setChild(pw, "wrap_object", cd.name);
+      setChild(pw, "method", "hybrid");
+      const int a = drop_via ? 1 : cd.segment_first_point;
+      setChild(pw, "range", std::to_string(a) + " " + std::to_string(a + 1));
+    }
+  }
+  const std::string tmp = out_osim + ".tmp-" + std::to_string(::getpid());
+  if (!doc.save_file(tmp.c_str(), "\t")) throw std::runtime_error(out_osim + ": write failed");
+  if (std::rename(tmp.c_str(), out_osim.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error(out_osim + ": rename failed");
+  }
+}
+
+}  // namespace sinew::calibration

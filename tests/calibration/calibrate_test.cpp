@@ -1,0 +1,131 @@
+// Calibration end to end on arm26 (targets from the engine), the calibrated .osim
+// in the engine, and bad input.
+#include <gtest/gtest.h>
+
+#include <sinew/calibration/calibrate.hpp>
+#include <sinew/calibration/osim_output.hpp>
+#include <sinew/engine/engine.hpp>
+#include <sinew/models/model.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <unistd.h>
+
+namespace cal = sinew::calibration;
+
+namespace {
+
+const std::string kArm26 = SINEW_DATA_DIR "/arm26/arm26.osim";
+
+struct Data {
+  sinew::models::Model model = sinew::models::readOsim(kArm26);
+  cal::Chain chain{model};
+  std::vector<Eigen::VectorXd> qs;
+  Eigen::MatrixXd R;  // engine moment arms, (n * nc) x nm
+  Data(int n, double phase) {
+    sinew::engine::Engine e(model);
+    R.resize(n * 2, e.numMuscles());
+    for (int i = 0; i < n; ++i) {
+      Eigen::VectorXd q(2);
+      q << -0.3 + 1.4 * std::fmod(0.618 * i + phase, 1.0), 0.1 + 2.0 * std::fmod(0.414 * i + phase, 1.0);
+      qs.push_back(q);
+      e.setFrame(0, q, Eigen::VectorXd::Zero(2));
+      R.middleRows(2 * i, 2) = e.momentArms();
+    }
+  }
+  cal::MuscleProblem problem(const cal::MusclePath& path, int muscle) const {
+    cal::MuscleProblem p;
+    p.path = &path;
+    p.chain = &chain;
+    p.target_mm.resize(static_cast<Eigen::Index>(qs.size()), static_cast<Eigen::Index>(path.coordinates.size()));
+    for (size_t i = 0; i < qs.size(); ++i) {
+      p.poses.push_back(chain.calcPose(qs[i]));
+      for (size_t k = 0; k < path.coordinates.size(); ++k)
+        p.target_mm(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)) =
+            1e3 * R(static_cast<Eigen::Index>(2 * i) + path.coordinates[k], muscle);
+    }
+    return p;
+  }
+};
+
+int muscleIndex(const sinew::models::Model& m, const std::string& name) {
+  for (size_t i = 0; i < m.muscles.size(); ++i)
+    if (m.muscles[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+}  // namespace
+
+TEST(Calibrate, RecoversTricepsLateralisFromEngineTargets) {
+  const Data train(30, 0.0), held(10, 0.37);
+  const int mi = muscleIndex(train.model, "TRIlat");
+  const cal::MusclePath path = cal::buildMusclePath(train.model, train.chain, "TRIlat", cal::StructureKind::Original);
+  ASSERT_EQ(path.dim, 12);
+  const cal::MuscleProblem prob = train.problem(path, mi);
+  cal::MultiStartOptions opt;
+  opt.starts = 84;
+  opt.jobs = 2;
+  opt.threshold = 1e-4;
+  const auto r = cal::calibrateMultiStart(prob, opt);
+  EXPECT_LT(r.normalized_cost, 1e-4);
+  // Validation with the non-smooth method on held-out configurations (Eq. 17).
+  const cal::MuscleProblem vp = held.problem(path, mi);
+  const auto v = cal::validate(vp, r.best.p);
+  EXPECT_LT(v.mean_abs_mm.maxCoeff(), 0.1);
+  // Bounds held: origin/insertion within 30 mm of the model values.
+  for (int i = 0; i < path.dim; ++i) {
+    EXPECT_GE(r.best.p[i], path.lower[i] - 1e-9) << path.param_names[i];
+    EXPECT_LE(r.best.p[i], path.upper[i] + 1e-9) << path.param_names[i];
+  }
+}
+
+TEST(OsimOutput, CalibratedModelGivesTheCalibratedMomentArmsInTheEngine) {
+  const Data held(8, 0.21);
+  const auto tmp = std::filesystem::temp_directory_path() / ("sinew_calib_" + std::to_string(::getpid()) + ".osim");
+  // The model's own path parameters (cylinder axes oriented for the obstacle set)
+  // written as per-muscle cylinders: the engine must give the obstacle-set moment
+  // arms back. (A calibrated cylinder can use the obstacle set's one-sided wrap,
+  // which NGV does not have: see docs/calibration.md.)
+  std::vector<cal::MusclePath> paths;
+  paths.reserve(2);
+  std::vector<cal::CalibratedMuscle> out;
+  std::vector<Eigen::MatrixXd> model_r;
+  cal::Smoothing hard;
+  hard.smooth = false;
+  for (const char* m : {"BRA", "TRIlat"}) {
+    paths.push_back(cal::buildMusclePath(held.model, held.chain, m, cal::StructureKind::Original));
+    const cal::MuscleProblem prob = held.problem(paths.back(), muscleIndex(held.model, m));
+    Eigen::VectorXd p = paths.back().p_reference, flipped = p;
+    const int i = paths.back().cylinders.at(0).param;
+    flipped[i + 4] += M_PI;
+    flipped[i + 5] = -flipped[i + 5];
+    if (cal::costJ(prob, flipped, hard) < cal::costJ(prob, p, hard)) p = flipped;
+    out.push_back({&paths.back(), p});
+    model_r.push_back(cal::evalMomentArmsMm(prob, p, hard));
+  }
+  cal::writeCalibratedOsim(kArm26, out, held.chain.bodyNames(), tmp.string());
+  const sinew::models::Model cm = sinew::models::readOsim(tmp.string());
+  std::filesystem::remove(tmp);
+  ASSERT_NE(cm.findWrapObject("TRI_BRA"), nullptr);  // per-muscle cylinder
+  sinew::engine::Engine e(cm);
+  for (size_t k = 0; k < 2; ++k) {
+    const int mi = muscleIndex(cm, paths[k].muscle);
+    for (size_t i = 0; i < held.qs.size(); ++i) {
+      e.setFrame(0, held.qs[i], Eigen::VectorXd::Zero(2));
+      const double r_engine = 1e3 * e.momentArms()(1, mi);
+      EXPECT_NEAR(r_engine, model_r[k](static_cast<Eigen::Index>(i), 0), 1e-3) << paths[k].muscle << " config " << i;
+    }
+  }
+}
+
+TEST(Calibrate, BadInputNamesTheMuscle) {
+  const sinew::models::Model m = sinew::models::readOsim(kArm26);
+  const cal::Chain chain(m);
+  try {
+    cal::buildMusclePath(m, chain, "NOPE", cal::StructureKind::Original);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("NOPE"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(cal::parseStructureKind("triple"), std::invalid_argument);
+}
