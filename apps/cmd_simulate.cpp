@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -17,15 +18,42 @@
 
 namespace {
 
+// SIGINT / SIGTERM ask the integrator loop to stop after its current step; the
+// outputs are then written (atomically) with the frames up to the stop, and the
+// command exits with 128 + signal.
+extern "C" void onStopSignal(int sig) { sinew::engine::requestSimulationStop(sig); }
+
+struct StopSignals {
+  struct sigaction old_int{}, old_term{};
+  StopSignals() {
+    sinew::engine::clearSimulationStop();
+    struct sigaction sa {};
+    sa.sa_handler = &onStopSignal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &old_int);
+    sigaction(SIGTERM, &sa, &old_term);
+  }
+  ~StopSignals() {
+    sigaction(SIGINT, &old_int, nullptr);
+    sigaction(SIGTERM, &old_term, nullptr);
+  }
+  // Exit status and message when the run was interrupted.
+  static int report(double t_reached, const std::string& out) {
+    const int sig = sinew::engine::simulationStopRequest();
+    std::fprintf(stderr, "sinew simulate: interrupted by %s at t = %.6g s: %s holds the complete frames up to "
+                 "the stop (summary.json: \"interrupted\": true)\n",
+                 sig == SIGTERM ? "SIGTERM" : "SIGINT", t_reached, out.c_str());
+    return 128 + (sig > 0 ? sig : SIGINT);
+  }
+};
+
 // `sinew simulate --model M.osim --controls C.sto|C.xml ...`: muscle-driven forward dynamics.
 int runModel(const std::string& model_file, const std::string& controls_file, const std::string& initial_file,
              double start, double end, const std::string& tendon, bool activations, bool so_model,
+             bool so_passive, const std::string& reserve_forces, const std::string& reserves_file,
              double accuracy, const std::string& out) {
   using namespace sinew;
-  if (tendon == "elastic")
-    throw engine::InputError("--tendon elastic: elastic tendons (fibre-length states) are not implemented yet; "
-                             "use --tendon rigid");
-  if (!tendon.empty() && tendon != "rigid")
+  if (!tendon.empty() && tendon != "rigid" && tendon != "elastic")
     throw engine::InputError("--tendon: expected rigid or elastic, got '" + tendon + "'");
   const models::Model model = models::readOsim(model_file);
   engine::Engine eng(model);
@@ -35,26 +63,38 @@ int runModel(const std::string& model_file, const std::string& controls_file, co
   opt.end_time = end;
   opt.activation_dynamics = !activations;
   opt.so_force_model = so_model;
+  opt.tendon = tendon == "rigid" ? engine::TendonModel::Rigid
+               : tendon == "elastic" ? engine::TendonModel::Elastic : engine::TendonModel::AsModel;
+  opt.so_passive = so_passive;
   if (accuracy > 0) opt.accuracy = accuracy;
+  if (reserve_forces.empty() != reserves_file.empty())
+    throw engine::InputError("--reserve-forces and --reserves go together (the forces table and the actuators)");
+  if (!reserve_forces.empty())
+    opt.generalized_forces = engine::reserveForcesFromStorage(eng, models::readStorage(reserve_forces),
+                                                              models::readActuators(reserves_file, model));
   Eigen::VectorXd q(eng.numCoordinates()), u = Eigen::VectorXd::Zero(eng.numCoordinates());
   Eigen::VectorXd a(eng.numMuscles());
   for (int j = 0; j < eng.numCoordinates(); ++j) q[j] = eng.assembly().coordinates()[std::size_t(j)].default_value;
   for (int i = 0; i < eng.numMuscles(); ++i) a[i] = model.muscles[std::size_t(i)].params.default_activation;
   if (!initial_file.empty()) engine::initialStateFromStorage(eng, models::readStorage(initial_file), start, q, u, a);
   if (activations) a = controls.at(start);
+  StopSignals stop;
   const engine::MuscleForwardResult r = engine::simulateMuscleDriven(eng, controls, q, u, a, opt);
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
   if (ec) throw engine::InputError(out + ": cannot create the output directory: " + ec.message());
   models::writeStorage(r.states, (std::filesystem::path(out) / "states.sto").string());
-  std::printf("model        %s (%d coordinates, %d muscles, rigid tendons)\n", model_file.c_str(),
-              eng.numCoordinates(), eng.numMuscles());
+  std::printf("model        %s (%d coordinates, %d muscles, %d with elastic tendons)\n", model_file.c_str(),
+              eng.numCoordinates(), eng.numMuscles(), r.elastic_muscles);
   std::printf("simulated    %.6g s in %.3f s wall: real-time factor %.3g\n", end - start, r.wall_seconds,
               r.wall_seconds > 0 ? (end - start) / r.wall_seconds : 0.0);
   std::printf("steps        %d accepted, %d rejected, %d evaluations (Dormand-Prince 5(4))\n", r.steps, r.rejected,
               r.evaluations);
   std::printf("energy       muscle work %.6g J, change of kinetic+gravity energy %.6g J\n", r.work, r.energy_change);
+  std::printf("             fibre work %.6g J = energy change + tendon energy change %.6g J\n", r.fiber_work,
+              r.energy_change + r.tendon_energy_change);
   std::printf("output       %s/states.sto\n", out.c_str());
+  if (r.interrupted) return StopSignals::report(r.end_time, out);
   return 0;
 }
 
@@ -68,16 +108,21 @@ int run(int argc, char** argv) {
   std::string integrator;
   std::string model, controls, initial, tendon;
   double start = 0;
-  bool activations = false, so_model = false;
+  bool activations = false, so_model = false, so_passive = false;
+  std::string reserve_forces, reserves;
   app.add_option("scene", scene, "scene JSON file");
   app.add_option("--model", model, "muscle-driven run: .osim model");
   app.add_option("--controls", controls, "excitations: .sto (one column per muscle) or OpenSim ControlSet .xml");
   app.add_option("--initial-states", initial, "initial q, u, activations (.sto; InitialStates or a motion)");
   app.add_option("--start", start, "start time [s] (model run)");
-  app.add_option("--tendon", tendon, "rigid (elastic: not implemented)");
+  app.add_option("--tendon", tendon, "rigid|elastic (default: as the model's ignore_tendon_compliance)");
   app.add_flag("--activations", activations, "treat the controls as activations (no activation dynamics)");
   app.add_flag("--so-force-model", so_model,
                "muscle force as static optimization assumes it: a*F(a=1) + passive, a unclamped");
+  app.add_flag("--so-passive", so_passive, "with --so-force-model: add the passive fibre force (sinew id --passive on)");
+  app.add_option("--reserve-forces", reserve_forces,
+                 "apply reserve actuator forces from a static-optimization force table (sinew id output)");
+  app.add_option("--reserves", reserves, "reserve CoordinateActuators .xml naming the --reserve-forces columns");
   app.add_option("--out", out, "output directory (default results/simulate)");
   app.add_option("--end", end_time, "override the scene's end time [s]");
   app.add_option("--accuracy", accuracy, "override the integrator accuracy");
@@ -90,7 +135,8 @@ int run(int argc, char** argv) {
   if (!model.empty()) {
     if (controls.empty()) throw sinew::engine::InputError("--model needs --controls");
     return runModel(model, controls, initial, start, end_time > 0 ? end_time : start + 1.0, tendon, activations,
-                    so_model, accuracy, out == "results/simulate" ? "results/simulate-model" : out);
+                    so_model, so_passive, reserve_forces, reserves, accuracy,
+                    out == "results/simulate" ? "results/simulate-model" : out);
   }
   if (scene.empty()) throw sinew::engine::SimSceneError("give a scene JSON file or --model/--controls");
   sinew::engine::SimSceneSpec spec = sinew::engine::readSimSceneFile(scene, &sinew::app::makeWrapShape);
@@ -104,6 +150,7 @@ int run(int argc, char** argv) {
     throw sinew::engine::SimSceneError("--integrator: unknown integrator '" + integrator + "' (rkm, rkf, rk3, verlet)");
 
   sinew::engine::SceneSystem sys(spec);
+  StopSignals stop;
   const sinew::engine::SimRunStats st = sinew::engine::runSceneToFiles(sys, out);
   std::printf("scene        %s\n", scene.c_str());
   std::printf("integrator   %s, accuracy %.1e\n", spec.integrator.type.c_str(), spec.integrator.accuracy);
@@ -111,11 +158,14 @@ int run(int argc, char** argv) {
               st.realTimeFactor());
   std::printf("steps        %d taken, %d attempted, %d rejected (error test), %d realizations\n", st.steps_taken,
               st.steps_attempted, st.error_test_failures, st.realizations);
-  std::printf("wrapping     %ld solves, %ld Newton iterations, %ld unconverged, %.3f s (%.1f%% of wall)\n",
-              st.wrap.solves, st.wrap.newton_iterations, st.wrap.failures, st.wrap.seconds,
-              st.wall_seconds > 0 ? 100 * st.wrap.seconds / st.wall_seconds : 0.0);
+  std::printf("wrapping     %ld solves: %ld converged, %ld unconverged; %ld Newton iterations, %.3f s (%.1f%% of wall)\n",
+              st.wrap.solves, st.wrap.solves - st.wrap.failures, st.wrap.failures, st.wrap.newton_iterations,
+              st.wrap.seconds, st.wall_seconds > 0 ? 100 * st.wrap.seconds / st.wall_seconds : 0.0);
+  std::printf("accepted     %ld paths at accepted states, %ld unconverged; %ld lift-offs, %ld touch-downs\n",
+              st.wrap.accepted, st.wrap.accepted_unconverged, st.wrap.lift_offs, st.wrap.touch_downs);
   std::printf("output       %d frames -> %s/{states.sto, cables.sto, paths.json, summary.json}\n", st.output_frames,
               out.c_str());
+  if (st.interrupted) return StopSignals::report(spec.start_time + st.sim_time, out);
   return 0;
 }
 

@@ -41,11 +41,19 @@ for (const f of DATA.frames) for (const c of f.cables) {
 const centre = lo.map((v, i) => (v + hi[i]) / 2);
 const extent = Math.max(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 1e-3);
 function mul(R, v) { return [R[0]*v[0]+R[1]*v[1]+R[2]*v[2], R[3]*v[0]+R[4]*v[1]+R[5]*v[2], R[6]*v[0]+R[7]*v[1]+R[8]*v[2]]; }
+// Camera: "up" is against gravity (z up for gravity -z), yaw about up, then pitch.
+const G = DATA.gravity || [0, -9.81, 0], gn = Math.hypot(G[0], G[1], G[2]) || 1;
+const UP = G.map(v => -v / gn);
+const AX = Math.abs(UP[0]) < 0.9 ? [1, 0, 0] : [0, 1, 0];
+function cross(a, b) { return [a[1]*b[2]-a[2]*b[1], a[2]*b[0]-a[0]*b[2], a[0]*b[1]-a[1]*b[0]]; }
+function dot(a, b) { return a[0]*b[0] + a[1]*b[1] + a[2]*b[2]; }
+const E2 = cross(UP, AX).map(v => v / Math.hypot(...cross(UP, AX))), E1 = cross(E2, UP);  // horizontal basis
 function project(p) {
-  const x = p[0] - centre[0], y = p[1] - centre[1], z = p[2] - centre[2];
+  const d = [p[0] - centre[0], p[1] - centre[1], p[2] - centre[2]];
+  const h1 = dot(d, E1), h2 = dot(d, E2), v = dot(d, UP);
   const cy = Math.cos(yaw), sy = Math.sin(yaw), cp = Math.cos(pitch), sp = Math.sin(pitch);
-  const x1 = cy * x + sy * z, z1 = -sy * x + cy * z;   // yaw about y
-  const y2 = cp * y - sp * z1;                           // pitch about x
+  const x1 = cy * h1 - sy * h2, z1 = sy * h1 + cy * h2;  // yaw about up
+  const y2 = cp * v - sp * z1;                          // pitch about the screen x axis
   const s = zoom * 0.8 * Math.min(cv.width, cv.height) / extent;
   return [cv.width / 2 + s * x1, cv.height / 2 - s * y2];
 }
@@ -74,10 +82,8 @@ function surfaceCurves(s) {
   } else if (s.shape === 'ellipsoid') {
     const [a, b, c] = P.radii;
     for (let j = 1; j < 6; ++j) { const t = Math.PI * j / 6; curves.push(ring(u => [a * Math.sin(t) * Math.cos(u), b * Math.sin(t) * Math.sin(u), c * Math.cos(t)])); }
-  } else if (s.shape === 'patch' && P.domain) {
-    const [x0, x1, y0, y1] = P.domain;
-    curves.push([[x0, y0, 0], [x1, y0, 0], [x1, y1, 0], [x0, y1, 0], [x0, y0, 0]]);
   }
+  if (s.wire) for (const c of s.wire) curves.push(c);  // sampled by sinew simulate (e.g. patches)
   return curves;
 }
 const wire = DATA.surfaces.map(s => ({s, curves: surfaceCurves(s)}));
@@ -103,6 +109,14 @@ function draw() {
   const c0 = f.cables[0];
   document.getElementById('info').textContent = 't = ' + f.time.toFixed(3) + ' s' + (c0 ? ', ' + c0.name + ': L = ' + c0.length.toFixed(4) + ' m, T = ' + c0.tension.toFixed(2) + ' N' : '');
   slider.value = frame; ++framesDrawn;
+  if (framesDrawn === 1) {
+    const rep = {frames: DATA.frames.length, surfaces: DATA.surfaces.length, cables: f.cables.length,
+                 bodies: DATA.bodies.length, wire_curves: wire.reduce((n, w) => n + w.curves.length, 0),
+                 first_time: DATA.frames[0].time, last_time: DATA.frames[DATA.frames.length - 1].time};
+    const el = document.createElement('pre');
+    el.id = 'sinew-check'; el.style.display = 'none'; el.textContent = JSON.stringify(rep);
+    document.body.appendChild(el);
+  }
 }
 let last = 0;
 function tick(ts) {

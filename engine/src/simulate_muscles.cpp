@@ -1,7 +1,9 @@
 // Muscle-driven forward dynamics (see simulate_muscles.hpp).
 #include <sinew/engine/errors.hpp>
+#include <sinew/engine/simulate.hpp>
 #include <sinew/engine/simulate_muscles.hpp>
 #include <sinew/muscles/thelen2003.hpp>
+#include <sinew/muscles/thelen2003_elastic.hpp>
 
 #include <pugixml.hpp>
 
@@ -143,6 +145,37 @@ void initialStateFromStorage(const Engine& engine, const models::Storage& s, dou
   }
 }
 
+std::function<Eigen::VectorXd(double)> reserveForcesFromStorage(
+    const Engine& engine, const models::Storage& forces, const std::vector<models::CoordinateActuator>& reserves) {
+  const std::string src = forces.source_file.empty() ? "forces" : forces.source_file;
+  if (forces.rows() == 0) throw InputError(src + ": no rows");
+  const auto& coords = engine.coordinateNames();
+  std::vector<int> coord_of;
+  std::vector<std::vector<double>> values;
+  for (const models::CoordinateActuator& r : reserves) {
+    const auto it = std::find(coords.begin(), coords.end(), r.coordinate);
+    if (it == coords.end())
+      throw InputError(src + ": reserve '" + r.name + "' acts on unknown coordinate '" + r.coordinate + "'");
+    const int c = forces.columnIndex(r.name);
+    if (c < 0) throw InputError(src + ": no column for reserve actuator '" + r.name + "'");
+    std::vector<double> v(forces.rows());
+    for (std::size_t k = 0; k < forces.rows(); ++k) {
+      v[k] = forces.data[k][std::size_t(c)];
+      if (!std::isfinite(v[k]))
+        throw InputError(src + ": row " + std::to_string(k + 1) + ", reserve '" + r.name + "': non-finite value");
+    }
+    coord_of.push_back(int(it - coords.begin()));
+    values.push_back(std::move(v));
+  }
+  const int nc = engine.numCoordinates();
+  const std::vector<double> t_nodes = forces.time;
+  return [=](double t) {
+    Eigen::VectorXd tau = Eigen::VectorXd::Zero(nc);
+    for (std::size_t r = 0; r < coord_of.size(); ++r) tau[coord_of[r]] += interp(t_nodes, values[r], t);
+    return tau;
+  };
+}
+
 namespace {
 
 // The ODE right-hand side and its bookkeeping.
@@ -151,8 +184,10 @@ struct MuscleOde {
   const MuscleSignals& controls;
   const MuscleForwardOptions& opt;
   std::vector<muscles::ThelenParams> params;
+  std::vector<char> elastic;  // per muscle: fibre length is a state
   int nc, nm;
   int evaluations = 0;
+  double paths_seconds = 0;
   Eigen::VectorXd tension, udot;
 
   MuscleOde(Engine& e, const MuscleSignals& c, const MuscleForwardOptions& o)
@@ -161,37 +196,78 @@ struct MuscleOde {
       const auto it = std::find_if(e.model().muscles.begin(), e.model().muscles.end(),
                                    [&](const models::Muscle& m) { return m.name == name; });
       params.push_back(muscles::thelenParamsFrom(it->params));
+      elastic.push_back(o.tendon == TendonModel::Elastic ||
+                        (o.tendon == TendonModel::AsModel && !params.back().ignore_tendon_compliance));
     }
     tension.resize(nm);
   }
+  int iA() const { return 2 * nc; }           // activations
+  int iL() const { return 2 * nc + nm; }      // fibre lengths (constant for rigid tendons)
+  int iW() const { return 2 * nc + 2 * nm; }  // work on the skeleton, then fibre work
+  int size() const { return iW() + 2; }
 
-  // y = (q, u, a, W).
+  // Tendon elastic energy at (q, y) [J]; engine.setFrame must be at q.
+  double tendonEnergy(const Eigen::VectorXd& y) const {
+    double E = 0;
+    for (int i = 0; i < nm; ++i)
+      if (elastic[std::size_t(i)]) {
+        const muscles::ElasticTendonState st = muscles::calcElasticTendonState(
+            params[std::size_t(i)], engine.muscleLengths()[i], y[iL() + i], y[iA() + i]);
+        E += muscles::calcTendonElasticEnergy(params[std::size_t(i)], st.tendon_length);
+      }
+    return E;
+  }
+
+  // y = (q, u, a, l_f, W, W_fibre).
   void rhs(double t, const Eigen::VectorXd& y, Eigen::VectorXd& dy) {
     ++evaluations;
     const Eigen::VectorXd q = y.segment(0, nc), u = y.segment(nc, nc);
+    const auto t0 = std::chrono::steady_clock::now();
     engine.setFrame(t, q, u);
+    paths_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const Eigen::VectorXd e = controls.at(t);
     dy.resize(y.size());
-    double power = 0;
+    double power = 0, fiber_power = 0;
     for (int i = 0; i < nm; ++i) {
       const muscles::ThelenParams& p = params[std::size_t(i)];
-      const double a = muscles::clampActivation(p, y[2 * nc + i]);
+      // Activation: the state, or (no activation dynamics) the signal itself at t.
+      const double a_raw = opt.activation_dynamics ? y[iA() + i] : e[i];
+      const double a = muscles::clampActivation(p, a_raw);
       const double L = engine.muscleLengths()[i], Ldot = engine.muscleLengtheningSpeeds()[i];
+      dy[iA() + i] = opt.activation_dynamics ? muscles::calcActivationDerivative(p, y[iA() + i], e[i]) : 0.0;
+      if (elastic[std::size_t(i)]) {
+        // Thelen2003 elastic tendon: tension = tendon force, dl_f/dt from the inverse
+        // force-velocity relation (OpenSim Thelen2003Muscle::calcMuscleDynamicsInfo).
+        const muscles::ElasticTendonState st = muscles::calcElasticTendonState(p, L, y[iL() + i], a_raw);
+        tension[i] = st.tendon_force;
+        dy[iL() + i] = st.fiber_velocity;
+        power += -tension[i] * Ldot;
+        fiber_power += -st.tendon_force * st.fiber_velocity / st.cos_pennation;  // -F_T d(l_f cos phi)/dt
+        continue;
+      }
+      dy[iL() + i] = 0;
       const muscles::RigidTendonKinematics k = muscles::calcRigidTendonKinematics(p, L, Ldot);
       const muscles::RigidTendonForces f = muscles::calcRigidTendonForces(p, L, Ldot, true);
       // Thelen2003 rigid tendon: active (exact f_V(a)) + passive along the tendon;
       // or the static-optimization model (RS2020 Eq. 20 with f_V at a = 1).
-      tension[i] = opt.so_force_model ? y[2 * nc + i] * f.active_per_activation + f.passive
-                                      : muscles::calcActiveFiberForceAlongTendon(p, k, a) + f.passive;
+      tension[i] = opt.so_force_model
+                       ? a_raw * f.active_per_activation + (opt.so_passive ? f.passive : 0.0)
+                       : muscles::calcActiveFiberForceAlongTendon(p, k, a) + f.passive;
       power += -tension[i] * Ldot;
-      dy[2 * nc + i] = opt.activation_dynamics ? muscles::calcActivationDerivative(p, y[2 * nc + i], e[i])
-                                               : 0.0;
+      fiber_power += -tension[i] * Ldot;
     }
     engine.setMuscleTensions(tension);
+    if (opt.generalized_forces) {
+      const Eigen::VectorXd tau = opt.generalized_forces(t);
+      engine.setMobilityForces(tau);
+      power += tau.dot(u);
+      fiber_power += tau.dot(u);
+    }
     engine.calcForwardAccelerations(udot);
     dy.segment(0, nc) = u;  // qdot = u for Pin / Slider
     dy.segment(nc, nc) = udot;
-    dy[2 * nc + nm] = power;  // dW/dt
+    dy[iW()] = power;            // dW/dt: on the skeleton
+    dy[iW() + 1] = fiber_power;  // by the fibres (and generalized forces)
   }
 
   double mechanicalEnergy(double t, const Eigen::VectorXd& y) {
@@ -216,10 +292,22 @@ MuscleForwardResult simulateMuscleDriven(Engine& engine, const MuscleSignals& co
   if (!(opt.end_time > opt.start_time)) throw InputError("simulateMuscleDriven: end time must exceed start time");
   const auto wall0 = std::chrono::steady_clock::now();
   MuscleOde ode(engine, controls, opt);
-  const int n = 2 * nc + nm + 1;
-  Eigen::VectorXd y(n);
-  y << q0, u0, a0, 0.0;
-  if (!opt.activation_dynamics) y.segment(2 * nc, nm) = controls.at(opt.start_time);
+  const int n = ode.size();
+  Eigen::VectorXd y = Eigen::VectorXd::Zero(n);
+  y.segment(0, nc) = q0;
+  y.segment(nc, nc) = u0;
+  y.segment(ode.iA(), nm) = a0;
+  if (!opt.activation_dynamics) y.segment(ode.iA(), nm) = controls.at(opt.start_time);
+  // Fibre lengths: tendon-fibre equilibrium at t0 (elastic), rigid-tendon value otherwise.
+  engine.setFrame(opt.start_time, q0, u0);
+  for (int i = 0; i < nm; ++i) {
+    const muscles::ThelenParams& p = ode.params[std::size_t(i)];
+    const double L = engine.muscleLengths()[i], Ldot = engine.muscleLengtheningSpeeds()[i];
+    y[ode.iL() + i] = ode.elastic[std::size_t(i)]
+                          ? muscles::calcEquilibriumFiberLength(p, L, Ldot, y[ode.iA() + i])
+                          : muscles::calcRigidTendonKinematics(p, L, Ldot).fiber_length;
+  }
+  const double Et0 = ode.tendonEnergy(y);
 
   MuscleForwardResult res;
   res.states.name = "states";
@@ -232,11 +320,20 @@ MuscleForwardResult simulateMuscleDriven(Engine& engine, const MuscleSignals& co
     res.states.labels.push_back("/jointset/" + A.coordinates()[std::size_t(j)].joint + "/" +
                                 A.coordinates()[std::size_t(j)].name + "/speed");
   for (const auto& m : engine.muscleNames()) res.states.labels.push_back("/forceset/" + m + "/activation");
-  res.states.labels.push_back("muscle_work");
-  res.states.labels.push_back("mechanical_energy");
+  for (int i = 0; i < nm; ++i)
+    if (ode.elastic[std::size_t(i)])
+      res.states.labels.push_back("/forceset/" + engine.muscleNames()[std::size_t(i)] + "/fiber_length");
+  for (const char* l : {"muscle_work", "fiber_work", "tendon_energy", "mechanical_energy"})
+    res.states.labels.push_back(l);
   auto record = [&](double t) {
-    std::vector<double> row(y.data(), y.data() + n);
-    row.push_back(ode.mechanicalEnergy(t, y));
+    std::vector<double> row(y.data(), y.data() + ode.iL());
+    for (int i = 0; i < nm; ++i)
+      if (ode.elastic[std::size_t(i)]) row.push_back(y[ode.iL() + i]);
+    row.push_back(y[ode.iW()]);
+    row.push_back(y[ode.iW() + 1]);
+    const double Emech = ode.mechanicalEnergy(t, y);  // sets the frame at q
+    row.push_back(ode.tendonEnergy(y));
+    row.push_back(Emech);
     res.states.time.push_back(t);
     res.states.data.push_back(std::move(row));
   };
@@ -280,11 +377,16 @@ MuscleForwardResult simulateMuscleDriven(Engine& engine, const MuscleSignals& co
     if (en <= 1) {
       t = hit ? t_out : t + h;
       y = y5;
+      if (!opt.activation_dynamics) y.segment(ode.iA(), nm) = controls.at(t);  // recorded activations = signals
       k1 = k7;  // FSAL
       ++res.steps;
       if (hit) {
         record(t);
         ++k_out;
+        if (simulationStopRequest() != 0) {
+          res.interrupted = true;
+          break;
+        }
       }
     } else {
       ++res.rejected;
@@ -294,9 +396,14 @@ MuscleForwardResult simulateMuscleDriven(Engine& engine, const MuscleSignals& co
     h = h * std::clamp(fac, 0.2, 5.0);
     h = std::min(h, opt.output_interval);
   }
+  res.end_time = t;
   res.evaluations = ode.evaluations;
-  res.work = y[2 * nc + nm];
+  res.paths_seconds = ode.paths_seconds;
+  res.work = y[ode.iW()];
+  res.fiber_work = y[ode.iW() + 1];
   res.energy_change = ode.mechanicalEnergy(t, y) - E0;
+  res.tendon_energy_change = ode.tendonEnergy(y) - Et0;
+  res.elastic_muscles = int(std::count(ode.elastic.begin(), ode.elastic.end(), 1));
   res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return res;
 }

@@ -1,12 +1,45 @@
 // Output files of a scene run (see simulate.hpp: runSceneToFiles).
 #include <sinew/engine/simulate.hpp>
 #include <sinew/models/storage.hpp>
+#include <sinew/wrapping/surfaces_shapes.hpp>
 
 #include <filesystem>
 #include <fstream>
 #include <unistd.h>
 
 namespace sinew::engine {
+
+namespace {
+
+// Wireframe polylines (in S) of surfaces a viewer cannot draw from their
+// parameters alone: a polynomial patch is sampled on an 9 x 9 grid of lines.
+nlohmann::json surfaceWire(const wrapping::Surface& surface) {
+  nlohmann::json wire = nlohmann::json::array();
+  const auto* patch = dynamic_cast<const wrapping::PolynomialPatchSurface*>(&surface);
+  if (!patch) return wire;
+  const wrapping::PatchDomain& d = patch->domain();
+  constexpr int kLines = 9, kSamples = 24;
+  auto point = [&](double x, double y) {
+    double h[6];
+    patch->height(x, y, h);  // h[0] = z(x, y)
+    return nlohmann::json::array({x, y, h[0]});
+  };
+  for (int dir = 0; dir < 2; ++dir)
+    for (int i = 0; i < kLines; ++i) {
+      nlohmann::json line = nlohmann::json::array();
+      const double a = double(i) / (kLines - 1);
+      for (int k = 0; k <= kSamples; ++k) {
+        const double b = double(k) / kSamples;
+        const double x = d.x_min + (dir == 0 ? a : b) * (d.x_max - d.x_min);
+        const double y = d.y_min + (dir == 0 ? b : a) * (d.y_max - d.y_min);
+        line.push_back(point(x, y));
+      }
+      wire.push_back(line);
+    }
+  return wire;
+}
+
+}  // namespace
 
 void writeTextFileAtomic(const std::string& path, const std::string& text) {
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
@@ -71,7 +104,10 @@ SimRunStats runSceneToFiles(SceneSystem& sys, const std::string& out_dir) {
     nlohmann::json X = nlohmann::json::array();
     for (int r = 0; r < 3; ++r)
       for (int k = 0; k < 4; ++k) X.push_back(s.X_BS.matrix()(r, k));
-    surfaces.push_back({{"name", s.name}, {"body", s.body}, {"shape", s.shape}, {"X_BS", X}, {"params", s.params}});
+    nlohmann::json entry = {{"name", s.name}, {"body", s.body}, {"shape", s.shape}, {"X_BS", X}, {"params", s.params}};
+    const nlohmann::json wire = surfaceWire(*s.surface);
+    if (!wire.empty()) entry["wire"] = wire;
+    surfaces.push_back(entry);
   }
   nlohmann::json bodies = nlohmann::json::array();
   for (const auto& b : sys.spec().bodies) {
@@ -81,6 +117,7 @@ SimRunStats runSceneToFiles(SceneSystem& sys, const std::string& out_dir) {
   }
   const nlohmann::json paths = {{"format", "sinew-simulate-paths-1"},
                                 {"scene", sys.spec().source},
+                                {"gravity", {sys.spec().gravity[0], sys.spec().gravity[1], sys.spec().gravity[2]}},
                                 {"bodies", bodies},
                                 {"surfaces", surfaces},
                                 {"frames", frames}};
@@ -89,6 +126,7 @@ SimRunStats runSceneToFiles(SceneSystem& sys, const std::string& out_dir) {
       {"integrator", sys.spec().integrator.type},
       {"accuracy", sys.spec().integrator.accuracy},
       {"sim_time", st.sim_time},
+      {"interrupted", st.interrupted},
       {"wall_seconds", st.wall_seconds},
       {"real_time_factor", st.realTimeFactor()},
       {"steps_taken", st.steps_taken},
@@ -98,7 +136,12 @@ SimRunStats runSceneToFiles(SceneSystem& sys, const std::string& out_dir) {
       {"output_frames", st.output_frames},
       {"wrap_solves", st.wrap.solves},
       {"wrap_newton_iterations", st.wrap.newton_iterations},
+      {"wrap_converged_solves", st.wrap.solves - st.wrap.failures},
       {"wrap_unconverged_solves", st.wrap.failures},
+      {"accepted_paths", st.wrap.accepted},
+      {"accepted_unconverged_paths", st.wrap.accepted_unconverged},
+      {"lift_offs", st.wrap.lift_offs},
+      {"touch_downs", st.wrap.touch_downs},
       {"wrap_seconds", st.wrap.seconds},
       {"wrap_share", st.wall_seconds > 0 ? st.wrap.seconds / st.wall_seconds : 0.0}};
   models::writeStorage(states, (fs::path(out_dir) / "states.sto").string());

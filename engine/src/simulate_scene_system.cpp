@@ -2,10 +2,20 @@
 #include <sinew/engine/simulate.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 
 namespace sinew::engine {
+
+namespace {
+std::atomic<int> g_stop_request{0};
+static_assert(std::atomic<int>::is_always_lock_free, "the stop flag is set from signal handlers");
+}  // namespace
+
+void requestSimulationStop(int signal_number) { g_stop_request.store(signal_number == 0 ? -1 : signal_number); }
+int simulationStopRequest() { return g_stop_request.load(); }
+void clearSimulationStop() { g_stop_request.store(0); }
 
 namespace {
 
@@ -49,6 +59,7 @@ struct SceneSystem::Cable {
   wrapping::SolverOptions options;
   // Warm starts of the last accepted state (one per wrapped segment; one here).
   std::vector<wrapping::WarmStart> accepted;
+  std::vector<bool> accepted_contact;  // per obstacle, at the last accepted state
   // Path of the latest solved configuration (cache keyed on q).
   mutable MusclePathState work;
   mutable SimTK::Vector key_q;
@@ -229,6 +240,15 @@ SimTK::State SceneSystem::initialState() {
 void SceneSystem::acceptStep(const SimTK::State& s) {
   for (auto& c : cables_) {
     c->ensure(matter_, s);
+    ++counters_.accepted;
+    if (!c->work.converged) ++counters_.accepted_unconverged;
+    const std::vector<bool>& now = c->work.in_contact;
+    if (c->accepted_contact.size() == now.size())
+      for (std::size_t i = 0; i < now.size(); ++i) {
+        if (c->accepted_contact[i] && !now[i]) ++counters_.lift_offs;
+        if (!c->accepted_contact[i] && now[i]) ++counters_.touch_downs;
+      }
+    c->accepted_contact = now;
     for (std::size_t k = 0; k < c->accepted.size(); ++k) c->accepted[k] = c->work.warm[k];
   }
 }
@@ -371,6 +391,10 @@ SimRunStats runScene(SceneSystem& sys, SimTK::State initial, const SimFrameCallb
       }
     }
     if (status == SimTK::Integrator::EndOfSimulation || integ->getTime() >= spec.end_time) break;
+    if (simulationStopRequest() != 0) {
+      st.interrupted = true;
+      break;
+    }
   }
   st.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   st.sim_time = integ->getTime() - t_start;
@@ -383,6 +407,10 @@ SimRunStats runScene(SceneSystem& sys, SimTK::State initial, const SimFrameCallb
   st.wrap.newton_iterations = after.newton_iterations - before.newton_iterations;
   st.wrap.failures = after.failures - before.failures;
   st.wrap.seconds = after.seconds - before.seconds;
+  st.wrap.accepted = after.accepted - before.accepted;
+  st.wrap.accepted_unconverged = after.accepted_unconverged - before.accepted_unconverged;
+  st.wrap.lift_offs = after.lift_offs - before.lift_offs;
+  st.wrap.touch_downs = after.touch_downs - before.touch_downs;
   return st;
 }
 

@@ -123,7 +123,11 @@ struct CableReading {
 
 /// Counters of the wrapping work inside force evaluations.
 struct WrapCounters {
-  long solves = 0, newton_iterations = 0, failures = 0;
+  long solves = 0, newton_iterations = 0, failures = 0;  ///< every force evaluation (trial states included)
+  /// Accepted integrator states (one per cable and accepted step): how many paths
+  /// were solved, how many of them did not converge, and the contact changes
+  /// between consecutive accepted states (summed over obstacles).
+  long accepted = 0, accepted_unconverged = 0, lift_offs = 0, touch_downs = 0;
   double seconds = 0;  ///< wall time in solvePath
   std::string last_error;  ///< latest exception from a path solve (e.g. an end inside an obstacle)
 };
@@ -175,10 +179,20 @@ class SceneSystem {
   mutable WrapCounters counters_;
 };
 
+/// Cooperative stop of a running simulation (e.g. from a SIGINT/SIGTERM handler:
+/// async-signal-safe, a lock-free atomic store). runScene and simulateMuscleDriven
+/// check it after every accepted step and return early with `interrupted` set;
+/// the outputs then hold the frames up to the stop.
+void requestSimulationStop(int signal_number);
+/// The signal number given to requestSimulationStop (0: none pending).
+int simulationStopRequest();
+void clearSimulationStop();
+
 /// Integration statistics of one run.
 struct SimRunStats {
   int steps_taken = 0, steps_attempted = 0, error_test_failures = 0, realizations = 0;
   int output_frames = 0;
+  bool interrupted = false;  ///< stopped early by requestSimulationStop
   double sim_time = 0, wall_seconds = 0;
   double realTimeFactor() const { return wall_seconds > 0 ? sim_time / wall_seconds : 0; }
   WrapCounters wrap;
