@@ -2,7 +2,8 @@
 // simulations of issue 7 and the share of wall time spent in wrapping:
 //   ribcage   data/scenes/ribcage.json (Scholz2015 Sec. 6.2 scene, force-driven)
 //   pendulum  data/scenes/pendulum_cylinder.json
-//   arm26     arm26.osim driven by the tutorial's SO controls (rigid tendons)
+//   arm26     arm26.osim driven by the tutorial's SO controls as excitations, tendons as
+//             the .osim says (elastic: fibre-length states), model default pose
 // Each case runs --repeats times (default 3); the figures are medians. --quick runs
 // 0.5 s of each, once. Wall times are steady-clock; the machine load of the moment
 // enters them. arm26's "wrapping" share is the time in Engine::setFrame (NGV path

@@ -13,6 +13,7 @@
 """
 import json
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -64,6 +65,7 @@ def view(args):
     if r.returncode != 0:
         fail("check_page failed")
     print("cli_checks: OK: %d frames shown" % frames)
+    shutil.rmtree(out, ignore_errors=True)
 
 
 def stop(args):
@@ -102,6 +104,7 @@ def stop(args):
     if len(paths["frames"]) != frames:
         fail("paths.json has %d frames, summary %d" % (len(paths["frames"]), frames))
     print("cli_checks: OK: stopped by SIG%s after %d frames, outputs complete" % (name, frames))
+    shutil.rmtree(out, ignore_errors=True)
 
 
 if __name__ == "__main__":
