@@ -6,8 +6,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   sinew::reliability::Bytes b(data, size, size);
-  // Penetrations after a bad warm start are a known finding (docs/reliability.md):
-  // counted, not fatal, so the fuzzer keeps looking for everything else.
+  // Converged paths through an obstacle are known findings (docs/reliability.md,
+  // findings 2-3): counted, not fatal, so the fuzzer keeps looking for the rest.
   sinew::reliability::NgvStats stats;
   const std::string why = sinew::reliability::runNgvCase(b, &stats);
   if (!why.empty()) sinew::fuzz::finding("NGV property: " + why);

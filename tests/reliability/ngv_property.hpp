@@ -143,15 +143,16 @@ inline std::string checkSolution(const wrapping::PathProblem& p, const wrapping:
 
 struct NgvStats {
   int converged = 0;            ///< cold solves that converged
+  int cold_penetrations = 0;    ///< converged cold solves whose straight segment crosses an obstacle
   int warm_penetrations = 0;    ///< converged re-solves from a bad warm start that penetrate an obstacle
-  std::string last_warm_penetration;
+  std::string last_penetration;
 };
 
 /// Cold solve, then re-solve from a perturbed warm start; returns the violations
 /// (empty: all good). Exceptions other than the documented invalid_argument for
 /// an end point inside an obstacle are reported as violations. A converged
-/// re-solve that penetrates an obstacle is counted in `stats` (fuzz_ngv finding
-/// 2, docs/reliability.md) and reported only when `stats` is null.
+/// path that penetrates an obstacle is counted in `stats` (fuzz_ngv findings
+/// 2-3, docs/reliability.md) and reported as a violation only when `stats` is null.
 inline std::string runNgvCase(Bytes& b, NgvStats* stats = nullptr) {
   NgvCase c = makeNgvCase(b);
   wrapping::SolverOptions opt;
@@ -160,18 +161,23 @@ inline std::string runNgvCase(Bytes& b, NgvStats* stats = nullptr) {
   try {
     const wrapping::PathSolution cold = wrapping::solvePath(c.problem, warm, opt);
     if (!c.valid) return "";  // documented: may also solve if the end point is on the surface
-    why = checkSolution(c.problem, cold, opt);
+    std::string pen;
+    why = checkSolution(c.problem, cold, opt, stats ? &pen : nullptr);
     if (!why.empty()) return "cold: " + why;
+    if (!pen.empty()) {
+      ++stats->cold_penetrations;
+      stats->last_penetration = "cold: " + pen;
+    }
     if (stats && cold.status == wrapping::SolveStatus::Converged) ++stats->converged;
     if (!warm.valid) return "";
     perturbWarmStart(c.problem, warm, b);
     const wrapping::PathSolution again = wrapping::solvePath(c.problem, warm, opt);
-    std::string pen;
+    pen.clear();
     why = checkSolution(c.problem, again, opt, stats ? &pen : nullptr);
     if (!why.empty()) return "perturbed warm start: " + why;
     if (!pen.empty()) {
       ++stats->warm_penetrations;
-      stats->last_warm_penetration = pen;
+      stats->last_penetration = "perturbed warm start: " + pen;
     }
   } catch (const std::invalid_argument& e) {
     if (c.valid) return std::string("invalid_argument for a valid problem: ") + e.what();

@@ -22,7 +22,10 @@ TEST(NgvProperty, RandomScenesAndBadWarmStarts) {
   // perturbed by large angles, solvePath returned a Converged path through an
   // obstacle in 3 of these 400 cases (seeds 2, 175, 354). Guard: not more.
   RecordProperty("warm_penetrations", stats.warm_penetrations);
-  EXPECT_LE(stats.warm_penetrations, 3) << stats.last_warm_penetration;
+  EXPECT_LE(stats.warm_penetrations, 3) << stats.last_penetration;
+  // Cold solves of these seeds never penetrate (fuzz_ngv found a case that does,
+  // with a released contact: docs/reliability.md finding 3).
+  EXPECT_EQ(stats.cold_penetrations, 0) << stats.last_penetration;
 }
 
 }  // namespace
