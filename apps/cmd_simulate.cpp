@@ -50,7 +50,8 @@ struct StopSignals {
 // `sinew simulate --model M.osim --controls C.sto|C.xml ...`: muscle-driven forward dynamics.
 int runModel(const std::string& model_file, const std::string& controls_file, const std::string& initial_file,
              double start, double end, const std::string& tendon, bool activations, bool so_model,
-             bool so_passive, const std::string& reserve_forces, const std::string& reserves_file,
+             bool so_passive, bool fiber_from_states, const std::string& reserve_forces,
+             const std::string& reserves_file,
              double accuracy, const std::string& out) {
   using namespace sinew;
   if (!tendon.empty() && tendon != "rigid" && tendon != "elastic")
@@ -76,7 +77,12 @@ int runModel(const std::string& model_file, const std::string& controls_file, co
   Eigen::VectorXd a(eng.numMuscles());
   for (int j = 0; j < eng.numCoordinates(); ++j) q[j] = eng.assembly().coordinates()[std::size_t(j)].default_value;
   for (int i = 0; i < eng.numMuscles(); ++i) a[i] = model.muscles[std::size_t(i)].params.default_activation;
-  if (!initial_file.empty()) engine::initialStateFromStorage(eng, models::readStorage(initial_file), start, q, u, a);
+  // Fibre lengths of the states file only on request: by default elastic tendons
+  // start at tendon-fibre equilibrium (OpenSim solve_for_equilibrium_for_auxiliary_states;
+  // arm26_InitialStates.sto holds the optimal fibre lengths, far from equilibrium).
+  if (!initial_file.empty())
+    engine::initialStateFromStorage(eng, models::readStorage(initial_file), start, q, u, a,
+                                    fiber_from_states ? &opt.initial_fiber_lengths : nullptr);
   if (activations) a = controls.at(start);
   StopSignals stop;
   const engine::MuscleForwardResult r = engine::simulateMuscleDriven(eng, controls, q, u, a, opt);
@@ -108,7 +114,7 @@ int run(int argc, char** argv) {
   std::string integrator;
   std::string model, controls, initial, tendon;
   double start = 0;
-  bool activations = false, so_model = false, so_passive = false;
+  bool activations = false, so_model = false, so_passive = false, fiber_from_states = false;
   std::string reserve_forces, reserves;
   app.add_option("scene", scene, "scene JSON file");
   app.add_option("--model", model, "muscle-driven run: .osim model");
@@ -119,6 +125,8 @@ int run(int argc, char** argv) {
   app.add_flag("--activations", activations, "treat the controls as activations (no activation dynamics)");
   app.add_flag("--so-force-model", so_model,
                "muscle force as static optimization assumes it: a*F(a=1) + passive, a unclamped");
+  app.add_flag("--fiber-lengths-from-states", fiber_from_states,
+               "elastic tendons: start from the --initial-states fibre lengths (default: equilibrium)");
   app.add_flag("--so-passive", so_passive, "with --so-force-model: add the passive fibre force (sinew id --passive on)");
   app.add_option("--reserve-forces", reserve_forces,
                  "apply reserve actuator forces from a static-optimization force table (sinew id output)");
@@ -135,7 +143,7 @@ int run(int argc, char** argv) {
   if (!model.empty()) {
     if (controls.empty()) throw sinew::engine::InputError("--model needs --controls");
     return runModel(model, controls, initial, start, end_time > 0 ? end_time : start + 1.0, tendon, activations,
-                    so_model, so_passive, reserve_forces, reserves, accuracy,
+                    so_model, so_passive, fiber_from_states, reserve_forces, reserves, accuracy,
                     out == "results/simulate" ? "results/simulate-model" : out);
   }
   if (scene.empty()) throw sinew::engine::SimSceneError("give a scene JSON file or --model/--controls");

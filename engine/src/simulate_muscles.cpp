@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace sinew::engine {
@@ -105,7 +106,7 @@ Eigen::VectorXd MuscleSignals::at(double t) const {
 double MuscleSignals::firstTime() const { return nodes_t_.empty() ? 0 : nodes_t_.front().front(); }
 
 void initialStateFromStorage(const Engine& engine, const models::Storage& s, double time, Eigen::VectorXd& q,
-                             Eigen::VectorXd& u, Eigen::VectorXd& a) {
+                             Eigen::VectorXd& u, Eigen::VectorXd& a, Eigen::VectorXd* fiber_lengths) {
   const std::string src = s.source_file.empty() ? "initial states" : s.source_file;
   if (s.rows() == 0) throw InputError(src + ": no rows");
   std::size_t r = 0;
@@ -142,6 +143,20 @@ void initialStateFromStorage(const Engine& engine, const models::Storage& s, dou
     int c = s.columnIndex(m + ".activation");
     if (c < 0) c = s.columnIndex("/forceset/" + m + "/activation");
     if (c >= 0) a[i] = s.data[r][std::size_t(c)];
+  }
+  if (fiber_lengths) {
+    *fiber_lengths = Eigen::VectorXd::Constant(nm, std::numeric_limits<double>::quiet_NaN());
+    for (int i = 0; i < nm; ++i) {
+      const std::string& m = engine.muscleNames()[std::size_t(i)];
+      int c = s.columnIndex(m + ".fiber_length");
+      if (c < 0) c = s.columnIndex("/forceset/" + m + "/fiber_length");
+      if (c < 0) continue;
+      const double v = s.data[r][std::size_t(c)];
+      if (!(v > 0) || !std::isfinite(v))
+        throw InputError(src + ": muscle '" + m + "': fiber_length must be a positive number, got " +
+                         std::to_string(v));
+      (*fiber_lengths)[i] = v;
+    }
   }
 }
 
@@ -303,9 +318,10 @@ MuscleForwardResult simulateMuscleDriven(Engine& engine, const MuscleSignals& co
   for (int i = 0; i < nm; ++i) {
     const muscles::ThelenParams& p = ode.params[std::size_t(i)];
     const double L = engine.muscleLengths()[i], Ldot = engine.muscleLengtheningSpeeds()[i];
-    y[ode.iL() + i] = ode.elastic[std::size_t(i)]
-                          ? muscles::calcEquilibriumFiberLength(p, L, Ldot, y[ode.iA() + i])
-                          : muscles::calcRigidTendonKinematics(p, L, Ldot).fiber_length;
+    const bool given = opt.initial_fiber_lengths.size() == nm && std::isfinite(opt.initial_fiber_lengths[i]);
+    y[ode.iL() + i] = !ode.elastic[std::size_t(i)] ? muscles::calcRigidTendonKinematics(p, L, Ldot).fiber_length
+                      : given                      ? opt.initial_fiber_lengths[i]
+                               : muscles::calcEquilibriumFiberLength(p, L, Ldot, y[ode.iA() + i]);
   }
   const double Et0 = ode.tendonEnergy(y);
 

@@ -10,6 +10,7 @@
 #include <sinew/models/model.hpp>
 #include <sinew/models/storage.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -158,6 +159,34 @@ TEST(SimulateArm26, ElasticTendonEnergyBookkeeping) {
   std::printf("elbow at 0.3 s: elastic - rigid = %.4f deg\n", d);
   EXPECT_GT(d, 1e-6);
   EXPECT_LT(d, 20.0);
+}
+
+// InitialStates files carry fibre lengths (3.x names <m>.fiber_length): read, and
+// used as the elastic-tendon initial state instead of the equilibrium.
+TEST(SimulateArm26, InitialStatesFiberLengths) {
+  const models::Model model = models::readOsim(kData + "/arm26/arm26.osim");
+  engine::Engine eng(model);
+  const models::Storage s = models::readStorage(kData + "/arm26/arm26_InitialStates.sto");
+  Eigen::VectorXd q, u, a, lf;
+  engine::initialStateFromStorage(eng, s, s.time.front(), q, u, a, &lf);
+  ASSERT_EQ(lf.size(), eng.numMuscles());
+  for (int i = 0; i < eng.numMuscles(); ++i) {
+    const int c = s.columnIndex(eng.muscleNames()[std::size_t(i)] + ".fiber_length");
+    ASSERT_GE(c, 0);
+    EXPECT_EQ(lf[i], s.data.front()[std::size_t(c)]);
+  }
+  const engine::MuscleSignals controls = engine::MuscleSignals::fromControlsXml(
+      kSO + "arm26_StaticOptimization_controls.xml", eng.muscleNames());
+  engine::MuscleForwardOptions opt;
+  opt.end_time = s.time.front() + 0.01;
+  opt.initial_fiber_lengths = lf;
+  const engine::MuscleForwardResult r = engine::simulateMuscleDriven(eng, controls, q, u, a, opt);
+  const int c = r.states.columnIndex("/forceset/BIClong/fiber_length");
+  ASSERT_GE(c, 0);
+  const auto& names = eng.muscleNames();
+  const auto bic = std::size_t(std::find(names.begin(), names.end(), "BIClong") - names.begin());
+  ASSERT_LT(bic, names.size());
+  EXPECT_EQ(r.states.data.front()[std::size_t(c)], lf[Eigen::Index(bic)]);
 }
 
 TEST(SimulateArm26, ControlsNameMissingMuscle) {

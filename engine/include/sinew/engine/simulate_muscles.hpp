@@ -55,6 +55,9 @@ struct MuscleForwardOptions {
   /// Thelen2003Muscle), initialised at tendon-fibre equilibrium at start_time.
   /// so_force_model applies to rigid-tendon muscles only.
   TendonModel tendon = TendonModel::AsModel;
+  /// Initial fibre lengths [m] of elastic-tendon muscles (dim numMuscles; empty or
+  /// NaN entries: tendon-fibre equilibrium at start_time).
+  Eigen::VectorXd initial_fiber_lengths;
   double start_time = 0, end_time = 1;
   double output_interval = 0.01;
   double accuracy = 1e-6;            ///< relative/absolute local error per step
@@ -93,8 +96,10 @@ struct MuscleForwardResult {
 /// (speeds by a forward difference of the first two frames if absent; degrees if
 /// the header says so). The row nearest to `time` is used. Missing activations
 /// keep `a`'s input values.
+/// `fiber_lengths` (optional, dim numMuscles): <muscle>.fiber_length or
+/// /forceset/<m>/fiber_length where present, NaN where absent.
 void initialStateFromStorage(const Engine& engine, const models::Storage& s, double time, Eigen::VectorXd& q,
-                             Eigen::VectorXd& u, Eigen::VectorXd& a);
+                             Eigen::VectorXd& u, Eigen::VectorXd& a, Eigen::VectorXd* fiber_lengths = nullptr);
 
 /// Generalized forces tau(t) (engine coordinate order) from the reserve columns of
 /// a static-optimization force table (`sinew id`: <model>_StaticOptimization_force.sto,
