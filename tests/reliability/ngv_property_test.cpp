@@ -5,6 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
+#include <vector>
+
 namespace {
 
 TEST(NgvProperty, RandomScenesAndBadWarmStarts) {
@@ -29,3 +33,17 @@ TEST(NgvProperty, RandomScenesAndBadWarmStarts) {
 }
 
 }  // namespace
+
+// fuzz_ngv finding 6 (docs/reliability.md): from this input's perturbed warm
+// start, solvePath returned Converged with a length (5.88 m) below the straight
+// line (7.30 m). Not fixed (NGV solver): enable with
+// --gtest_also_run_disabled_tests once it is.
+TEST(NgvProperty, DISABLED_FuzzFindingWarmStartShorterThanStraightLine) {
+  std::ifstream f(SINEW_SOURCE_DIR "/tests/reliability/ngv_findings/warm_start_shorter_than_straight_line",
+                  std::ios::binary);
+  const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  ASSERT_FALSE(bytes.empty());
+  sinew::reliability::Bytes b(bytes.data(), bytes.size(), bytes.size());
+  sinew::reliability::NgvStats stats;
+  EXPECT_EQ(sinew::reliability::runNgvCase(b, &stats), "");
+}
