@@ -22,13 +22,12 @@ TEST(NgvProperty, RandomScenesAndBadWarmStarts) {
   // The property must not hold vacuously: most random scenes are solvable.
   EXPECT_GT(stats.converged, kCases / 2) << stats.converged << " of " << kCases << " cold solves converged";
   RecordProperty("cold_converged", stats.converged);
-  // Known finding (docs/reliability.md, fuzz_ngv finding 2): from a warm start
-  // perturbed by large angles, solvePath returned a Converged path through an
-  // obstacle in 3 of these 400 cases (seeds 2, 175, 354). Guard: not more.
+  // fuzz_ngv findings 2 and 3 (docs/reliability.md): converged paths through an
+  // obstacle (seeds 2, 175, 354 from a bad warm start; seed 184 cold, out of path
+  // order). solvePath now post-checks every converged path: a bad warm start is
+  // solved again cold, and a path it cannot repair is reported as Failed.
   RecordProperty("warm_penetrations", stats.warm_penetrations);
-  EXPECT_LE(stats.warm_penetrations, 3) << stats.last_penetration;
-  // Cold solves of these seeds never penetrate (fuzz_ngv found a case that does,
-  // with a released contact: docs/reliability.md finding 3).
+  EXPECT_EQ(stats.warm_penetrations, 0) << stats.last_penetration;
   EXPECT_EQ(stats.cold_penetrations, 0) << stats.last_penetration;
 }
 
@@ -36,9 +35,9 @@ TEST(NgvProperty, RandomScenesAndBadWarmStarts) {
 
 // fuzz_ngv finding 6 (docs/reliability.md): from this input's perturbed warm
 // start, solvePath returned Converged with a length (5.88 m) below the straight
-// line (7.30 m). Not fixed (NGV solver): enable with
-// --gtest_also_run_disabled_tests once it is.
-TEST(NgvProperty, DISABLED_FuzzFindingWarmStartShorterThanStraightLine) {
+// line (7.30 m). Fixed: solvePath's post-check rejects such a path and solves
+// again from a cold start.
+TEST(NgvProperty, FuzzFindingWarmStartShorterThanStraightLine) {
   std::ifstream f(SINEW_SOURCE_DIR "/tests/reliability/ngv_findings/warm_start_shorter_than_straight_line",
                   std::ios::binary);
   const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());

@@ -420,10 +420,75 @@ PathSolution solvePathUnguarded(const PathProblem& pb, WarmStart& warm, const So
 
 }  // namespace
 
+namespace {
+
+// Post-check of a converged path (docs/reliability.md, NGV findings 2 and 6): Newton
+// can converge, from a bad warm start, to a stationary path that is not a wrapping
+// path at all: a straight segment through an obstacle it passes in order, or a
+// negative geodesic making the path shorter than the straight line. Segment k (O or
+// Q_a to P_b or I) is checked against the obstacles a..b it spans in path order
+// other than a and b (O(n) in all) and, for up to kAllPairs obstacles, against every
+// other obstacle (a segment
+// through an obstacle out of path order cannot be repaired by the ordered method, but
+// it is reported). A segment end point inside an obstacle (overlapping obstacles,
+// outside the method's scope) is not checked against that obstacle.
+constexpr int kAllPairs = 32;
+std::string invalidConvergedPath(const PathProblem& pb, const PathSolution& sol) {
+  const double scale = (pb.insertion_G - pb.origin_G).norm() + 1e-9;
+  if (!(sol.length >= scale * (1 - 1e-12) - 1e-9))
+    return "the converged path (" + std::to_string(sol.length) + " m) is shorter than the straight line (" +
+           std::to_string(scale) + " m)";
+  for (std::size_t i = 0; i < sol.obstacles.size(); ++i)
+    if (sol.obstacles[i].in_contact && sol.obstacles[i].geodesic_length < -1e-9 * scale)
+      return obstacleLabel(pb, i) + " has a negative geodesic length";
+  const int n = int(pb.obstacles.size());
+  for (std::size_t k = 0; k + 1 < sol.points_G.size(); k += 2) {
+    const int a = sol.point_owner[k], b = sol.point_owner[k + 1];
+    const bool all = n <= kAllPairs;
+    const int first = all || a < 0 ? 0 : a, last = all || b < 0 ? n - 1 : b;
+    const double tol = 1e-6 * (1 + (sol.points_G[k + 1] - sol.points_G[k]).norm());
+    for (int j = first; j <= last; ++j) {
+      // A segment leaves its own contacts tangentially; re-entering its own obstacle
+      // (possible on a non-convex torus) is not checked.
+      if (j == a || j == b) continue;
+      const Obstacle& o = pb.obstacles[std::size_t(j)];
+      const Eigen::Isometry3d X_SG = o.X_GS.inverse();
+      const Eigen::Vector3d a_S = X_SG * sol.points_G[k], b_S = X_SG * sol.points_G[k + 1];
+      if (o.surface->signedDistance(a_S) < -tol || o.surface->signedDistance(b_S) < -tol) continue;
+      double lambda = 0;
+      const double d = o.surface->minDistanceOnSegment(a_S, b_S, lambda);
+      if (d < -tol)
+        return "a straight segment passes " + std::to_string(-d) + " m deep through " + obstacleLabel(pb, std::size_t(j));
+    }
+  }
+  return "";
+}
+
+}  // namespace
+
 PathSolution solvePath(const PathProblem& pb, WarmStart& warm, const SolverOptions& opt) {
   validate(pb);  // bad problems (e.g. an end point inside an obstacle) throw std::invalid_argument
   try {
-    return solvePathUnguarded(pb, warm, opt);
+    const bool was_warm = warm.valid;
+    PathSolution sol = solvePathUnguarded(pb, warm, opt);
+    if (sol.status != SolveStatus::Converged) return sol;
+    std::string why = invalidConvergedPath(pb, sol);
+    if (why.empty()) return sol;
+    if (was_warm) {  // recover: solve again from the straight line and the hints
+      warm.valid = false;
+      const int iterations = sol.iterations;
+      sol = solvePathUnguarded(pb, warm, opt);
+      sol.iterations += iterations;
+      const std::string again = sol.status == SolveStatus::Converged ? invalidConvergedPath(pb, sol) : "";
+      const std::string note = "warm start rejected (" + why + "); solved again from a cold start";
+      sol.message = sol.message.empty() ? note : note + "; " + sol.message;
+      if (again.empty()) return sol;
+      why = again;
+    }
+    sol.status = SolveStatus::Failed;
+    sol.message = "converged to an invalid path: " + why + (sol.message.empty() ? "" : "; " + sol.message);
+    warm.valid = false;
+    return sol;
   } catch (const std::exception& e) {
     // A solver never throws past here (e.g. a numeric surface's GeodesicShootingError):
     // report a failure and return the straight line, never a NaN.
