@@ -162,7 +162,7 @@ SolverOptions MuscleSensitivityEvaluator::defaultOptions() {
   return o;
 }
 
-MuscleSensitivityEvaluator::MuscleSensitivityEvaluator(MuscleDescription d, SolverOptions options)
+MuscleSensitivityEvaluator::MuscleSensitivityEvaluator(MuscleDescription d, const SolverOptions& options)
     : options_(options) {
   setDescription(std::move(d));
 }

@@ -99,7 +99,7 @@ struct MuscleSensitivity {
 /// it along a motion; one evaluator per thread).
 class MuscleSensitivityEvaluator {
  public:
-  explicit MuscleSensitivityEvaluator(MuscleDescription d, SolverOptions options = defaultOptions());
+  explicit MuscleSensitivityEvaluator(MuscleDescription d, const SolverOptions& options = defaultOptions());
   /// Throws std::invalid_argument for a malformed description (message names the
   /// muscle, body / point / obstacle) or q of the wrong size.
   MuscleSensitivity evaluate(const Eigen::VectorXd& q, const std::vector<MuscleParameter>& params);
