@@ -201,6 +201,10 @@ std::vector<MusclePathDef> buildMusclePaths(const Assembly& assembly, const SimT
 void solveMusclePath(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s,
                      const MusclePathDef& def, MusclePathState& ps, PathSolverFn solver,
                      const wrapping::SolverOptions& options) {
+  // OpenSim semantics: each wrap object acts on its own, so a segment may pass through
+  // an inactive (e.g. quadrant-limited) wrap object; only the solver's own checks apply.
+  wrapping::SolverOptions path_options = options;
+  path_options.check_crossing = false;
   ps.stations.clear();
   ps.p_G.clear();
   ps.straight.clear();
@@ -263,7 +267,7 @@ void solveMusclePath(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::S
     prob.obstacles.resize(n_used);
     for (size_t i = 0; i < seg.obstacles.size(); ++i) ps.in_contact[seg.obstacles[i]] = false;
     if (n_used == 0) continue;
-    const wrapping::PathSolution sol = solver(prob, ps.warm[k], options);
+    const wrapping::PathSolution sol = solver(prob, ps.warm[k], path_options);
     ps.iterations += sol.iterations;
     ps.path_error = std::max(ps.path_error, sol.path_error);
     if (sol.status != wrapping::SolveStatus::Converged) {

@@ -159,6 +159,7 @@ MuscleDescription withMuscleParameterValues(const MuscleDescription& d0, const s
 SolverOptions MuscleSensitivityEvaluator::defaultOptions() {
   SolverOptions o;
   o.tolerance = 1e-12;  // derivatives assume eps = 0; far below any FD step
+  o.check_crossing = false;  // as the engine's muscle paths (engine/src/muscle_path.cpp)
   return o;
 }
 

@@ -433,7 +433,7 @@ namespace {
 // it is reported). A segment end point inside an obstacle (overlapping obstacles,
 // outside the method's scope) is not checked against that obstacle.
 constexpr int kAllPairs = 32;
-std::string invalidConvergedPath(const PathProblem& pb, const PathSolution& sol) {
+std::string invalidConvergedPath(const PathProblem& pb, const PathSolution& sol, bool check_crossing) {
   const double scale = (pb.insertion_G - pb.origin_G).norm() + 1e-9;
   if (!(sol.length >= scale * (1 - 1e-12) - 1e-9))
     return "the converged path (" + std::to_string(sol.length) + " m) is shorter than the straight line (" +
@@ -441,8 +441,8 @@ std::string invalidConvergedPath(const PathProblem& pb, const PathSolution& sol)
   for (std::size_t i = 0; i < sol.obstacles.size(); ++i)
     if (sol.obstacles[i].in_contact && sol.obstacles[i].geodesic_length < -1e-9 * scale)
       return obstacleLabel(pb, i) + " has a negative geodesic length";
-  const int n = int(pb.obstacles.size());
-  for (std::size_t k = 0; k + 1 < sol.points_G.size(); k += 2) {
+  const int n = check_crossing ? int(pb.obstacles.size()) : 0;
+  for (std::size_t k = 0; n > 0 && k + 1 < sol.points_G.size(); k += 2) {
     const int a = sol.point_owner[k], b = sol.point_owner[k + 1];
     const bool all = n <= kAllPairs;
     const int first = all || a < 0 ? 0 : a, last = all || b < 0 ? n - 1 : b;
@@ -472,14 +472,14 @@ PathSolution solvePath(const PathProblem& pb, WarmStart& warm, const SolverOptio
     const bool was_warm = warm.valid;
     PathSolution sol = solvePathUnguarded(pb, warm, opt);
     if (sol.status != SolveStatus::Converged) return sol;
-    std::string why = invalidConvergedPath(pb, sol);
+    std::string why = invalidConvergedPath(pb, sol, opt.check_crossing);
     if (why.empty()) return sol;
     if (was_warm) {  // recover: solve again from the straight line and the hints
       warm.valid = false;
       const int iterations = sol.iterations;
       sol = solvePathUnguarded(pb, warm, opt);
       sol.iterations += iterations;
-      const std::string again = sol.status == SolveStatus::Converged ? invalidConvergedPath(pb, sol) : "";
+      const std::string again = sol.status == SolveStatus::Converged ? invalidConvergedPath(pb, sol, opt.check_crossing) : "";
       const std::string note = "warm start rejected (" + why + "); solved again from a cold start";
       sol.message = sol.message.empty() ? note : note + "; " + sol.message;
       if (again.empty()) return sol;

@@ -86,6 +86,11 @@ struct SolverOptions {
   /// P and Q) and that the path is a local length minimum (Jacobi criterion, see
   /// path_solve.cpp); release or re-initialise from the straight line otherwise.
   bool check_shortest = true;
+  /// Reject a converged path whose straight segment passes through an obstacle other
+  /// than the ones it leaves or reaches (solved again cold from a warm start, else
+  /// Failed). Off for OpenSim muscle paths, whose wrap objects act independently
+  /// (a quadrant- or range-limited wrap object may be passed through).
+  bool check_crossing = true;
 };
 
 enum class SolveStatus { Converged, MaxIterations, Failed };
