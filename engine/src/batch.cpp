@@ -149,8 +149,13 @@ void removeLeftovers(const fs::path& out, const std::vector<pid_t>* pids) {
     bool match = false;
     if (tmp != std::string::npos) {
       match = pids == nullptr;
+      // ".<trial>.tmp-<pid>" and the writer's own ".<trial>.tmp-<pid>.sinew-tmp-<pid>"
       if (pids)
-        for (pid_t pid : *pids) match = match || n.compare(tmp + 5, std::string::npos, std::to_string(pid)) == 0;
+        for (pid_t pid : *pids) {
+          const std::string p = std::to_string(pid);
+          const size_t end = tmp + 5 + p.size();
+          match = match || (n.compare(tmp + 5, p.size(), p) == 0 && (end == n.size() || n[end] == '.'));
+        }
     } else if (pids == nullptr && n.size() > 6 && n.compare(n.size() - 6, 6, ".error") == 0) {
       match = true;
     }
