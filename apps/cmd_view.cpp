@@ -153,7 +153,7 @@ int run(int argc, char** argv) {
   nlohmann::json j;
   try {
     in >> j;
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e99999
     throw sinew::engine::SimSceneError(paths.string() + ": invalid JSON: " + e.what());
   }
   if (!j.is_object() || j.value("format", "") != "sinew-simulate-paths-1" || !j.contains("frames") ||

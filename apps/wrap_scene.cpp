@@ -166,7 +166,7 @@ wrapping::PathProblem readWrapSceneFile(const std::string& path) {
   nlohmann::json j;
   try {
     in >> j;
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e99999
     throw SceneError(path + ": invalid JSON: " + e.what());
   }
   return parseWrapScene(j, path);

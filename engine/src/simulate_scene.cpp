@@ -291,7 +291,7 @@ SimSceneSpec readSimSceneFile(const std::string& path, const SimShapeFactory& sh
   json j;
   try {
     in >> j;
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, or out_of_range for 1e99999
     throw SimSceneError(path + ": invalid JSON: " + e.what());
   }
   // Relative data files ("points_file") are looked up next to the scene first.
