@@ -35,7 +35,9 @@ run_target() {  # run_target <name> <seconds>
   local name="$1" secs="$2" work="$DIR/corpus/$1" log="$DIR/fuzz_$1.log" s
   mkdir -p "$work" "$DIR/artifacts"
   s="$(seeds "$name")"
-  local args=(-max_total_time="$secs" -timeout="${FUZZ_TIMEOUT:-5}" -rss_limit_mb=2048 -print_final_stats=1
+  # FUZZ_SEED (default 1): a fixed mutation sequence, so a CI smoke replays the runs
+  # checked before landing; FUZZ_SEED=0 lets libFuzzer pick one (long local runs).
+  local args=(-seed="${FUZZ_SEED:-1}" -max_total_time="$secs" -timeout="${FUZZ_TIMEOUT:-5}" -rss_limit_mb=2048 -print_final_stats=1
               -artifact_prefix="$DIR/artifacts/$name-" "$work" "$ROOT/fuzz/corpus/$name")
   [ -n "$s" ] && args+=(-seed_inputs="$s")
   if ! "$DIR/fuzz/fuzz_$name" "${args[@]}" >"$log" 2>&1; then
