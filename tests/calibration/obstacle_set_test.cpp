@@ -9,6 +9,7 @@
 
 #include "wrapping/fd_check.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -169,4 +170,46 @@ TEST(ObstacleSet, ExactJacobianMatchesCentralDifferences) {
     }
   }
   EXPECT_GT(columns, 100);  // not vacuous
+}
+
+TEST(ObstacleSet, ImplicitDoubleCylinderMatchesSweptJets) {
+  // The double-cylinder fixed point with implicitly differentiated Jets (default)
+  // against the earlier scheme (every sweep on Jets + 12 settling sweeps): the
+  // same moment arms to 1e-9 mm and the same Jacobian to 1e-9 relative, smooth
+  // and non-smooth; the central-difference check of the Jacobian itself is
+  // ExactJacobianMatchesCentralDifferences (TRIlong and BIClong there).
+  std::mt19937 rng(11);
+  int compared = 0;
+  for (auto [m, kind] : {std::pair{"TRIlong", cal::StructureKind::Original}, std::pair{"BIClong", cal::StructureKind::Modified},
+                         std::pair{"TRIlong", cal::StructureKind::DoubleCylinder}}) {
+    Fixture f(m, kind, 8);
+    ASSERT_TRUE(std::any_of(f.path.segments.begin(), f.path.segments.end(),
+                            [](const cal::SegmentDef& s) { return s.cylinders.size() == 2; })) << m;
+    const int nres = static_cast<int>(f.prob.poses.size() * f.path.coordinates.size());
+    for (int s = 0; s < 6; ++s) {
+      Eigen::VectorXd p = f.path.p_initial;
+      for (int i = 0; i < f.path.dim; ++i)
+        p[i] += std::uniform_real_distribution<double>(-3, 3)(rng) * (i % 6 >= 4 ? 0.05 : 1.0);
+      using RowJac = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+      Eigen::VectorXd r_new(nres), r_old(nres), v_new(nres), v_old(nres);
+      RowJac j_new(nres, f.path.dim), j_old(nres, f.path.dim);
+      cal::MuscleProblem old = f.prob;
+      old.smoothing.implicit_fixed_point = false;
+      cal::evalResiduals(f.prob, p.data(), r_new.data(), j_new.data());
+      cal::evalResiduals(old, p.data(), r_old.data(), j_old.data());
+      cal::evalResiduals(f.prob, p.data(), v_new.data(), nullptr);
+      cal::evalResiduals(old, p.data(), v_old.data(), nullptr);
+      EXPECT_LT((r_new - r_old).lpNorm<Eigen::Infinity>(), 1e-9) << m << " set " << s;
+      EXPECT_LT((v_new - v_old).lpNorm<Eigen::Infinity>(), 1e-9) << m << " set " << s;
+      EXPECT_LT((v_new - r_new).lpNorm<Eigen::Infinity>(), 1e-9) << m << " set " << s;
+      EXPECT_LT((j_new - j_old).lpNorm<Eigen::Infinity>(), 1e-9 * (1 + j_old.lpNorm<Eigen::Infinity>())) << m << " set " << s;
+      const Eigen::MatrixXd h_new = cal::evalMomentArmsMm(f.prob, p, hard());
+      cal::Smoothing h_old = hard();
+      h_old.implicit_fixed_point = false;
+      EXPECT_LT((h_new - cal::evalMomentArmsMm(f.prob, p, h_old)).cwiseAbs().maxCoeff(), 1e-9) << m;
+      EXPECT_GT(j_old.lpNorm<Eigen::Infinity>(), 1e-3);  // not vacuous
+      ++compared;
+    }
+  }
+  EXPECT_EQ(compared, 18);
 }

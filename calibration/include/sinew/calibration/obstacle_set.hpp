@@ -18,8 +18,8 @@
 // with w the partial velocity of each point fixed on its body (Q~, T~ on the
 // cylinder's body). A path's moment arm is the sum over its segments (Eq. 3).
 // Double cylinder: the two single-cylinder wraps are iterated to their common
-// fixed point (cylinder 1 from P~ towards Q~2, cylinder 2 from T~1 to S~); the
-// Jet derivatives converge with the values. The sweep is a contraction when the
+// fixed point (cylinder 1 from P~ towards Q~2, cylinder 2 from T~1 to S~); Jet
+// derivatives of the fixed point by implicit differentiation (solveTwoCylinders). The sweep is a contraction when the
 // cylinders are apart (arm26: shoulder and elbow); where it is not (overlapping
 // cylinders at far-off trial points) the value is that of the capped sweep.
 #pragma once
@@ -28,6 +28,9 @@
 #include <sinew/calibration/path_structure.hpp>
 #include <sinew/calibration/soft.hpp>
 
+#include <Eigen/LU>
+
+#include <algorithm>
 #include <cmath>
 
 namespace sinew::calibration {
@@ -111,6 +114,126 @@ void cylinderFrame(const ChainPose& pose, const CylinderDef& cd, const T* p, M3<
   o_GC = R_GB * c + pose.p_GB[cd.body].template cast<T>();
 }
 
+
+/// The two cylinders of a double-cylinder segment (frames in G) and its anchors.
+template <class T>
+struct TwoCylinders {
+  M3<T> R1, R2;
+  V3<T> o1, o2;
+  T rad1, rad2;
+  V3<T> P, S;  ///< segment anchors in G
+};
+
+/// One sweep of the double-cylinder fixed point: cylinder 1 from P towards Y
+/// (the current Q~2), cylinder 2 from T~1 to S. Returns the new Q~2 in G.
+template <class T>
+V3<T> twoCylinderSweep(const TwoCylinders<T>& g, const V3<T>& Y, const Smoothing& sm, CylinderWrap<T>& W1,
+                       CylinderWrap<T>& W2) {
+  W1 = wrapCylinder<T>(g.R1.transpose() * (g.P - g.o1), g.R1.transpose() * (Y - g.o1), g.rad1, sm);
+  const V3<T> X2 = g.R1 * W1.Tp + g.o1;
+  W2 = wrapCylinder<T>(g.R2.transpose() * (X2 - g.o2), g.R2.transpose() * (g.S - g.o2), g.rad2, sm);
+  return g.R2 * W2.Q + g.o2;
+}
+
+template <class T>
+struct JetInfo {
+  static constexpr bool is_jet = false;
+};
+template <int N>
+struct JetInfo<ceres::Jet<double, N>> {
+  static constexpr bool is_jet = true;
+  static constexpr int size = N;
+};
+
+/// Value parts (derivatives dropped) cast to U.
+template <class U, class T>
+TwoCylinders<U> valueCast(const TwoCylinders<T>& g) {
+  TwoCylinders<U> o;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      o.R1(i, j) = U(scalarOf(g.R1(i, j)));
+      o.R2(i, j) = U(scalarOf(g.R2(i, j)));
+    }
+    o.o1[i] = U(scalarOf(g.o1[i]));
+    o.o2[i] = U(scalarOf(g.o2[i]));
+    o.P[i] = U(scalarOf(g.P[i]));
+    o.S[i] = U(scalarOf(g.S[i]));
+  }
+  o.rad1 = U(scalarOf(g.rad1));
+  o.rad2 = U(scalarOf(g.rad2));
+  return o;
+}
+
+constexpr int kMaxSweeps = 60;       ///< cap of the fixed-point sweep
+constexpr double kSweepTol = 1e-14;  ///< [m] change of Q~2 that ends it
+
+/// Plain fixed-point sweeps from Y = S until Q~2 changes by < kSweepTol.
+/// Returns true if converged; W1, W2 and Y are those of the last sweep.
+template <class T>
+bool sweepToFixedPoint(const TwoCylinders<T>& g, const Smoothing& sm, V3<T>& Y, CylinderWrap<T>& W1,
+                       CylinderWrap<T>& W2, int extra_sweeps) {
+  Y = g.S;
+  int extra = -1;
+  bool converged = false;
+  for (int it = 0; it < kMaxSweeps; ++it) {
+    const V3<T> Ynew = twoCylinderSweep<T>(g, Y, sm, W1, W2);
+    double change = 0;
+    for (int i = 0; i < 3; ++i) change = std::max(change, std::abs(scalarOf(Ynew[i]) - scalarOf(Y[i])));
+    Y = Ynew;
+    if (extra < 0 && change < kSweepTol) {
+      converged = true;
+      extra = extra_sweeps;
+    }
+    if (extra >= 0 && extra-- == 0) break;
+  }
+  return converged;
+}
+
+/// Q~2 at the double-cylinder fixed point Y = G(Y, p) and the two wraps there.
+///
+/// doubles: sweeps until converged. Jets, Smoothing::implicit_fixed_point (default):
+/// the value by double sweeps, then the derivative by implicit differentiation of
+/// the fixed point, dY/dp = (I - dG/dY)^-1 dG/dp (dG/dY from one Jet<3> sweep,
+/// dG/dp from one Jet sweep with dY = 0), and one last Jet sweep seeded with
+/// dY/dp for the wraps' derivatives: 2 Jet sweeps instead of (sweeps + 12).
+/// Otherwise (or if the sweep did not converge) every sweep runs on Jets, with
+/// 12 extra sweeps so that the derivatives settle (the earlier scheme, kept as
+/// the reference of the tests and benchmarks).
+template <class T>
+V3<T> solveTwoCylinders(const TwoCylinders<T>& g, const Smoothing& sm, CylinderWrap<T>& W1, CylinderWrap<T>& W2) {
+  V3<T> Y;
+  if constexpr (!JetInfo<T>::is_jet) {
+    sweepToFixedPoint<T>(g, sm, Y, W1, W2, sm.implicit_fixed_point ? 0 : 12);
+    return Y;
+  } else {
+    constexpr int N = JetInfo<T>::size;
+    if (sm.implicit_fixed_point) {
+      const TwoCylinders<double> gd = valueCast<double>(g);
+      V3<double> Yd;
+      CylinderWrap<double> w1, w2;
+      if (sweepToFixedPoint<double>(gd, sm, Yd, w1, w2, 0)) {
+        using J3 = ceres::Jet<double, 3>;
+        const TwoCylinders<J3> g3 = valueCast<J3>(g);
+        V3<J3> Y3;
+        for (int i = 0; i < 3; ++i) Y3[i] = J3(Yd[i], i);
+        CylinderWrap<J3> a, b;
+        const V3<J3> G3 = twoCylinderSweep<J3>(g3, Y3, sm, a, b);
+        Eigen::Matrix3d A = Eigen::Matrix3d::Identity();
+        for (int i = 0; i < 3; ++i) A.row(i) -= G3[i].v.transpose();  // I - dG/dY
+        for (int i = 0; i < 3; ++i) Y[i] = T(Yd[i]);                   // dY = 0: G's own p-derivative
+        const V3<T> Gp = twoCylinderSweep<T>(g, Y, sm, W1, W2);
+        Eigen::Matrix<double, 3, N> dG;
+        for (int i = 0; i < 3; ++i) dG.row(i) = Gp[i].v.transpose();
+        const Eigen::Matrix<double, 3, N> dY = A.partialPivLu().solve(dG);
+        for (int i = 0; i < 3; ++i) Y[i].v = dY.row(i).transpose();
+        return twoCylinderSweep<T>(g, Y, sm, W1, W2);
+      }
+    }
+    sweepToFixedPoint<T>(g, sm, Y, W1, W2, 12);
+    return Y;
+  }
+}
+
 }  // namespace detail
 
 /// Moment arms r (size mp.coordinates.size(), [m]) and length [m] of one muscle
@@ -162,25 +285,9 @@ void evalPath(const MusclePath& mp, const Chain& chain, const ChainPose& pose, c
     detail::cylinderFrame<T>(pose, c2, p, R2, o2);
     const T rad2 = p[c2.param] * T(1e-3);
     // Fixed point of the two single-cylinder wraps (cylinder 1 aims at Q~2).
-    V3<T> Y1 = S;
     detail::CylinderWrap<T> W1, W2;
-    // Sweeps until Q~2 stops changing, then a fixed number more so that Jet
-    // derivatives (which converge at the same linear rate) settle too; doubles and
-    // Jets take the same sweeps (their values are computed identically).
-    constexpr int kMaxSweeps = 60, kExtraSweeps = 12;
-    constexpr double kSweepTol = 1e-14;  // [m]
-    int extra = -1;
-    for (int it = 0; it < kMaxSweeps; ++it) {
-      W1 = detail::wrapCylinder<T>(R1.transpose() * (P - o1), R1.transpose() * (Y1 - o1), rad1, sm);
-      const V3<T> X2 = R1 * W1.Tp + o1;
-      W2 = detail::wrapCylinder<T>(R2.transpose() * (X2 - o2), R2.transpose() * (S - o2), rad2, sm);
-      const V3<T> Ynew = R2 * W2.Q + o2;
-      double change = 0;
-      for (int i = 0; i < 3; ++i) change = std::max(change, std::abs(scalarOf(Ynew[i]) - scalarOf(Y1[i])));
-      Y1 = Ynew;
-      if (extra < 0 && change < kSweepTol) extra = kExtraSweeps;  // a few more sweeps settle the derivatives
-      if (extra >= 0 && extra-- == 0) break;
-    }
+    const detail::TwoCylinders<T> g{R1, R2, o1, o2, rad1, rad2, P, S};
+    const V3<T> Y1 = detail::solveTwoCylinders<T>(g, sm, W1, W2);
     piece(A.body, R1 * W1.P + o1, c1.body, R1 * W1.Q + o1);
     piece(c1.body, R1 * W1.Tp + o1, c2.body, Y1);
     piece(c2.body, R2 * W2.Tp + o2, B.body, R2 * W2.S + o2);

@@ -51,6 +51,10 @@ struct Smoothing {
   /// Our soft square root of a tangent length^2 that can turn negative in the
   /// transition band of Eq. (7) [m^2] (see softSqrt): exact to c^2/(4h) for h >> c.
   double sqrt_c = 1e-12;
+  /// Double-cylinder segments with Jets: derivatives of the fixed point by
+  /// implicit differentiation (true) or by sweeping the Jets to convergence plus
+  /// 12 sweeps (false, the earlier scheme; see obstacle_set.hpp solveTwoCylinders).
+  bool implicit_fixed_point = true;
 };
 
 /// Chen2025 Eq. (8): f(x) = 1 / (exp(-2x) + 1), written in the form that does not
