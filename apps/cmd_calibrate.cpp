@@ -20,6 +20,8 @@
 #include <stdexcept>
 
 #include "calibrate_io.hpp"
+#include "calibrate_moment_arms.hpp"
+#include "calibrate_report.hpp"
 #include "command.hpp"
 
 namespace {
@@ -307,6 +309,9 @@ int run(int argc, char** argv) {
   writeText(fs::path(out_dir) / "calibration.json", report.dump(1) + "\n");
   writeText(fs::path(out_dir) / "summary.md", md.str());
   writeText(fs::path(out_dir) / "cost_history.csv", hist.str());
+  sinew::app::calib::writeMomentArmsCsv(out_dir, model, chain, calibrated, targets, vtargets.get(), noise_rel, noise_abs,
+                                        seed, osim.string());  // per-configuration values (report charts)
+  std::printf("wrote %s\n", sinew::app::calib::writeCalibrationReport(out_dir).c_str());  // apps/calibrate_report.hpp
   return 0;
 }
 

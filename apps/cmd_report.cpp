@@ -1,32 +1,38 @@
-// `sinew report DIR`: regenerates DIR/report.html from the results of a `sinew batch` run.
+// `sinew report DIR`: regenerates DIR/report.html from the results of a `sinew batch` run
+// (or of a `sinew calibrate` run when DIR holds calibration.json: apps/calibrate_report.hpp).
 #include <CLI/CLI.hpp>
 
 #include <sinew/engine/batch.hpp>
 
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
+#include "calibrate_report.hpp"
 #include "command.hpp"
 
 namespace {
 
 int run(int argc, char** argv) {
   CLI::App app("Regenerate OUT/report.html (self-contained HTML + SVG charts) from the outputs of `sinew batch` "
-               "in OUT (summary.json and the per-trial tables); nothing is recomputed.",
+               "in OUT (summary.json and the per-trial tables), or of `sinew calibrate` when OUT holds "
+               "calibration.json; nothing is recomputed.",
                argv[0]);
   std::string dir;
-  app.add_option("DIR", dir, "output directory of sinew batch (holds summary.json)")->required();
+  app.add_option("DIR", dir, "output directory of sinew batch (summary.json) or sinew calibrate (calibration.json)")->required();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
-  const std::string path = sinew::engine::writeBatchReport(dir);
+  const std::string path = std::filesystem::exists(std::filesystem::path(dir) / "calibration.json")
+                               ? sinew::app::calib::writeCalibrationReport(dir)
+                               : sinew::engine::writeBatchReport(dir);
   std::printf("sinew report: wrote %s\n", path.c_str());
   return 0;
 }
 
 const bool registered = sinew::app::registerCommand(
-    {"report", "regenerate OUT/report.html of a sinew batch run from its existing results", &run});
+    {"report", "regenerate OUT/report.html of a sinew batch or calibrate run from its existing results", &run});
 
 }  // namespace

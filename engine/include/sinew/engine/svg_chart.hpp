@@ -20,6 +20,9 @@ struct LineSeries {
   double opacity = 1.0;
   bool dashed = false;
   bool in_legend = true;
+  double marker = 0;          ///< > 0: a circle of this radius [px] at every point
+  bool line = true;           ///< false: markers only (scattered points)
+  bool hollow = false;        ///< markers drawn as rings
 };
 
 /// A filled area between lo(x) and hi(x) (e.g. mean ± SD).
@@ -38,6 +41,7 @@ struct LineChart {
   std::string legend_note;    ///< extra legend line, e.g. "thin lines: 24 trials"
   int width = 460, height = 290;  ///< [px]
   bool zero_line = false;     ///< draw y = 0 when in range
+  bool log_y = false;         ///< logarithmic y axis (decades); values <= 0 are not drawn
 };
 
 /// One bar per category and group (groups side by side within a category).
@@ -55,6 +59,8 @@ struct BarChart {
   std::vector<BarGroup> groups;
   std::string legend_note;
   int width = 940, height = 340;
+  bool log_y = false;                   ///< logarithmic y axis; bars start at the bottom decade
+  std::string highlight_note = " (reserve > 10 %)";  ///< appended (raw) to a highlighted bar's tooltip
 };
 
 /// Renders the chart as an <svg> element (text). Empty or all-NaN data gives
