@@ -1,0 +1,397 @@
+// `sinew calibrate --method ngv` (see calibrate_ngv.hpp).
+#include "calibrate_ngv.hpp"
+
+#include <sinew/calibration/ngv_fit.hpp>
+#include <sinew/engine/engine.hpp>
+#include <sinew/engine/ngv_muscle.hpp>
+#include <sinew/wrapping/surfaces_shapes.hpp>
+
+#include <nlohmann/json.hpp>
+#include <pugixml.hpp>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+
+#include "calibrate_io.hpp"
+
+namespace sinew::app::calib {
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace cal = sinew::calibration;
+using nlohmann::json;
+
+void writeText(const fs::path& f, const std::string& text) {
+  const fs::path tmp = f.string() + ".tmp-" + std::to_string(::getpid());
+  {
+    std::ofstream os(tmp);
+    os << text;
+    if (!os) throw std::runtime_error(f.string() + ": write failed");
+  }
+  fs::rename(tmp, f);
+}
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const double pos = q * double(v.size() - 1);
+  const std::size_t i = std::size_t(pos);
+  const double f = pos - double(i);
+  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
+}
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  for (std::string x; std::getline(ss, x, sep);)
+    if (!x.empty()) out.push_back(x);
+  return out;
+}
+
+json historyJson(const std::vector<cal::IterationRecord>& h) {
+  json a = json::array();
+  for (const auto& r : h) a.push_back({r.iteration, r.cost, r.fevals, r.time_s});
+  return a;
+}
+
+std::string num(double x) {
+  std::ostringstream os;
+  os.precision(17);
+  os << x;
+  return os.str();
+}
+std::string vec3(const Eigen::Vector3d& v) { return num(v[0]) + " " + num(v[1]) + " " + num(v[2]); }
+
+void setChild(pugi::xml_node n, const char* name, const std::string& text) {
+  pugi::xml_node c = n.child(name);
+  if (!c) c = n.append_child(name);
+  c.text().set(text.c_str());
+}
+
+// Configurations (N x n_q, coordinate order `qnames`) of a target set; coordinates
+// missing from the motion take their default values.
+Eigen::MatrixXd configurations(const models::Model& model, const TargetSet& t, const std::vector<std::string>& qnames) {
+  const auto coords = model.coordinates();
+  const Eigen::Index N = Eigen::Index(t.motion.rows()), nq = Eigen::Index(qnames.size());
+  Eigen::MatrixXd Q(N, nq);
+  for (Eigen::Index j = 0; j < nq; ++j) {
+    const int c = t.motion.columnIndex(qnames[std::size_t(j)]);
+    for (Eigen::Index i = 0; i < N; ++i)
+      Q(i, j) = c >= 0 ? t.motion.data[std::size_t(i)][std::size_t(c)] : coords[std::size_t(j)]->default_value;
+  }
+  return Q;
+}
+
+// Target moment arms [m] (N x n_q) of `muscle` for the crossed coordinates, NaN
+// elsewhere. Noise as makeProblem (same seed and draw order, so the obstacle-set
+// and NGV methods see the same noisy targets): r (1 + U(-rel, rel)) + U(-abs, abs) [mm].
+Eigen::MatrixXd targets(const TargetSet& t, const std::string& muscle, const std::vector<std::string>& qnames,
+                        const std::vector<int>& crossed, double rel, double abs_mm, std::uint64_t noise_seed) {
+  const Eigen::Index N = Eigen::Index(t.motion.rows());
+  Eigen::MatrixXd T = Eigen::MatrixXd::Constant(N, Eigen::Index(qnames.size()), std::nan(""));
+  std::mt19937_64 rng(noise_seed);
+  auto U = [&](double a) { return a > 0 ? std::uniform_real_distribution<double>(-a, a)(rng) : 0.0; };
+  for (int j : crossed) {
+    const std::string& cname = qnames[std::size_t(j)];
+    const auto it = t.arms.find(cname);
+    if (it == t.arms.end())
+      throw std::invalid_argument("muscle '" + muscle + "' crosses '" + cname + "': give its MomentArm_" + cname +
+                                  " file with --moment-arms");
+    const int mc = it->second.columnIndex(muscle);
+    if (mc < 0)
+      throw std::invalid_argument((it->second.source_file.empty() ? "MomentArm_" + cname : it->second.source_file) +
+                                  ": no column for muscle '" + muscle + "'");
+    for (Eigen::Index i = 0; i < N; ++i) {
+      const double r = 1e3 * it->second.data[std::size_t(i)][std::size_t(mc)];
+      T(i, j) = 1e-3 * (r * (1 + U(rel)) + U(abs_mm));
+    }
+  }
+  return T;
+}
+
+json statsJson(const std::vector<double>& v) {
+  const double mx = v.empty() ? 0 : *std::max_element(v.begin(), v.end());
+  return json{{"median", percentile(v, 0.5)}, {"p95", percentile(v, 0.95)}, {"max", mx},
+              {"count_over_5mm", std::count_if(v.begin(), v.end(), [](double x) { return x > 5; })},
+              {"count_over_10mm", std::count_if(v.begin(), v.end(), [](double x) { return x > 10; })},
+              {"moment_arms", v.size()}};
+}
+
+}  // namespace
+
+void writeNgvCalibratedOsim(const std::string& in_osim, const std::vector<wrapping::MuscleDescription>& muscles,
+                            const std::string& out_osim) {
+  pugi::xml_document doc;
+  const pugi::xml_parse_result pr = doc.load_file(in_osim.c_str(), pugi::parse_default | pugi::parse_comments);
+  if (!pr) throw std::runtime_error(in_osim + ": cannot parse XML: " + pr.description());
+  pugi::xml_node model = doc.child("OpenSimDocument").child("Model");
+  if (!model) throw std::runtime_error(in_osim + ": no <OpenSimDocument><Model>");
+  for (const wrapping::MuscleDescription& d : muscles) {
+    const std::string who = in_osim + ": muscle '" + d.muscle + "'";
+    pugi::xml_node mus;
+    for (pugi::xml_node c : model.child("ForceSet").child("objects").children())
+      if (d.muscle == c.attribute("name").value()) mus = c;
+    if (!mus) throw std::runtime_error(who + ": not found under ForceSet/objects");
+    pugi::xml_node gp = mus.child("GeometryPath");
+    pugi::xml_node pts = gp.child("PathPointSet").child("objects");
+    if (!pts) throw std::runtime_error(who + ": no GeometryPath/PathPointSet/objects (OpenSim 4 layout expected)");
+    std::vector<pugi::xml_node> points;
+    for (pugi::xml_node c = pts.first_child(); c; c = c.next_sibling())
+      if (c.type() == pugi::node_element) points.push_back(c);
+    if (points.size() != d.points.size())
+      throw std::runtime_error(who + ": " + std::to_string(points.size()) + " path points in the file, " +
+                               std::to_string(d.points.size()) + " calibrated");
+    for (std::size_t i = 0; i < points.size(); ++i) setChild(points[i], "location", vec3(d.points[i].p_B));
+    pugi::xml_node pwo = gp.child("PathWrapSet").child("objects");
+    for (std::size_t oi = 0; oi < d.obstacles.size(); ++oi) {
+      const wrapping::MuscleObstacle& o = d.obstacles[oi];
+      int seg = -1;
+      for (std::size_t k = 0; k < d.segment_obstacles.size(); ++k)
+        for (int x : d.segment_obstacles[k])
+          if (std::size_t(x) == oi) seg = int(k);
+      pugi::xml_node src = model.select_node(("//WrapObjectSet/objects/*[@name='" + o.name + "']").c_str()).node();
+      if (!src) throw std::runtime_error(who + ": wrap object '" + o.name + "' not found under a WrapObjectSet");
+      const std::string copy_name = o.name + "_" + d.muscle;
+      if (pugi::xml_node prev = src.parent().find_child_by_attribute("name", copy_name.c_str()))
+        src.parent().remove_child(prev);
+      pugi::xml_node w = src.parent().insert_copy_after(src, src);
+      w.attribute("name").set_value(copy_name.c_str());
+      setChild(w, "translation", vec3(o.translation_B));
+      setChild(w, "xyz_body_rotation", vec3(o.euler_xyz));
+      const wrapping::Surface* s = o.surface.get();
+      if (const auto* c = dynamic_cast<const wrapping::CylinderSurface*>(s)) setChild(w, "radius", num(c->radius()));
+      if (const auto* sp = dynamic_cast<const wrapping::SphereSurface*>(s)) setChild(w, "radius", num(sp->radius()));
+      if (const auto* e = dynamic_cast<const wrapping::EllipsoidSurface*>(s)) setChild(w, "dimensions", vec3(e->radii()));
+      if (const auto* t = dynamic_cast<const wrapping::TorusSurface*>(s)) {
+        setChild(w, "outer_radius", num(t->majorRadius()));
+        setChild(w, "inner_radius", num(t->minorRadius()));
+      }
+      pugi::xml_node pw;
+      for (pugi::xml_node c : pwo.children())
+        if (o.name == c.child_value("wrap_object")) pw = c;
+      if (!pw) throw std::runtime_error(who + ": no PathWrap uses wrap object '" + o.name + "'");
+      setChild(pw, "wrap_object", copy_name);
+      if (seg >= 0) setChild(pw, "range", std::to_string(seg + 1) + " " + std::to_string(seg + 2));
+    }
+  }
+  const std::string tmp = out_osim + ".tmp-" + std::to_string(::getpid());
+  if (!doc.save_file(tmp.c_str(), "\t")) throw std::runtime_error(out_osim + ": write failed");
+  if (std::rename(tmp.c_str(), out_osim.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error(out_osim + ": rename failed");
+  }
+}
+
+int runNgvCommand(const NgvCommandOptions& opt, const models::Model& model) {
+  if (opt.structure != "original")
+    throw std::invalid_argument("--method ngv calibrates the model's own NGV structure: --structure must be 'original' "
+                                "(got '" + opt.structure + "')");
+  if (opt.motion_file.empty() || opt.arm_files.empty())
+    throw std::invalid_argument("--motion and --moment-arms are required");
+  double noise_rel = 0, noise_abs = 0;
+  if (!opt.noise.empty()) {
+    const auto v = split(opt.noise, ',');
+    if (v.size() != 2) throw std::invalid_argument("--noise: expected REL,ABS_MM (e.g. 0.2,2), got '" + opt.noise + "'");
+    noise_rel = std::stod(v[0]);
+    noise_abs = std::stod(v[1]);
+  }
+  fs::create_directories(opt.out_dir);
+  const TargetSet tset = readTargets(model, opt.motion_file, opt.arm_files);
+  std::unique_ptr<TargetSet> vset;
+  if (!opt.validate.empty())
+    vset = std::make_unique<TargetSet>(
+        readTargets(model, opt.validate[0], std::vector<std::string>(opt.validate.begin() + 1, opt.validate.end())));
+  std::vector<std::string> muscles;
+  if (opt.muscles == "all")
+    for (const auto& m : model.muscles) muscles.push_back(m.name);
+  else
+    muscles = split(opt.muscles, ',');
+
+  cal::NgvMultiStartOptions mo;
+  mo.solve.algorithm = opt.algorithm == "lm" ? cal::Algorithm::LevenbergMarquardt : cal::Algorithm::Dogleg;
+  mo.solve.gradient = opt.gradient == "numeric" ? cal::Gradient::Numeric : cal::Gradient::Analytic;
+  mo.solve.record_history = true;
+  mo.starts = opt.starts;
+  mo.jobs = opt.jobs;
+  mo.threshold = opt.threshold;
+  mo.seed = opt.seed;
+  mo.include_initial = opt.include_initial;
+
+  json report = {{"method", "ngv"}, {"model", opt.model_file}, {"motion", opt.motion_file},
+                 {"structure", opt.structure}, {"noise", {{"relative", noise_rel}, {"absolute_mm", noise_abs}}},
+                 {"algorithm", opt.algorithm}, {"gradient", opt.gradient}, {"jobs", opt.jobs}, {"seed", opt.seed},
+                 {"threshold_mm2", opt.threshold}, {"include_initial", opt.include_initial}};
+  std::ostringstream hist;
+  hist << "muscle,run,algorithm,gradient,start,iteration,cost_mm2,fevals,time_s,method\n";
+  std::ostringstream table;
+  table << "| muscle | dim(p) | N x m | starts | stage | J/(N m) [mm^2] | wall [s] | validation mean |e| per moment arm [mm] |\n"
+           "|---|---|---|---|---|---|---|---|\n";
+  std::vector<wrapping::MuscleDescription> calibrated;
+  std::vector<std::pair<std::string, std::vector<std::string>>> fitted;  // muscle, crossed coordinate names
+  std::vector<double> val_errors, engine_errors;
+  double total_wall = 0, total_cpu = 0;
+  json jm = json::array();
+  for (std::size_t mi = 0; mi < muscles.size(); ++mi) {
+    const std::string& name = muscles[mi];
+    std::vector<std::string> qnames;
+    const wrapping::MuscleDescription d = engine::describeNgvMuscle(model, name, &qnames);
+    const std::vector<int> crossed = cal::crossedCoordinates(d);
+    const Eigen::MatrixXd Q = configurations(model, tset, qnames);
+    const cal::NgvFitProblem prob = cal::makeNgvFitProblem(
+        d, Q, targets(tset, name, qnames, crossed, noise_rel, noise_abs, opt.seed * 977 + mi));
+    const cal::MultiStartResult ms = cal::calibrateNgvMultiStart(prob, mo);
+    if (!std::isfinite(ms.best.cost))
+      throw std::runtime_error("muscle '" + name + "': no start converged (" + ms.best.termination + ")");
+    total_wall += ms.time_s;
+    total_cpu += ms.cpu_time_s;
+    calibrated.push_back(cal::describeAt(prob, ms.best.p));
+    std::vector<std::string> cnames;
+    for (int c : prob.coordinates) cnames.push_back(qnames[std::size_t(c)]);
+    fitted.emplace_back(name, cnames);
+    json j = {{"muscle", name}, {"dim", prob.dim()}, {"coordinates", cnames}, {"configurations", Q.rows()},
+              {"starts_run", ms.starts_run}, {"starts_available", ms.starts_available}, {"stage", ms.stage},
+              {"cost_mm2", ms.best.cost}, {"normalized_cost_mm2", ms.normalized_cost}, {"wall_s", ms.time_s},
+              {"cpu_s", ms.cpu_time_s}, {"best_start", ms.best_start}, {"iterations", ms.best.iterations},
+              {"termination", ms.best.termination}, {"notes", prob.notes}, {"history", historyJson(ms.best.history)}};
+    int failed_starts = 0;
+    for (double c : ms.start_costs) failed_starts += std::isfinite(c) ? 0 : 1;
+    j["failed_starts"] = failed_starts;
+    json params = json::object(), initial = json::object();
+    for (int i = 0; i < prob.dim(); ++i) {
+      params[prob.params[std::size_t(i)].name] = ms.best.p[i];
+      initial[prob.params[std::size_t(i)].name] = prob.p_initial[i];
+    }
+    j["parameters"] = params;
+    j["parameters_initial"] = initial;
+    j["parameter_units"] = "mm (points, translations, sizes), rad (rot_*)";
+    {
+      wrapping::MuscleSensitivityEvaluator ev(d);
+      const cal::NgvResiduals r0 = cal::evalNgvResiduals(ev, prob, prob.p_initial, false);
+      if (r0.ok) j["reference_cost_mm2"] = r0.cost;
+    }
+    for (const auto& r : ms.best.history)
+      hist << name << ",best," << opt.algorithm << "," << opt.gradient << "," << ms.best_start << "," << r.iteration
+           << "," << r.cost << "," << r.fevals << "," << r.time_s << ",ngv\n";
+    std::string vtxt = "-";
+    if (vset) {
+      const Eigen::MatrixXd Qv = configurations(model, *vset, qnames);
+      const cal::NgvFitProblem vp = cal::makeNgvFitProblem(d, Qv, targets(*vset, name, qnames, crossed, 0, 0, 0));
+      const cal::NgvValidation v = cal::validateNgv(vp, ms.best.p);  // Eq. (17) with the NGV path itself
+      json vj = json::object();
+      std::ostringstream vs;
+      for (std::size_t k = 0; k < vp.coordinates.size(); ++k) {
+        const double e = v.mean_abs_mm[Eigen::Index(k)];
+        val_errors.push_back(e);
+        vj[cnames[k]] = e;
+        vs << (k ? ", " : "") << cnames[k] << " " << e;
+      }
+      j["validation_mean_abs_mm"] = vj;
+      j["validation_max_abs_mm"] = v.max_abs_mm;
+      j["validation_failed_configurations"] = v.failed;
+      vtxt = vs.str();
+    }
+    if (opt.compare > 0) {  // Chen2025 Figs. 2-4: same initial points, 4 solver variants
+      json cj = json::array();
+      for (auto alg : {cal::Algorithm::LevenbergMarquardt, cal::Algorithm::Dogleg})
+        for (auto grad : {cal::Gradient::Analytic, cal::Gradient::Numeric}) {
+          cal::SolveOptions so = mo.solve;
+          so.algorithm = alg;
+          so.gradient = grad;
+          double t = 0, it = 0, fe = 0, cost = 0;
+          int finite = 0;
+          for (int s = 0; s < opt.compare; ++s) {
+            const auto r = cal::solveNgvFrom(prob, cal::randomNgvStart(prob, opt.seed, s), so);
+            t += r.time_s;
+            it += std::max(1, r.iterations);
+            fe += double(r.fevals);
+            if (std::isfinite(r.cost)) cost += r.cost, ++finite;
+            for (const auto& h : r.history)
+              hist << name << ",compare," << cal::toString(alg) << "," << cal::toString(grad) << "," << s << ","
+                   << h.iteration << "," << h.cost << "," << h.fevals << "," << h.time_s << ",ngv\n";
+          }
+          cj.push_back({{"algorithm", cal::toString(alg)}, {"gradient", cal::toString(grad)}, {"starts", opt.compare},
+                        {"time_per_iteration_s", t / it}, {"fevals_per_iteration", fe / it},
+                        {"mean_final_cost_mm2", finite ? cost / finite : 0.0}, {"finite_starts", finite}});
+        }
+      j["gradient_comparison"] = cj;
+    }
+    std::printf("%-10s dim %2d  starts %3d/%3d  stage %d  J/(Nm) %.3g mm^2  %.2f s  validation: %s\n", name.c_str(),
+                prob.dim(), ms.starts_run, ms.starts_available, ms.stage, ms.normalized_cost, ms.time_s, vtxt.c_str());
+    std::fflush(stdout);
+    table << "| " << name << " | " << prob.dim() << " | " << Q.rows() << " x " << prob.coordinates.size() << " | "
+          << ms.starts_run << " | " << ms.stage << " | " << ms.normalized_cost << " | " << ms.time_s << " | " << vtxt
+          << " |\n";
+    jm.push_back(j);
+  }
+  report["muscles"] = jm;
+  report["time_s"] = {{"wall", total_wall}, {"cpu", total_cpu}};
+
+  const std::string stem = model.name.empty() ? "model" : model.name;
+  const fs::path osim = fs::path(opt.out_dir) / (stem + "_calibrated.osim");
+  writeNgvCalibratedOsim(opt.model_file, calibrated, osim.string());
+  report["calibrated_osim"] = osim.string();
+
+  // The written model in the engine at the held-out configurations.
+  if (vset) {
+    const models::Model cm = models::readOsim(osim.string());
+    engine::Engine e(cm);
+    const auto& cn = e.coordinateNames();
+    const Eigen::MatrixXd Qv = configurations(cm, *vset, cn);
+    json ej = json::object();
+    for (const auto& [mname, cnames] : fitted) {
+      const int mi = int(std::find(e.muscleNames().begin(), e.muscleNames().end(), mname) - e.muscleNames().begin());
+      for (const std::string& c : cnames) {
+        const int ci = int(std::find(cn.begin(), cn.end(), c) - cn.begin());
+        const auto& s = vset->arms.at(c);
+        const int col = s.columnIndex(mname);
+        double sum = 0;
+        for (Eigen::Index i = 0; i < Qv.rows(); ++i) {
+          e.setFrame(0, Qv.row(i).transpose(), Eigen::VectorXd::Zero(Qv.cols()));
+          sum += 1e3 * std::abs(e.momentArms()(ci, mi) - s.data[std::size_t(i)][std::size_t(col)]);
+        }
+        const double mean = sum / double(Qv.rows());
+        engine_errors.push_back(mean);
+        ej[mname + "/" + c] = mean;
+      }
+    }
+    report["engine_validation_mean_abs_mm"] = ej;
+  }
+  std::ostringstream md;
+  md << "# sinew calibrate --method ngv: " << opt.model_file << "\n\nstructure " << opt.structure << " (NGV), noise "
+     << noise_rel << " rel + " << noise_abs << " mm, " << opt.algorithm << " (" << opt.gradient << " Jacobian), jobs "
+     << opt.jobs << "\n\n"
+     << table.str() << "\n";
+  if (vset) {
+    report["validation"] = statsJson(val_errors);
+    report["engine_validation"] = statsJson(engine_errors);
+    const json& v = report["validation"];
+    const json& ev = report["engine_validation"];
+    md << "| Method | Calib. data | serial [s] | parallel [s] | median [mm] | 95-pct [mm] | max [mm] | >5 mm | >10 mm |\n"
+          "|---|---|---|---|---|---|---|---|---|\n"
+       << "| ngv | " << (opt.noise.empty() ? "noise-free" : "noisy " + opt.noise) << " | " << total_cpu << " | "
+       << total_wall << " | " << v["median"] << " | " << v["p95"] << " | " << v["max"] << " | " << v["count_over_5mm"]
+       << " | " << v["count_over_10mm"] << " |\n\nEngine on the calibrated .osim, same held-out configurations: median "
+       << ev["median"] << " mm, 95-pct " << ev["p95"] << " mm, max " << ev["max"] << " mm\n";
+    std::printf("validation (Eq. 17, %zu moment arms): median %.3g mm, 95-pct %.3g mm, max %.3g mm; engine on the "
+                "calibrated .osim: median %.3g, max %.3g mm\n",
+                val_errors.size(), v["median"].get<double>(), v["p95"].get<double>(), v["max"].get<double>(),
+                ev["median"].get<double>(), ev["max"].get<double>());
+  }
+  std::printf("time: %.2f s wall, %.2f s summed over solves; wrote %s\n", total_wall, total_cpu, opt.out_dir.c_str());
+  writeText(fs::path(opt.out_dir) / "calibration.json", report.dump(1) + "\n");
+  writeText(fs::path(opt.out_dir) / "summary.md", md.str());
+  writeText(fs::path(opt.out_dir) / "cost_history.csv", hist.str());
+  return 0;
+}
+
+}  // namespace sinew::app::calib
