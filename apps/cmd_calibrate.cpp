@@ -20,6 +20,7 @@
 #include <stdexcept>
 
 #include "calibrate_io.hpp"
+#include "calibrate_ngv.hpp"
 #include "calibrate_moment_arms.hpp"
 #include "calibrate_report.hpp"
 #include "command.hpp"
@@ -81,6 +82,8 @@ int run(int argc, char** argv) {
   app.add_option("--moment-arms", arm_files, "MuscleAnalysis MomentArm_<coord>.sto files (one per coordinate)");
   app.add_option("--structure", structure, "original|modified|single-cylinder|double-cylinder")->capture_default_str();
   app.add_option("--method", method, "obstacle-set|ngv")->check(CLI::IsMember({"obstacle-set", "ngv"}));
+  bool ngv_include_initial = false;
+  app.add_flag("--include-initial", ngv_include_initial, "--method ngv: also start at the model's own parameters");
   app.add_option("--noise", noise, "REL,ABS_MM: uniform target noise, e.g. 0.2,2 (Chen2025: +-20 % + +-2 mm)");
   app.add_option("--starts", starts, "initial points per muscle (0: 14 dim(p))")->capture_default_str();
   app.add_option("--jobs", jobs, "parallel threads")->capture_default_str();
@@ -114,9 +117,10 @@ int run(int argc, char** argv) {
     std::printf("%d + %d configurations (%d rejected: a path did not converge)\n", n, m, rej + rej2);
     return 0;
   }
-  if (method == "ngv")
-    throw std::invalid_argument("--method ngv: not implemented yet (needs the NGV path sensitivities of "
-                                "sinew/wrapping/sensitivity.hpp); use --method obstacle-set");
+  if (method == "ngv")  // apps/calibrate_ngv.cpp (NGV-path calibration)
+    return sinew::app::calib::runNgvCommand({model_file, motion_file, arm_files, validate, muscles_arg, structure, noise,
+                                             starts, jobs, compare, threshold, algorithm, gradient, seed,
+                                             ngv_include_initial, out_dir}, model);
   if (motion_file.empty() || arm_files.empty()) throw std::invalid_argument("--motion and --moment-arms are required");
   double noise_rel = 0, noise_abs = 0;
   if (!noise.empty()) {
