@@ -2,6 +2,7 @@
 #include <sinew/calibration/calibrate.hpp>
 #include <sinew/calibration/obstacle_set.hpp>
 
+#include <algorithm>
 #include <stdexcept>
 #include <vector>
 
@@ -22,22 +23,108 @@ void residualsT(const MuscleProblem& prob, const T* p, T* res, const Smoothing& 
 }
 
 // Eq. (2)-(4) by forward-mode chain rule: one Jet pass gives dr/dp exactly.
+// The path mp has its own parameter numbering; local parameter j is global[j]
+// of the muscle (identity when global is null). Its moment arms [mm] are added
+// into res and its Jacobian columns into jac (row-major, row stride `stride`).
 template <int N>
-void jetResiduals(const MuscleProblem& prob, const double* p, double* res, double* jac) {
+void jetPass(const MuscleProblem& prob, const MusclePath& mp, const double* p, const std::vector<int>* global,
+             int stride, double* res, double* jac) {
   using J = ceres::Jet<double, N>;
-  const int dim = prob.path->dim;
-  std::vector<J> pj(dim);
-  for (int i = 0; i < dim; ++i) pj[i] = J(p[i], i);
-  const size_t m = prob.poses.size() * prob.path->coordinates.size();
-  std::vector<J> rj(m);
-  residualsT<J>(prob, pj.data(), rj.data(), prob.smoothing);
-  for (size_t i = 0; i < m; ++i) {
-    res[i] = rj[i].a;
-    for (int j = 0; j < dim; ++j) jac[i * dim + j] = rj[i].v[j];
+  const int dim = mp.dim;
+  std::vector<J> pj(static_cast<size_t>(dim));
+  for (int i = 0; i < dim; ++i) pj[static_cast<size_t>(i)] = J(p[global ? (*global)[static_cast<size_t>(i)] : i], i);
+  const size_t nc = mp.coordinates.size();
+  std::vector<J> r(nc);
+  for (size_t n = 0; n < prob.poses.size(); ++n) {
+    evalPath<J>(mp, *prob.chain, prob.poses[n], pj.data(), prob.smoothing, r.data(), nullptr);
+    for (size_t k = 0; k < nc; ++k) {
+      const size_t i = n * nc + k;
+      res[i] += 1e3 * r[k].a;
+      for (int j = 0; j < dim; ++j)
+        jac[i * static_cast<size_t>(stride) + static_cast<size_t>(global ? (*global)[static_cast<size_t>(j)] : j)] +=
+            1e3 * r[k].v[j];
+    }
   }
 }
 
-constexpr int kJetSizes[] = {6, 12, 18, 24, 30, 36, 48, 64};
+// Jet sized to the path's dim rounded up to a multiple of 6 (parameter blocks are 3 and 6).
+void jetPassSized(const MuscleProblem& prob, const MusclePath& mp, const double* p, const std::vector<int>* global,
+                  int stride, double* res, double* jac) {
+  const int dim = mp.dim;
+  if (dim <= 6) return jetPass<6>(prob, mp, p, global, stride, res, jac);
+  if (dim <= 12) return jetPass<12>(prob, mp, p, global, stride, res, jac);
+  if (dim <= 18) return jetPass<18>(prob, mp, p, global, stride, res, jac);
+  if (dim <= 24) return jetPass<24>(prob, mp, p, global, stride, res, jac);
+  if (dim <= 30) return jetPass<30>(prob, mp, p, global, stride, res, jac);
+  if (dim <= 36) return jetPass<36>(prob, mp, p, global, stride, res, jac);
+  if (dim <= 48) return jetPass<48>(prob, mp, p, global, stride, res, jac);
+  if (dim <= 64) return jetPass<64>(prob, mp, p, global, stride, res, jac);
+  throw std::invalid_argument("muscle '" + prob.path->muscle + "': dim(p) = " + std::to_string(dim) +
+                              " exceeds the exact-Jacobian limit of " + std::to_string(maxExactDim()));
+}
+
+// One segment of a multi-segment path as a path of its own (anchors, then its
+// cylinders, numbered locally); `global` maps back to the muscle's p. The moment
+// arm is a sum over segments (Chen2025 Eq. 3), so each segment's Jets carry only
+// its own 6-18 parameters instead of dim(p).
+struct SegmentPath {
+  MusclePath path;
+  std::vector<int> global;
+};
+
+std::vector<SegmentPath> splitSegments(const MusclePath& mp) {
+  std::vector<SegmentPath> out;
+  for (const SegmentDef& sd : mp.segments) {
+    SegmentPath sp;
+    MusclePath& s = sp.path;
+    s.muscle = mp.muscle;
+    s.kind = mp.kind;
+    s.coordinates = mp.coordinates;
+    auto take = [&](int from, int count) {
+      for (int k = 0; k < count; ++k) sp.global.push_back(from + k);
+      s.dim += count;
+    };
+    SegmentDef local;
+    for (int a : {sd.anchor_a, sd.anchor_b}) {
+      AnchorDef ad = mp.anchors[static_cast<size_t>(a)];
+      ad.name.clear();
+      ad.param = s.dim;
+      take(mp.anchors[static_cast<size_t>(a)].param, 3);
+      s.anchors.push_back(ad);
+    }
+    local.anchor_a = 0;
+    local.anchor_b = 1;
+    for (int c : sd.cylinders) {
+      CylinderDef cd = mp.cylinders[static_cast<size_t>(c)];
+      cd.name.clear();
+      cd.source.clear();
+      cd.param = s.dim;
+      take(mp.cylinders[static_cast<size_t>(c)].param, 6);
+      local.cylinders.push_back(static_cast<int>(s.cylinders.size()));
+      s.cylinders.push_back(cd);
+    }
+    s.segments.push_back(local);
+    out.push_back(std::move(sp));
+  }
+  return out;
+}
+
+void jetResiduals(const MuscleProblem& prob, const double* p, double* res, double* jac) {
+  const MusclePath& mp = *prob.path;
+  const int dim = mp.dim;
+  const size_t nc = mp.coordinates.size();
+  const size_t m = prob.poses.size() * nc;
+  std::fill(res, res + m, 0.0);
+  std::fill(jac, jac + m * static_cast<size_t>(dim), 0.0);
+  if (mp.segments.size() <= 1 || !prob.smoothing.segment_jets) {
+    jetPassSized(prob, mp, p, nullptr, dim, res, jac);
+  } else {
+    for (const SegmentPath& sp : splitSegments(mp)) jetPassSized(prob, sp.path, p, &sp.global, dim, res, jac);
+  }
+  for (size_t n = 0; n < prob.poses.size(); ++n)
+    for (size_t k = 0; k < nc; ++k)
+      res[n * nc + k] -= prob.target_mm(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(k));
+}
 
 }  // namespace
 
@@ -48,18 +135,7 @@ void evalResiduals(const MuscleProblem& prob, const double* p, double* res, doub
     residualsT<double>(prob, p, res, prob.smoothing);
     return;
   }
-  const int dim = prob.path->dim;
-  if (dim <= 6) return jetResiduals<6>(prob, p, res, jac);
-  if (dim <= 12) return jetResiduals<12>(prob, p, res, jac);
-  if (dim <= 18) return jetResiduals<18>(prob, p, res, jac);
-  if (dim <= 24) return jetResiduals<24>(prob, p, res, jac);
-  if (dim <= 30) return jetResiduals<30>(prob, p, res, jac);
-  if (dim <= 36) return jetResiduals<36>(prob, p, res, jac);
-  if (dim <= 48) return jetResiduals<48>(prob, p, res, jac);
-  if (dim <= 64) return jetResiduals<64>(prob, p, res, jac);
-  (void)kJetSizes;
-  throw std::invalid_argument("muscle '" + prob.path->muscle + "': dim(p) = " + std::to_string(dim) +
-                              " exceeds the exact-Jacobian limit of " + std::to_string(maxExactDim()));
+  jetResiduals(prob, p, res, jac);
 }
 
 Eigen::MatrixXd evalMomentArmsMm(const MuscleProblem& prob, const Eigen::VectorXd& p, const Smoothing& sm) {

@@ -78,7 +78,7 @@ MultiStartResult calibrateMultiStart(const MuscleProblem& prob, const MultiStart
     for (auto& t : pool) t.join();
   };
   int best = -1;
-  auto bestNorm = [&]() { return best < 0 ? std::numeric_limits<double>::infinity() : results[best].cost / per; };
+  auto bestNorm = [&]() { return best < 0 ? std::numeric_limits<double>::infinity() : results[best].cost_nonsmooth / per; };
   int ran = 0;
   auto stageTo = [&](int to) {
     to = std::min(to, total);
@@ -86,7 +86,7 @@ MultiStartResult calibrateMultiStart(const MuscleProblem& prob, const MultiStart
     runRange(ran, to, opt.solve, nullptr);
     for (int s = ran; s < to; ++s) {
       out.cpu_time_s += results[s].time_s;
-      if (best < 0 || results[s].cost < results[best].cost) best = s;
+      if (best < 0 || results[s].cost_nonsmooth < results[best].cost_nonsmooth) best = s;
     }
     ran = to;
   };
@@ -106,7 +106,7 @@ MultiStartResult calibrateMultiStart(const MuscleProblem& prob, const MultiStart
     std::vector<int> lim;
     for (int s = 0; s < ran; ++s)
       if (results[s].hit_iteration_limit && std::isfinite(results[s].cost)) lim.push_back(s);
-    std::sort(lim.begin(), lim.end(), [&](int a, int b) { return results[a].cost < results[b].cost; });
+    std::sort(lim.begin(), lim.end(), [&](int a, int b) { return results[a].cost_nonsmooth < results[b].cost_nonsmooth; });
     if (lim.size() > static_cast<size_t>(kRefineCount)) lim.resize(kRefineCount);
     if (!lim.empty()) {
       std::vector<Eigen::VectorXd> pts;
@@ -118,23 +118,30 @@ MultiStartResult calibrateMultiStart(const MuscleProblem& prob, const MultiStart
       for (size_t i = 0; i < lim.size(); ++i) {
         const SolveResult& r = results[static_cast<size_t>(ran) + i];
         out.cpu_time_s += r.time_s;
-        if (r.cost < results[best].cost) best = ran + static_cast<int>(i);
+        if (r.cost_nonsmooth < results[best].cost_nonsmooth) best = ran + static_cast<int>(i);
       }
       if (bestNorm() < k) out.stage = 4;
     }
     if (!out.stage) out.stage = 5;
   }
   // Polish the best point with the longer iteration limit (the multi-start's
-  // early exit accepts J/(N m) < k; the validation target needs the local optimum).
+  // early exit accepts J/(N m) < k; the validation target needs the local optimum),
+  // with sharper soft steps in turn (smoothing continuation: the smooth model's
+  // optimum moves towards the non-smooth one that Eq. (17) validates).
   {
     SolveOptions so = opt.solve;
     so.max_iterations = opt.final_max_iterations;
-    SolveResult polished = solveFrom(prob, results[best].p, so);
-    out.cpu_time_s += polished.time_s;
-    if (polished.cost <= results[best].cost) {
-      polished.history.insert(polished.history.begin(), results[best].history.begin(), results[best].history.end());
-      results[best] = polished;
+    SolveResult cur = results[best];
+    for (double factor : opt.polish_gain_factors) {
+      MuscleProblem sharper = prob;
+      sharper.smoothing.step_gain *= factor;
+      SolveResult polished = solveFrom(sharper, cur.p, so);
+      out.cpu_time_s += polished.time_s;
+      if (!(polished.cost_nonsmooth <= cur.cost_nonsmooth)) continue;
+      polished.history.insert(polished.history.begin(), cur.history.begin(), cur.history.end());
+      cur = std::move(polished);
     }
+    results[best] = std::move(cur);
   }
   out.starts_run = ran;
   out.best_start = best < ran ? best : -1;

@@ -317,6 +317,16 @@ SolveResult solveNgvFrom(const NgvFitProblem& prob, const Eigen::VectorXd& p0, c
   if (opt.bounds) out.p = out.p.cwiseMax(prob.lower).cwiseMin(prob.upper);
   long count = 0;
   wrapping::MuscleSensitivityEvaluator ev(prob.description);  // one per solve (= per thread at a time)
+  {  // A start whose paths do not solve is dropped here (Ceres would fail on it and log an error).
+    const NgvResiduals r0 = evalNgvResiduals(ev, prob, out.p, false);
+    ++count;
+    if (!r0.ok) {
+      out.cost_initial = out.cost = kInf;
+      out.fevals = count;
+      out.termination = "FAILURE: initial point: " + r0.message;
+      return out;
+    }
+  }
   ceres::Problem problem;
   ceres::CostFunction* cost = nullptr;
   if (opt.gradient == Gradient::Analytic) {

@@ -121,6 +121,10 @@ SolveResult solveFrom(const MuscleProblem& prob, const Eigen::VectorXd& p0, cons
   out.termination = ceres::TerminationTypeToString(summary.termination_type);
   if (summary.termination_type == ceres::FAILURE || !std::isfinite(out.cost))
     out.cost = std::numeric_limits<double>::infinity();
+  Smoothing hard = prob.smoothing;
+  hard.smooth = false;
+  out.cost_nonsmooth = std::isfinite(out.cost) ? costJ(prob, out.p, hard) : out.cost;
+  if (!std::isfinite(out.cost_nonsmooth)) out.cost_nonsmooth = std::numeric_limits<double>::infinity();
   return out;
 }
 

@@ -213,3 +213,29 @@ TEST(ObstacleSet, ImplicitDoubleCylinderMatchesSweptJets) {
   }
   EXPECT_EQ(compared, 18);
 }
+
+TEST(ObstacleSet, SegmentJetsMatchWholePathJets) {
+  // Multi-segment paths: the Jacobian assembled segment by segment (Jets of each
+  // segment's own parameters) equals the one-Jet-through-the-path Jacobian.
+  std::mt19937 rng(5);
+  for (const char* m : {"TRIlong", "BIClong", "BICshort"}) {
+    Fixture f(m, cal::StructureKind::Original, 8);
+    ASSERT_GT(f.path.segments.size(), 1u) << m;
+    const int nres = static_cast<int>(f.prob.poses.size() * f.path.coordinates.size());
+    for (int s = 0; s < 3; ++s) {
+      Eigen::VectorXd p = f.path.p_initial;
+      for (int i = 0; i < f.path.dim; ++i)
+        p[i] += std::uniform_real_distribution<double>(-3, 3)(rng) * (i % 6 >= 4 ? 0.05 : 1.0);
+      using RowJac = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+      Eigen::VectorXd r_seg(nres), r_all(nres);
+      RowJac j_seg(nres, f.path.dim), j_all(nres, f.path.dim);
+      cal::MuscleProblem whole = f.prob;
+      whole.smoothing.segment_jets = false;
+      cal::evalResiduals(f.prob, p.data(), r_seg.data(), j_seg.data());
+      cal::evalResiduals(whole, p.data(), r_all.data(), j_all.data());
+      EXPECT_LT((r_seg - r_all).lpNorm<Eigen::Infinity>(), 1e-9) << m;
+      EXPECT_LT((j_seg - j_all).lpNorm<Eigen::Infinity>(), 1e-9 * (1 + j_all.lpNorm<Eigen::Infinity>())) << m;
+      EXPECT_GT(j_all.lpNorm<Eigen::Infinity>(), 1e-3) << m;
+    }
+  }
+}

@@ -69,7 +69,12 @@ struct IterationRecord {
 
 struct SolveResult {
   Eigen::VectorXd p;
-  double cost_initial = 0, cost = 0;  ///< J [mm^2]
+  double cost_initial = 0, cost = 0;  ///< J [mm^2] of the smoothed model that was minimized
+  /// J [mm^2] of the non-smooth model (Chen2025 Fig. 1 middle, the one Eq. (17)
+  /// validates) at p: the multi-start ranks starts by this, because a smoothed
+  /// optimum can sit where the soft functions are far from the non-smooth ones
+  /// (e.g. a 1 mm cylinder, whose d_P and s lie inside the soft steps' width).
+  double cost_nonsmooth = 0;
   int iterations = 0;
   long fevals = 0;
   double time_s = 0;
@@ -88,6 +93,10 @@ struct MultiStartOptions {
   int batch = 14;            ///< initial points per parallel loop (Chen2025: 14 workers)
   double threshold = 0.01;   ///< k [mm^2]: J / (N * ncoords) below k stops early
   int final_max_iterations = 1000;  ///< re-run of the 14 best that hit the iteration limit
+  /// Polish of the best start: solves with the soft steps' gain (Smoothing::step_gain)
+  /// multiplied by each factor in turn (smoothing continuation towards the
+  /// non-smooth model), a stage kept only if it lowers the non-smooth J.
+  std::vector<double> polish_gain_factors{1.0, 1e2, 1e4};
   std::uint64_t seed = 1;
 };
 
@@ -101,7 +110,7 @@ struct MultiStartResult {
   int best_start = -1;
   int starts_run = 0, starts_available = 0;
   int stage = 0;                    ///< 1: first 3 batches reached k, 2: 84 reached k, 3: 100k, 4: refined, 5: none
-  double normalized_cost = 0;       ///< J / (N * ncoords) [mm^2]
+  double normalized_cost = 0;       ///< non-smooth J / (N * ncoords) [mm^2] of the best start
   double time_s = 0;                ///< wall
   double cpu_time_s = 0;            ///< sum over solves
   std::vector<double> start_costs;  ///< final J per start run

@@ -55,6 +55,10 @@ struct Smoothing {
   /// implicit differentiation (true) or by sweeping the Jets to convergence plus
   /// 12 sweeps (false, the earlier scheme; see obstacle_set.hpp solveTwoCylinders).
   bool implicit_fixed_point = true;
+  /// Exact Jacobian of a multi-segment path segment by segment, each with a Jet
+  /// of its own parameters only (the moment arm is a sum over segments,
+  /// Chen2025 Eq. 3); false: one Jet of size dim(p) through the whole path.
+  bool segment_jets = true;
 };
 
 /// Chen2025 Eq. (8): f(x) = 1 / (exp(-2x) + 1), written in the form that does not
