@@ -75,28 +75,46 @@ void historyCharts(std::ostringstream& o, const std::string& muscle, const std::
       prev->time_s.push_back(t0 + r.time_s[k]);
     }
   }
+  // With --compare-gradients runs the two charts show those (Chen2025 Figs. 2-4:
+  // same starts, LM / dogleg x analytic / numeric) and the best run, whose polish
+  // runs to 1000s of iterations, gets a chart of its own.
+  const bool compare = std::any_of(mine.begin(), mine.end(), [](const HistoryRun& r) { return r.run != "best"; });
+  svg::LineChart best = by_it;
+  best.kind = "cost_best";
+  best.title = muscle + ": best run, cost vs iteration";
+  best.x_label = "iteration";
   std::vector<std::string> seen;
-  int compare_starts = 0;
   for (const auto& r : mine) {
+    const bool is_best = r.run == "best";
     svg::LineSeries s = historyStyle(r);
     s.in_legend = std::find(seen.begin(), seen.end(), s.name) == seen.end();
     if (s.in_legend) seen.push_back(s.name);
-    if (r.run != "best") ++compare_starts;
     svg::LineSeries f = s;
-    s.name += r.run == "best" ? "" : ", start " + r.start;
+    s.name += is_best ? "" : ", start " + r.start;
     f.name = s.name;
     s.x = r.iteration;
     s.y = r.cost_mm2;
     f.x = r.fevals;
     f.y = r.cost_mm2;
+    if (compare && is_best) {
+      best.series.push_back(std::move(s));
+      continue;
+    }
     by_it.series.push_back(std::move(s));
     by_fe.series.push_back(std::move(f));
   }
-  std::string note;
-  if (best_segments > 1) note = "best run: " + std::to_string(best_segments) + " solves in sequence (start, polish)";
-  if (compare_starts) note += std::string(note.empty() ? "" : "; ") + "compare: same initial points per variant";
-  by_it.legend_note = by_fe.legend_note = note;
+  const std::string joined =
+      best_segments > 1 ? std::to_string(best_segments) + " solves joined (start, then polish)" : "";
+  if (compare) {
+    by_it.title = muscle + ": --compare-gradients, cost vs iteration";
+    by_fe.title = muscle + ": --compare-gradients, cost vs evaluations";
+    by_it.legend_note = by_fe.legend_note = "same initial points for every variant";
+    best.legend_note = joined;
+  } else if (!joined.empty()) {
+    by_it.legend_note = by_fe.legend_note = "best run: " + joined;
+  }
   o << svg::renderLineChart(by_it) << "\n" << svg::renderLineChart(by_fe) << "\n";
+  if (compare) o << svg::renderLineChart(best) << "\n";
 }
 
 // Moment arm vs the coordinate's value at the validation configurations: target,
@@ -160,7 +178,7 @@ void validationCharts(std::ostringstream& o, const std::vector<ArmError>& arms, 
     }
     c.groups.push_back(std::move(model));
     if (any_engine) c.groups.push_back(std::move(eng));
-    c.width = std::clamp(120 + 60 * static_cast<int>(arms.size()), 520, 1220);
+    c.width = std::clamp(100 + 52 * static_cast<int>(arms.size()), 420, 1220);  // two side by side up to ~11 arms
     c.height = 300;
     o << svg::renderBarChart(c) << "\n";
   };
@@ -204,7 +222,7 @@ std::string renderCalibrationReport(const std::string& out_dir) {
   const MomentArmTable ma = readMomentArms(out / "moment_arms.csv");
   const std::vector<ArmError> arms = armErrors(j, ma);
 
-  std::ostringstream body;
+  std::ostringstream body, sections;
   body << "<h2 id=\"validation\">Validation errors per moment arm</h2>\n<p class=\"note\">Held-out configurations. "
           "Obstacle-set model: the non-smooth method at the calibrated parameters (Chen2025 Eq. 17: mean |error| "
           "over the configurations per moment arm); engine: NGV moment arms of the written calibrated .osim. "
@@ -215,17 +233,17 @@ std::string renderCalibrationReport(const std::string& out_dir) {
     validationCharts(body, arms, ma.present);
   for (const auto& m : j["muscles"]) {
     const std::string name = jsonString(m, "muscle");
-    body << "<div class=\"muscle\" data-muscle=\"" << svg::escapeXml(name) << "\">\n<h2 id=\"m-"
+    sections << "<div class=\"muscle\" data-muscle=\"" << svg::escapeXml(name) << "\">\n<h2 id=\"m-"
          << svg::escapeXml(name) << "\">" << svg::escapeXml(name) << "</h2>\n" << muscleNote(m) << "<div class=\"grid\">\n";
-    historyCharts(body, name, runs);
+    historyCharts(sections, name, runs);
     if (ma.present && m.contains("coordinates") && m["coordinates"].is_array())
-      for (const auto& c : m["coordinates"]) momentArmChart(body, name, c.get<std::string>(), ma);
-    body << "</div>\n";
+      for (const auto& c : m["coordinates"]) momentArmChart(sections, name, c.get<std::string>(), ma);
+    sections << "</div>\n";
     if (!ma.present)
-      body << "<p class=\"note\">Moment arm vs joint angle: no moment_arms.csv in the output directory.</p>\n";
-    body << "</div>\n";
+      sections << "<p class=\"note\">Moment arm vs joint angle: no moment_arms.csv in the output directory.</p>\n";
+    sections << "</div>\n";
   }
-  return renderPage(j, arms, ma.present, have_history, body.str());
+  return renderPage(j, arms, ma.present, have_history, body.str(), sections.str());
 }
 
 std::string writeCalibrationReport(const std::string& out_dir) {

@@ -28,8 +28,8 @@ std::string jsonString(const nlohmann::json& j, const char* key);
 /// The short note under a muscle's heading (dim(p), structure notes, termination).
 std::string muscleNote(const nlohmann::json& m);
 
-/// The whole page around `body` (validation charts and muscle sections).
+/// The whole page around the validation charts and the muscle sections.
 std::string renderPage(const nlohmann::json& j, const std::vector<ArmError>& arms, bool have_moment_arms,
-                       bool have_history_csv, const std::string& body);
+                       bool have_history_csv, const std::string& validation, const std::string& muscles);
 
 }  // namespace sinew::app::calib::report

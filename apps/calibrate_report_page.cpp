@@ -50,7 +50,8 @@ h1{font-size:22px;margin:0 0 4px} h2{font-size:18px;margin:26px 0 6px;border-bot
 svg.chart{border:1px solid #ddd;background:#fff}
 table{border-collapse:collapse;font-size:12px;margin:4px 0}
 th,td{border:1px solid #ccc;padding:2px 6px;text-align:right;white-space:nowrap}
-th{background:#f1f1f1} td.l{text-align:left}
+th{background:#f1f1f1} td.l{text-align:left} td.w{white-space:normal;min-width:130px;max-width:220px}
+.tablebox{max-width:100%;overflow-x:auto}
 td.flag{background:#ffd6d6;color:#a00;font-weight:bold}
 .flags{background:#fff4f4;border:2px solid #d33;padding:6px 10px;font-size:13px;max-width:1100px;margin:8px 0}
 .ok{background:#f2fbf2;border:1px solid #8c8;padding:6px 10px;font-size:13px;max-width:1100px;margin:8px 0}
@@ -63,7 +64,7 @@ td.flag{background:#ffd6d6;color:#a00;font-weight:bold}
 const char* kCheckScript = R"(<script>
 (function(){
   var out = {}, kinds = {};
-  ['cost_iteration', 'cost_fevals', 'momentarm', 'validation_mean', 'validation_max'].forEach(function(k){
+  ['cost_iteration', 'cost_fevals', 'cost_best', 'momentarm', 'validation_mean', 'validation_max'].forEach(function(k){
     kinds[k] = {charts: 0, series: [0]};
   });
   var charts = document.querySelectorAll('svg.chart');
@@ -94,6 +95,13 @@ const char* kCheckScript = R"(<script>
 })();
 </script>
 )";
+
+bool hasComparison(const json& j) {
+  for (const auto& m : j["muscles"])
+    if (m.contains("gradient_comparison") && m["gradient_comparison"].is_array() && !m["gradient_comparison"].empty())
+      return true;
+  return false;
+}
 
 std::string noiseText(const json& j) {
   const json& n = j.contains("noise") ? j["noise"] : json::object();
@@ -141,7 +149,7 @@ void table1(std::ostringstream& o, const json& j) {
   o << "<h2 id=\"summary\">Summary (Chen2025 Table I style)</h2>\n<p class=\"note\">Serial = time summed over "
        "all solves, parallel = wall time of the multi-start (" << count(j, "jobs") << " threads). Validation "
        "statistics over the moment arms' Eq. (17) errors (each: mean |error| over the held-out configurations); "
-       "&gt; 5 mm / &gt; 10 mm count moment arms.</p>\n<table id=\"table1\"><thead><tr><th>validated model</th>"
+       "&gt; 5 mm / &gt; 10 mm count moment arms.</p>\n<div class=\"tablebox\"><table id=\"table1\"><thead><tr><th>validated model</th>"
        "<th>Param. struct.</th><th>Calib. data</th><th>starts per muscle</th><th>serial [s]</th><th>parallel [s]</th>"
        "<th>median [mm]</th><th>95-pct [mm]</th><th>max [mm]</th><th>&gt; 5 mm</th><th>&gt; 10 mm</th>"
        "<th>moment arms</th></tr></thead><tbody>\n";
@@ -157,15 +165,15 @@ void table1(std::ostringstream& o, const json& j) {
       << g3(num(v, "max")) << "</td><td>" << count(v, "count_over_5mm") << "</td><td>" << count(v, "count_over_10mm")
       << "</td><td>" << count(v, "moment_arms") << "</td></tr>\n";
   }
-  o << "</tbody></table>\n";
+  o << "</tbody></table></div>\n";
   if (!j.contains("validation")) o << "<p class=\"note\">No validation set (--validate) in this run.</p>\n";
 }
 
 void muscleTable(std::ostringstream& o, const json& j, const std::vector<ArmError>& arms, bool have_ma) {
-  o << "<h2 id=\"muscles\">Per muscle</h2>\n<table id=\"permuscle\"><thead><tr><th>muscle</th><th>dim(p)</th>"
-       "<th>N configurations</th><th>moment arms</th><th>starts run / available</th><th>stage</th>"
+  o << "<h2 id=\"muscles\">Per muscle</h2>\n<div class=\"tablebox\"><table id=\"permuscle\"><thead><tr><th>muscle</th><th>dim(p)</th>"
+       "<th>N config.</th><th>moment arms</th><th>starts run / avail.</th><th>stage</th>"
        "<th>iterations</th><th>J [mm²]</th><th>J/(N m) [mm²]</th><th>wall [s]</th><th>CPU [s]</th>"
-       "<th>termination</th><th>validation Eq. 17 [mm]</th><th>engine Eq. 17 [mm]</th>"
+       "<th>termination</th><th>Eq. 17 model [mm]</th><th>Eq. 17 engine [mm]</th>"
     << (have_ma ? "<th>max |error| model / engine [mm]</th>" : "") << "</tr></thead><tbody>\n";
   for (const auto& m : j["muscles"]) {
     const std::string name = jsonString(m, "muscle");
@@ -187,11 +195,11 @@ void muscleTable(std::ostringstream& o, const json& j, const std::vector<ArmErro
       << "</td><td>" << count(m, "iterations") << "</td><td>" << g3(num(m, "cost_mm2")) << "</td><td>"
       << g3(num(m, "normalized_cost_mm2")) << "</td><td>" << fmt("%.2f", num(m, "wall_s")) << "</td><td>"
       << fmt("%.2f", num(m, "cpu_s")) << "</td><td class=\"l\">" << escapeXml(jsonString(m, "termination"))
-      << "</td><td class=\"l" << (flag ? " flag" : "") << "\">" << (val.str().empty() ? "–" : val.str())
-      << "</td><td class=\"l\">" << (eng.str().empty() ? "–" : eng.str()) << "</td>"
-      << (have_ma ? "<td class=\"l\">" + (mx.str().empty() ? "–" : mx.str()) + "</td>" : "") << "</tr>\n";
+      << "</td><td class=\"l w" << (flag ? " flag" : "") << "\">" << (val.str().empty() ? "–" : val.str())
+      << "</td><td class=\"l w\">" << (eng.str().empty() ? "–" : eng.str()) << "</td>"
+      << (have_ma ? "<td class=\"l w\">" + (mx.str().empty() ? "–" : mx.str()) + "</td>" : "") << "</tr>\n";
   }
-  o << "</tbody></table>\n";
+  o << "</tbody></table></div>\n";
 }
 
 void comparisonTable(std::ostringstream& o, const json& j) {
@@ -208,11 +216,11 @@ void comparisonTable(std::ostringstream& o, const json& j) {
   if (rows.str().empty()) return;
   o << "<h2 id=\"gradients\">Analytic vs numeric Jacobian (Chen2025 Figs. 2–4)</h2>\n<p class=\"note\">"
        "--compare-gradients: the same random initial points for every variant; cost histories in the muscle "
-       "sections (LM blue, dogleg orange, numeric Jacobian dashed).</p>\n<table id=\"comparison\"><thead><tr>"
+       "sections (LM blue, dogleg orange, numeric Jacobian dashed).</p>\n<div class=\"tablebox\"><table id=\"comparison\"><thead><tr>"
        "<th>muscle</th><th>dim(p)</th><th>algorithm</th><th>Jacobian</th><th>starts</th>"
        "<th>time / iteration [ms]</th><th>function evaluations / iteration</th><th>mean final J [mm²]</th>"
        "</tr></thead><tbody>\n"
-    << rows.str() << "</tbody></table>\n";
+    << rows.str() << "</tbody></table></div>\n";
 }
 
 }  // namespace
@@ -259,15 +267,17 @@ std::string muscleNote(const json& m) {
   if (std::isfinite(num(m, "reference_cost_mm2")))
     o << "; J of the model's own parameters " << g3(num(m, "reference_cost_mm2")) << " mm²";
   o << ".";
-  if (m.contains("notes") && m["notes"].is_array())
+  if (m.contains("notes") && m["notes"].is_array()) {
+    std::string sep = " Notes: ";
     for (const auto& n : m["notes"])
-      if (n.is_string()) o << " " << escapeXml(n.get<std::string>());
+      if (n.is_string()) o << sep << escapeXml(n.get<std::string>()), sep = "; ";
+  }
   o << "</p>\n";
   return o.str();
 }
 
 std::string renderPage(const json& j, const std::vector<ArmError>& arms, bool have_ma, bool have_history_csv,
-                       const std::string& body) {
+                       const std::string& validation, const std::string& muscles) {
   std::ostringstream o;
   const std::string model = jsonString(j, "model");
   o << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>sinew calibrate report</title>\n"
@@ -283,14 +293,16 @@ std::string renderPage(const json& j, const std::vector<ArmError>& arms, bool ha
     o << " <a href=\"#m-" << escapeXml(jsonString(m, "muscle")) << "\">" << escapeXml(jsonString(m, "muscle"))
       << "</a>";
   o << ". Calibrated model: <code>" << escapeXml(jsonString(j, "calibrated_osim"))
-    << "</code>. Regenerate with <code>sinew report DIR</code>."
+    << "</code>." << (hasComparison(j) ? " <a href=\"#gradients\">Analytic vs numeric Jacobian</a>." : "")
+    << " Regenerate with <code>sinew report DIR</code>."
     << (have_history_csv ? "" : " (No cost_history.csv: cost histories of the best runs from calibration.json.)")
     << "</p>\n";
   flagBox(o, arms, have_ma);
   table1(o, j);
   muscleTable(o, j, arms, have_ma);
+  o << validation << muscles;
   comparisonTable(o, j);
-  o << body << kCheckScript << "</body></html>\n";
+  o << kCheckScript << "</body></html>\n";
   return o.str();
 }
 

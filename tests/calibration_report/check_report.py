@@ -89,15 +89,16 @@ def main():
     print("check_report: CSV matches calibration.json (%d moment arms, %d over %g mm)" % (len(arms), flagged, FLAG_MM))
 
     # 2. The page. Design: 2 muscles; BICshort crosses 2 coordinates, TRIlat 1;
-    # per muscle 2 cost charts (per iteration, per evaluation) with the best run +
-    # 2 starts x 4 variants (LM / dogleg x analytic / numeric); a moment-arm chart
-    # per moment arm (target, model, engine); 2 validation bar charts (mean, max)
-    # with 2 groups (model, engine).
-    design = {"muscles": 2, "charts": 2 * 2 + 3 + 2, "cost_iteration_charts": 2, "cost_iteration_series": 9,
-              "cost_fevals_charts": 2, "cost_fevals_series": 9, "momentarm_charts": 3, "momentarm_series": 3,
+    # per muscle 2 cost charts (per iteration, per evaluation) with 2 starts x 4
+    # variants (LM / dogleg x analytic / numeric) and one of the best run; a
+    # moment-arm chart per moment arm (target, model, engine); 2 validation bar
+    # charts (mean, max) with 2 groups (model, engine).
+    design = {"muscles": 2, "charts": 2 * 3 + 3 + 2, "cost_iteration_charts": 2, "cost_iteration_series": 8,
+              "cost_fevals_charts": 2, "cost_fevals_series": 8, "cost_best_charts": 2, "cost_best_series": 1,
+              "momentarm_charts": 3, "momentarm_series": 3,
               "validation_mean_charts": 1, "validation_mean_series": 2, "validation_max_charts": 1,
               "validation_max_series": 2, "table1_rows": 2, "muscle_rows": 2, "comparison_rows": 8,
-              "series": 2 * 2 * 9 + 3 * 3 + 2 * 2, "flagged": flagged, "moment_arm_points": points}
+              "series": 2 * (2 * 8 + 1) + 3 * 3 + 2 * 2, "flagged": flagged, "moment_arm_points": points}
     page = os.path.join(run, "report.html")
     check_page(check, page, design)
 
@@ -123,7 +124,7 @@ def main():
         fail("sinew report %s: %s" % (bare, r.stderr))
     check_page(check, os.path.join(bare, "report.html"),
                {"muscles": 2, "momentarm_charts": 0, "validation_max_charts": 0, "validation_mean_charts": 1,
-                "cost_iteration_charts": 2, "cost_iteration_series": 1, "comparison_rows": 8,
+                "cost_iteration_charts": 2, "cost_iteration_series": 1, "cost_best_charts": 0, "comparison_rows": 8,
                 "flagged": flagged_mean})
 
     # 5. A malformed row.
