@@ -17,6 +17,7 @@ Usage: check_report.py SINEW CHECK_PAGE RUN_DIR WORK_DIR
 import csv
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -101,6 +102,11 @@ def main():
               "series": 2 * (2 * 8 + 1) + 3 * 3 + 2 * 2, "flagged": flagged, "moment_arm_points": points}
     page = os.path.join(run, "report.html")
     check_page(check, page, design)
+    with open(page, encoding="utf-8") as f:
+        text = f.read()
+    bad = re.findall(r"[^A-Za-z_](nan|inf|-nan)[^A-Za-z_]", text, re.IGNORECASE)
+    if bad:
+        fail("report.html contains non-finite numbers: %s" % bad[:5])
 
     # 3. Regeneration is byte-identical.
     with open(page, "rb") as f:
