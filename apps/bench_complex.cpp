@@ -27,7 +27,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
-#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -36,6 +35,7 @@
 #include <vector>
 
 #include "bench.hpp"
+#include "cli_common.hpp"
 
 
 namespace {
@@ -64,19 +64,6 @@ Eigen::Matrix3d axisAlongY() {  // S z -> G y
 // S z -> G x: a ring in the y-z plane, so the path (along x) crosses the tube at the
 // ring's bottom transversally (along the tube it would be a stationary, unstable path).
 Eigen::Matrix3d axisAlongX() { return Eigen::AngleAxisd(M_PI / 2, Vector3d::UnitY()).toRotationMatrix(); }
-
-// Bundled data: $SINEW_DATA_DIR, ./data, or <exe>/../../data (build tree).
-std::string dataFile(const std::string& rel) {
-  namespace fs = std::filesystem;
-  if (const char* env = std::getenv("SINEW_DATA_DIR")) return (fs::path(env) / rel).string();
-  if (fs::exists(fs::path("data") / rel)) return (fs::path("data") / rel).string();
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec)
-    for (fs::path p = exe.parent_path(); !p.empty() && p != p.root_path(); p = p.parent_path())
-      if (fs::exists(p / "data" / rel)) return (p / "data" / rel).string();
-  return (fs::path("data") / rel).string();
-}
 
 Eigen::MatrixX3d readPoints(const std::string& path) {
   std::ifstream in(path);
@@ -123,7 +110,7 @@ Scene makeScene(bool analytic_cylinder) {
   tor.name = "torus";
   const w::PatchDomain dom{-0.12, 0.12, 0.0, 0.30};
   auto patch = std::make_shared<w::PolynomialPatchSurface>(w::PolynomialPatchSurface::fit(
-      dom, 4, readPoints(dataFile("scenes/ribcage_points.csv")), &s.patch_rms));
+      dom, 4, readPoints(sinew::app::dataPath("scenes/ribcage_points.csv")), &s.patch_rms));
   pat.surface = patch;
   pat.X_GS.translation() = Vector3d(0, 0, -0.10);
   pat.name = "ribcage_patch";

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <system_error>
 #include <optional>
 #include <stdexcept>
 
@@ -81,9 +82,17 @@ int run(int argc, char** argv) {
   if (!forces_file.empty()) forces = sinew::engine::ActuatorForces(engine, sinew::models::readStorage(forces_file), extra);
 
   const auto r = sinew::engine::runReactions(engine, kin, forces, reactions);
-  fs::create_directories(out_dir.empty() ? fs::path(".") : fs::path(out_dir));
-  const std::string path = (fs::path(out_dir) / "JointReaction_ReactionLoads.sto").string();
-  sinew::models::writeStorage(r.reactions, path);  // atomic: temp file, then rename
+  const fs::path out = out_dir.empty() ? fs::path(".") : fs::path(out_dir);
+  const bool out_existed = fs::exists(out);
+  fs::create_directories(out);
+  const std::string path = (out / "JointReaction_ReactionLoads.sto").string();
+  try {
+    sinew::models::writeStorage(r.reactions, path);  // atomic: temp file, then rename
+  } catch (...) {
+    std::error_code ec;
+    if (!out_existed) fs::remove(out, ec);  // a failed write leaves no empty directory behind (only if empty)
+    throw;
+  }
   std::printf("sinew reactions: %zu frame(s), %zu reaction(s)%s -> %s\n", r.reactions.rows(), reactions.size(),
               forces.empty() ? " (no --forces: gravity only)" : "", path.c_str());
   return 0;

@@ -26,9 +26,11 @@ class MuscleForceElement final : public SimTK::Force::Custom::Implementation {
 
 }  // namespace
 
-Engine::Engine(const models::Model& model, EngineOptions options) : options_(std::move(options)) {
+Engine::Engine(const models::Model& model, EngineOptions options) : options_(options) {
   assembly_ = std::make_unique<Assembly>(model);
-  SimTK::Force::Custom(assembly_->forces(), new MuscleForceElement(this));
+  // The handle's constructor adopts the element into the force subsystem, which owns it;
+  // the temporary handle itself is not needed.
+  SimTK::Force::Custom(assembly_->forces(), new MuscleForceElement(this));  // NOLINT(bugprone-unused-raii)
   discrete_ = std::make_unique<SimTK::Force::DiscreteForces>(assembly_->forces(), assembly_->matter());
   assembly_->finalize();
   state_ = assembly_->defaultState();

@@ -26,7 +26,7 @@ double interp(const std::vector<double>& t, const std::vector<double>& v, double
   return (1 - w) * v[k - 1] + w * v[k];
 }
 
-std::string trim(std::string s) {
+std::string trim(const std::string& s) {
   const auto b = s.find_first_not_of(" \t\r\n");
   const auto e = s.find_last_not_of(" \t\r\n");
   return b == std::string::npos ? "" : s.substr(b, e - b + 1);

@@ -81,7 +81,7 @@ SimRunStats runSceneToFiles(SceneSystem& sys, const std::string& out_dir) {
 
   nlohmann::json frames = nlohmann::json::array();
   const SimTK::MultibodySystem& system = sys.system();
-  const SimRunStats st = runScene(sys, sys.initialState(), [&](const SimTK::State& s) {
+  SimRunStats st = runScene(sys, sys.initialState(), [&](const SimTK::State& s) {
     states.time.push_back(s.getTime());
     states.data.push_back(sys.stateValues(s));
     std::vector<double> row;

@@ -161,6 +161,17 @@ TEST_F(Faults, ReactionsFileSizeLimitKeepsPreviousResults) {
   expectNoTemporaries(root_);
 }
 
+TEST_F(Faults, ReactionsFailedWriteLeavesNoNewDirectory) {
+  const fs::path out = root_ / "fresh" / "out";
+  fs::create_directories(out.parent_path());
+  RunLimits lim;
+  lim.file_size_bytes = 2000;
+  const auto r = runSinew(kExe, reactionsArgs(out.string()), (root_ / "run").string(), lim);
+  expectFailedCleanly(r, out.string());
+  EXPECT_FALSE(fs::exists(out)) << "a failed write created " << out;
+  expectNoTemporaries(root_);
+}
+
 TEST_F(Faults, ReactionsOutputUnderARegularFile) {
   const fs::path blocker = root_ / "not_a_dir";
   { std::ofstream(blocker) << "x"; }

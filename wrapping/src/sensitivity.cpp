@@ -140,9 +140,9 @@ PathSensitivity calcPathSensitivity(const PathProblem& pb, const WarmStart& warm
   pts[0] = pb.origin_G;
   owner[0] = -1;
   for (int k = 0; k < m; ++k) {
-    pts[std::size_t(2 * k + 1)] = geos[std::size_t(k)].P.x;
-    pts[std::size_t(2 * k + 2)] = geos[std::size_t(k)].Q.x;
-    owner[std::size_t(2 * k + 1)] = owner[std::size_t(2 * k + 2)] = active[std::size_t(k)];
+    pts[2 * std::size_t(k) + 1] = geos[std::size_t(k)].P.x;
+    pts[2 * std::size_t(k) + 2] = geos[std::size_t(k)].Q.x;
+    owner[2 * std::size_t(k) + 1] = owner[2 * std::size_t(k) + 2] = active[std::size_t(k)];
   }
   pts[std::size_t(npts - 1)] = pb.insertion_G;
   owner[std::size_t(npts - 1)] = -2;
@@ -152,7 +152,7 @@ PathSensitivity calcPathSensitivity(const PathProblem& pb, const WarmStart& warm
   out.path_error = n == 0 ? 0.0 : eps.lpNorm<Eigen::Infinity>();
   double L = 0;
   for (int s = 0; s <= m; ++s) {
-    const Vec3 d = pts[std::size_t(2 * s + 1)] - pts[std::size_t(2 * s)];
+    const Vec3 d = pts[2 * std::size_t(s) + 1] - pts[2 * std::size_t(s)];
     const double l = d.norm();
     seg[std::size_t(s)] = {l > 0 ? Vec3(d / l) : Vec3::Zero(), std::max(l, 1e-12)};
     L += l;
@@ -169,7 +169,7 @@ PathSensitivity calcPathSensitivity(const PathProblem& pb, const WarmStart& warm
   std::vector<std::vector<Vec3>> grad_rho(std::size_t(nq), std::vector<Vec3>(std::size_t(npts), Vec3::Zero()));
   for (int j = 0; j < nq; ++j)
     for (int s = 0; s <= m; ++s) {
-      const std::size_t a = std::size_t(2 * s), b = a + 1;
+      const std::size_t a = 2 * std::size_t(s), b = a + 1;
       const RigidVelocity &FA = field(j, owner[a]), &FB = field(j, owner[b]);
       const Vec3 dV = FB.at(pts[b]) - FA.at(pts[a]);
       const Seg& sg = seg[std::size_t(s)];
@@ -185,8 +185,8 @@ PathSensitivity calcPathSensitivity(const PathProblem& pb, const WarmStart& warm
   for (int j = 0; j < nq; ++j)
     for (int k = 0; k < m; ++k) {
       const ngv::GeodesicState& g = geos[std::size_t(k)];
-      const Vec3& gP = grad_rho[std::size_t(j)][std::size_t(2 * k + 1)];
-      const Vec3& gQ = grad_rho[std::size_t(j)][std::size_t(2 * k + 2)];
+      const Vec3& gP = grad_rho[std::size_t(j)][2 * std::size_t(k) + 1];
+      const Vec3& gQ = grad_rho[std::size_t(j)][2 * std::size_t(k) + 2];
       for (int c = 0; c < 4; ++c) rho_xi(j, 4 * k + c) = gP.dot(g.dP.x.col(c)) + gQ.dot(g.dQ.x.col(c));
     }
 
@@ -250,8 +250,8 @@ PathSensitivity calcPathSensitivity(const PathProblem& pb, const WarmStart& warm
     for (int k = k_lo; k <= k_hi; ++k) {
       const ngv::GeodesicState& g = geos[std::size_t(k)];
       const Seg &si = seg[std::size_t(k)], &so = seg[std::size_t(k) + 1];
-      const Vec3 dei = projected(dpts[std::size_t(2 * k + 1)] - dpts[std::size_t(2 * k)], si);
-      const Vec3 deo = projected(dpts[std::size_t(2 * k + 3)] - dpts[std::size_t(2 * k + 2)], so);
+      const Vec3 dei = projected(dpts[2 * std::size_t(k) + 1] - dpts[2 * std::size_t(k)], si);
+      const Vec3 deo = projected(dpts[2 * std::size_t(k) + 3] - dpts[2 * std::size_t(k) + 2], so);
       const bool own = k == k_var;
       eps_th(4 * k + 0, p) = dei.dot(g.P.N) + (own ? si.e.dot(tv.NP) : 0.0);
       eps_th(4 * k + 1, p) = dei.dot(g.P.B) + (own ? si.e.dot(tv.BP) : 0.0);
