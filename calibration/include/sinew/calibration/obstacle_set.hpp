@@ -189,10 +189,51 @@ bool sweepToFixedPoint(const TwoCylinders<T>& g, const Smoothing& sm, V3<T>& Y, 
   return converged;
 }
 
+/// Newton's method on Y - G(Y) = 0 (doubles; dG/dY from a Jet<3> sweep) after
+/// three plain sweeps from Y = S. Returns true if it converged (step and the
+/// last plain sweep's change < kSweepTol); W1, W2, Y are those of a final plain
+/// sweep at the converged point. The plain sweep converges linearly and can
+/// need its 60-sweep cap; Newton takes a few steps.
+inline bool newtonFixedPoint(const TwoCylinders<double>& g, const Smoothing& sm, V3<double>& Y,
+                             CylinderWrap<double>& W1, CylinderWrap<double>& W2) {
+  Y = g.S;
+  for (int it = 0; it < 3; ++it) {
+    const V3<double> Yn = twoCylinderSweep<double>(g, Y, sm, W1, W2);
+    const double change = (Yn - Y).lpNorm<Eigen::Infinity>();
+    Y = Yn;
+    if (change < kSweepTol) return true;
+  }
+  using J3 = ceres::Jet<double, 3>;
+  const TwoCylinders<J3> g3 = valueCast<J3>(g);
+  constexpr int kMaxNewton = 12;
+  for (int it = 0; it < kMaxNewton; ++it) {
+    V3<J3> Y3;
+    for (int i = 0; i < 3; ++i) Y3[i] = J3(Y[i], i);
+    CylinderWrap<J3> a, b;
+    const V3<J3> G3 = twoCylinderSweep<J3>(g3, Y3, sm, a, b);
+    Eigen::Matrix3d A = Eigen::Matrix3d::Identity();
+    V3<double> F;
+    for (int i = 0; i < 3; ++i) {
+      A.row(i) -= G3[i].v.transpose();
+      F[i] = G3[i].a - Y[i];
+    }
+    const V3<double> step = A.partialPivLu().solve(F);
+    if (!step.allFinite()) return false;
+    Y += step;
+    if (step.lpNorm<Eigen::Infinity>() < kSweepTol) {
+      const V3<double> Yn = twoCylinderSweep<double>(g, Y, sm, W1, W2);
+      const bool ok = (Yn - Y).lpNorm<Eigen::Infinity>() < 10 * kSweepTol;
+      Y = Yn;
+      return ok;
+    }
+  }
+  return false;
+}
+
 /// Q~2 at the double-cylinder fixed point Y = G(Y, p) and the two wraps there.
 ///
-/// doubles: sweeps until converged. Jets, Smoothing::implicit_fixed_point (default):
-/// the value by double sweeps, then the derivative by implicit differentiation of
+/// doubles: Newton (newtonFixedPoint), else sweeps until converged. Jets,
+/// Smoothing::implicit_fixed_point (default): the value in doubles the same way, then the derivative by implicit differentiation of
 /// the fixed point, dY/dp = (I - dG/dY)^-1 dG/dp (dG/dY from one Jet<3> sweep,
 /// dG/dp from one Jet sweep with dY = 0), and one last Jet sweep seeded with
 /// dY/dp for the wraps' derivatives: 2 Jet sweeps instead of (sweeps + 12).
@@ -203,7 +244,11 @@ template <class T>
 V3<T> solveTwoCylinders(const TwoCylinders<T>& g, const Smoothing& sm, CylinderWrap<T>& W1, CylinderWrap<T>& W2) {
   V3<T> Y;
   if constexpr (!JetInfo<T>::is_jet) {
-    sweepToFixedPoint<T>(g, sm, Y, W1, W2, sm.implicit_fixed_point ? 0 : 12);
+    if (!sm.implicit_fixed_point) {
+      sweepToFixedPoint<T>(g, sm, Y, W1, W2, 12);
+      return Y;
+    }
+    if (!newtonFixedPoint(g, sm, Y, W1, W2)) sweepToFixedPoint<T>(g, sm, Y, W1, W2, 0);
     return Y;
   } else {
     constexpr int N = JetInfo<T>::size;
@@ -211,7 +256,7 @@ V3<T> solveTwoCylinders(const TwoCylinders<T>& g, const Smoothing& sm, CylinderW
       const TwoCylinders<double> gd = valueCast<double>(g);
       V3<double> Yd;
       CylinderWrap<double> w1, w2;
-      if (sweepToFixedPoint<double>(gd, sm, Yd, w1, w2, 0)) {
+      if (newtonFixedPoint(gd, sm, Yd, w1, w2) || sweepToFixedPoint<double>(gd, sm, Yd, w1, w2, 0)) {
         using J3 = ceres::Jet<double, 3>;
         const TwoCylinders<J3> g3 = valueCast<J3>(g);
         V3<J3> Y3;
