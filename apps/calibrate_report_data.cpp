@@ -112,7 +112,8 @@ MomentArmTable readMomentArms(const std::filesystem::path& f) {
                                       "engine_mm"}, &names);
   std::vector<size_t> qcols;
   for (size_t i = h.at("configuration") + 1; i < h.at("target_mm"); ++i) {
-    t.q_names.push_back(names[i]);
+    // cppcheck-suppress containerOutOfBounds ; readHeader filled `names` through the pointer
+    t.q_names.push_back(names.at(i));
     qcols.push_back(i);
   }
   std::string line;

@@ -3,8 +3,9 @@
 # (.clang-tidy: bugprone-*, performance-*) over the library and app sources
 # using build-tidy/compile_commands.json. Exits non-zero on any finding.
 #   scripts/static_checks.sh            everything
-#   scripts/static_checks.sh --no-simbody   clang-tidy only on the light TUs verified
-#                                       clean (muscles, models, batch manifest; CI)
+#   scripts/static_checks.sh --no-simbody   clang-tidy only on the Simbody-free TUs
+#                                       verified clean (wrapping, muscles, models, batch
+#                                       manifest; CI): a Simbody TU costs 1-15 min each
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 "$ROOT/scripts/install-deps.sh"
@@ -12,15 +13,15 @@ cd "$ROOT"
 t0=$SECONDS
 cppcheck --quiet --std=c++17 --language=c++ --enable=warning,performance,portability \
   --inline-suppr --suppressions-list=.cppcheck-suppressions --error-exitcode=1 -j "$JOBS" \
-  -I wrapping/include -I muscles/include -I models/include -I engine/include -I apps \
-  wrapping/src muscles/src models/src engine/src apps
+  -I wrapping/include -I muscles/include -I models/include -I engine/include -I calibration/include -I apps \
+  wrapping/src muscles/src models/src engine/src calibration/src apps
 echo "cppcheck: clean ($((SECONDS - t0)) s)"
 
 t0=$SECONDS
 cmake -S "$ROOT" -B "$ROOT/build-tidy" -DSINEW_BUILD_BENCHMARKS=OFF -DSINEW_BUILD_TESTS=OFF >/dev/null
-files=(muscles/src/*.cpp models/src/*.cpp engine/src/batch_manifest.cpp)
+files=(wrapping/src/*.cpp muscles/src/*.cpp models/src/*.cpp engine/src/batch_manifest.cpp)
 if [ "${1:-}" != "--no-simbody" ]; then
-  files=(wrapping/src/*.cpp muscles/src/*.cpp models/src/*.cpp engine/src/*.cpp apps/*.cpp)
+  files=(wrapping/src/*.cpp muscles/src/*.cpp models/src/*.cpp calibration/src/*.cpp engine/src/*.cpp apps/*.cpp)
 fi
 printf '%s\n' "${files[@]}" | xargs -P "$JOBS" -n 4 clang-tidy -p "$ROOT/build-tidy" --quiet 2>/dev/null \
   | tee "$ROOT/build-tidy/clang-tidy.log" | grep -E "(error|warning):" && { echo "clang-tidy: findings (build-tidy/clang-tidy.log)"; exit 1; }

@@ -26,6 +26,7 @@ class MuscleForceElement final : public SimTK::Force::Custom::Implementation {
 
 }  // namespace
 
+// cppcheck-suppress passedByValue ; small options struct, by value in the public header (ABI kept)
 Engine::Engine(const models::Model& model, EngineOptions options) : options_(options) {
   assembly_ = std::make_unique<Assembly>(model);
   // The handle's constructor adopts the element into the force subsystem, which owns it;
