@@ -4,10 +4,8 @@
 #include <sinew/calibration/ngv_fit.hpp>
 #include <sinew/engine/engine.hpp>
 #include <sinew/engine/ngv_muscle.hpp>
-#include <sinew/wrapping/surfaces_shapes.hpp>
 
 #include <nlohmann/json.hpp>
-#include <pugixml.hpp>
 
 #include <unistd.h>
 
@@ -22,6 +20,7 @@
 #include <stdexcept>
 
 #include "calibrate_io.hpp"
+#include "calibrate_report.hpp"
 
 namespace sinew::app::calib {
 
@@ -62,20 +61,6 @@ json historyJson(const std::vector<cal::IterationRecord>& h) {
   json a = json::array();
   for (const auto& r : h) a.push_back({r.iteration, r.cost, r.fevals, r.time_s});
   return a;
-}
-
-std::string num(double x) {
-  std::ostringstream os;
-  os.precision(17);
-  os << x;
-  return os.str();
-}
-std::string vec3(const Eigen::Vector3d& v) { return num(v[0]) + " " + num(v[1]) + " " + num(v[2]); }
-
-void setChild(pugi::xml_node n, const char* name, const std::string& text) {
-  pugi::xml_node c = n.child(name);
-  if (!c) c = n.append_child(name);
-  c.text().set(text.c_str());
 }
 
 // Configurations (N x n_q, coordinate order `qnames`) of a target set; coordinates
@@ -128,69 +113,6 @@ json statsJson(const std::vector<double>& v) {
 }
 
 }  // namespace
-
-void writeNgvCalibratedOsim(const std::string& in_osim, const std::vector<wrapping::MuscleDescription>& muscles,
-                            const std::string& out_osim) {
-  pugi::xml_document doc;
-  const pugi::xml_parse_result pr = doc.load_file(in_osim.c_str(), pugi::parse_default | pugi::parse_comments);
-  if (!pr) throw std::runtime_error(in_osim + ": cannot parse XML: " + pr.description());
-  pugi::xml_node model = doc.child("OpenSimDocument").child("Model");
-  if (!model) throw std::runtime_error(in_osim + ": no <OpenSimDocument><Model>");
-  for (const wrapping::MuscleDescription& d : muscles) {
-    const std::string who = in_osim + ": muscle '" + d.muscle + "'";
-    pugi::xml_node mus;
-    for (pugi::xml_node c : model.child("ForceSet").child("objects").children())
-      if (d.muscle == c.attribute("name").value()) mus = c;
-    if (!mus) throw std::runtime_error(who + ": not found under ForceSet/objects");
-    pugi::xml_node gp = mus.child("GeometryPath");
-    pugi::xml_node pts = gp.child("PathPointSet").child("objects");
-    if (!pts) throw std::runtime_error(who + ": no GeometryPath/PathPointSet/objects (OpenSim 4 layout expected)");
-    std::vector<pugi::xml_node> points;
-    for (pugi::xml_node c = pts.first_child(); c; c = c.next_sibling())
-      if (c.type() == pugi::node_element) points.push_back(c);
-    if (points.size() != d.points.size())
-      throw std::runtime_error(who + ": " + std::to_string(points.size()) + " path points in the file, " +
-                               std::to_string(d.points.size()) + " calibrated");
-    for (std::size_t i = 0; i < points.size(); ++i) setChild(points[i], "location", vec3(d.points[i].p_B));
-    pugi::xml_node pwo = gp.child("PathWrapSet").child("objects");
-    for (std::size_t oi = 0; oi < d.obstacles.size(); ++oi) {
-      const wrapping::MuscleObstacle& o = d.obstacles[oi];
-      int seg = -1;
-      for (std::size_t k = 0; k < d.segment_obstacles.size(); ++k)
-        for (int x : d.segment_obstacles[k])
-          if (std::size_t(x) == oi) seg = int(k);
-      pugi::xml_node src = model.select_node(("//WrapObjectSet/objects/*[@name='" + o.name + "']").c_str()).node();
-      if (!src) throw std::runtime_error(who + ": wrap object '" + o.name + "' not found under a WrapObjectSet");
-      const std::string copy_name = o.name + "_" + d.muscle;
-      if (pugi::xml_node prev = src.parent().find_child_by_attribute("name", copy_name.c_str()))
-        src.parent().remove_child(prev);
-      pugi::xml_node w = src.parent().insert_copy_after(src, src);
-      w.attribute("name").set_value(copy_name.c_str());
-      setChild(w, "translation", vec3(o.translation_B));
-      setChild(w, "xyz_body_rotation", vec3(o.euler_xyz));
-      const wrapping::Surface* s = o.surface.get();
-      if (const auto* c = dynamic_cast<const wrapping::CylinderSurface*>(s)) setChild(w, "radius", num(c->radius()));
-      if (const auto* sp = dynamic_cast<const wrapping::SphereSurface*>(s)) setChild(w, "radius", num(sp->radius()));
-      if (const auto* e = dynamic_cast<const wrapping::EllipsoidSurface*>(s)) setChild(w, "dimensions", vec3(e->radii()));
-      if (const auto* t = dynamic_cast<const wrapping::TorusSurface*>(s)) {
-        setChild(w, "outer_radius", num(t->majorRadius()));
-        setChild(w, "inner_radius", num(t->minorRadius()));
-      }
-      pugi::xml_node pw;
-      for (pugi::xml_node c : pwo.children())
-        if (o.name == c.child_value("wrap_object")) pw = c;
-      if (!pw) throw std::runtime_error(who + ": no PathWrap uses wrap object '" + o.name + "'");
-      setChild(pw, "wrap_object", copy_name);
-      if (seg >= 0) setChild(pw, "range", std::to_string(seg + 1) + " " + std::to_string(seg + 2));
-    }
-  }
-  const std::string tmp = out_osim + ".tmp-" + std::to_string(::getpid());
-  if (!doc.save_file(tmp.c_str(), "\t")) throw std::runtime_error(out_osim + ": write failed");
-  if (std::rename(tmp.c_str(), out_osim.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(out_osim + ": rename failed");
-  }
-}
 
 int runNgvCommand(const NgvCommandOptions& opt, const models::Model& model) {
   if (opt.structure != "original")
@@ -249,7 +171,8 @@ int runNgvCommand(const NgvCommandOptions& opt, const models::Model& model) {
     const Eigen::MatrixXd Q = configurations(model, tset, qnames);
     const cal::NgvFitProblem prob = cal::makeNgvFitProblem(
         d, Q, targets(tset, name, qnames, crossed, noise_rel, noise_abs, opt.seed * 977 + mi));
-    const cal::MultiStartResult ms = cal::calibrateNgvMultiStart(prob, mo);
+    const cal::NgvMultiStartResult nms = cal::calibrateNgvMultiStart(prob, mo);
+    const cal::MultiStartResult& ms = nms.ms;
     if (!std::isfinite(ms.best.cost))
       throw std::runtime_error("muscle '" + name + "': no start converged (" + ms.best.termination + ")");
     total_wall += ms.time_s;
@@ -266,6 +189,8 @@ int runNgvCommand(const NgvCommandOptions& opt, const models::Model& model) {
     int failed_starts = 0;
     for (double c : ms.start_costs) failed_starts += std::isfinite(c) ? 0 : 1;
     j["failed_starts"] = failed_starts;
+    j["paths_consistent"] = nms.consistent;  // warm == cold NGV solution at every calibration configuration
+    j["rejected_inconsistent_starts"] = nms.rejected;
     json params = json::object(), initial = json::object();
     for (int i = 0; i < prob.dim(); ++i) {
       params[prob.params[std::size_t(i)].name] = ms.best.p[i];
@@ -325,8 +250,9 @@ int runNgvCommand(const NgvCommandOptions& opt, const models::Model& model) {
         }
       j["gradient_comparison"] = cj;
     }
-    std::printf("%-10s dim %2d  starts %3d/%3d  stage %d  J/(Nm) %.3g mm^2  %.2f s  validation: %s\n", name.c_str(),
-                prob.dim(), ms.starts_run, ms.starts_available, ms.stage, ms.normalized_cost, ms.time_s, vtxt.c_str());
+    std::printf("%-10s dim %2d  starts %3d/%3d  stage %d  J/(Nm) %.3g mm^2  %.2f s  %s  validation: %s\n",
+                name.c_str(), prob.dim(), ms.starts_run, ms.starts_available, ms.stage, ms.normalized_cost, ms.time_s,
+                nms.consistent ? "consistent" : "INCONSISTENT", vtxt.c_str());
     std::fflush(stdout);
     table << "| " << name << " | " << prob.dim() << " | " << Q.rows() << " x " << prob.coordinates.size() << " | "
           << ms.starts_run << " | " << ms.stage << " | " << ms.normalized_cost << " | " << ms.time_s << " | " << vtxt
@@ -391,6 +317,7 @@ int runNgvCommand(const NgvCommandOptions& opt, const models::Model& model) {
   writeText(fs::path(opt.out_dir) / "calibration.json", report.dump(1) + "\n");
   writeText(fs::path(opt.out_dir) / "summary.md", md.str());
   writeText(fs::path(opt.out_dir) / "cost_history.csv", hist.str());
+  std::printf("wrote %s\n", writeCalibrationReport(opt.out_dir).c_str());  // apps/calibrate_report.hpp
   return 0;
 }
 

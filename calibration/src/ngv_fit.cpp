@@ -394,9 +394,29 @@ Eigen::VectorXd randomNgvStart(const NgvFitProblem& prob, std::uint64_t seed, in
   return p.cwiseMax(prob.lower).cwiseMin(prob.upper);
 }
 
-MultiStartResult calibrateNgvMultiStart(const NgvFitProblem& prob, const NgvMultiStartOptions& opt) {
+bool pathsConsistent(const NgvFitProblem& prob, const Eigen::VectorXd& p, double tol_m) {
+  wrapping::MuscleDescription d;
+  try {
+    d = describeAt(prob, p);
+  } catch (const std::exception&) {
+    return false;
+  }
+  wrapping::MuscleSensitivityEvaluator warm(d);
+  for (Eigen::Index n = 0; n < prob.Q.rows(); ++n) {
+    const Eigen::VectorXd q = prob.Q.row(n).transpose();
+    wrapping::MuscleSensitivityEvaluator cold(d);
+    const wrapping::MuscleSensitivity sw = warm.evaluate(q, {}), sc = cold.evaluate(q, {});
+    if (!sw.ok || !sc.ok) return false;
+    for (int j : prob.coordinates)
+      if (!(std::abs(sw.moment_arm[j] - sc.moment_arm[j]) <= tol_m)) return false;
+  }
+  return true;
+}
+
+NgvMultiStartResult calibrateNgvMultiStart(const NgvFitProblem& prob, const NgvMultiStartOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
-  MultiStartResult out;
+  NgvMultiStartResult res;
+  MultiStartResult& out = res.ms;
   const int offset = opt.include_initial ? 1 : 0;
   const int total = (opt.starts > 0 ? opt.starts : 14 * prob.dim()) + offset;
   out.starts_available = total;
@@ -405,11 +425,10 @@ MultiStartResult calibrateNgvMultiStart(const NgvFitProblem& prob, const NgvMult
   auto startPoint = [&](int i) {
     return i < offset ? prob.p_initial : randomNgvStart(prob, opt.seed, i - offset);
   };
-  auto runRange = [&](int from, int to, const SolveOptions& so, const std::vector<Eigen::VectorXd>* pts) {
+  auto runRange = [&](int from, int to) {
     std::atomic<int> next{from};
     auto worker = [&]() {
-      for (int s = next++; s < to; s = next++)
-        results[std::size_t(s)] = solveNgvFrom(prob, pts ? (*pts)[std::size_t(s - from)] : startPoint(s), so);
+      for (int s = next++; s < to; s = next++) results[std::size_t(s)] = solveNgvFrom(prob, startPoint(s), opt.solve);
     };
     const int nthreads = std::max(1, std::min(opt.jobs, to - from));
     std::vector<std::thread> pool;
@@ -418,47 +437,63 @@ MultiStartResult calibrateNgvMultiStart(const NgvFitProblem& prob, const NgvMult
     for (auto& t : pool) t.join();
   };
   int best = -1, ran = 0, round = 0;
-  auto bestNorm = [&]() { return best < 0 ? kInf : results[std::size_t(best)].cost / per; };
+  auto norm = [&](int s) { return s < 0 ? kInf : results[std::size_t(s)].cost / per; };
   const int batch = std::max({1, opt.batch, opt.jobs});
   while (ran < total) {
     const int to = std::min(total, ran + batch);
-    runRange(ran, to, opt.solve, nullptr);
+    runRange(ran, to);
     for (int s = ran; s < to; ++s) {
       out.cpu_time_s += results[std::size_t(s)].time_s;
       if (best < 0 || results[std::size_t(s)].cost < results[std::size_t(best)].cost) best = s;
     }
     ran = to;
     ++round;
-    if (bestNorm() < opt.threshold) {
+    if (norm(best) < opt.threshold) {
       out.stage = round == 1 ? 1 : 2;
       break;
     }
   }
   if (!out.stage) out.stage = 5;
-  // Polish the best start with the longer iteration limit (the early exit accepts
-  // J/(N m) < k; the validation target needs the local optimum).
-  if (best >= 0 && std::isfinite(results[std::size_t(best)].cost)) {
+  // The lowest-cost consistent start (the engine must find the same paths).
+  std::vector<int> order;
+  for (int s = 0; s < ran; ++s)
+    if (std::isfinite(results[std::size_t(s)].cost)) order.push_back(s);
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return results[std::size_t(a)].cost < results[std::size_t(b)].cost; });
+  int chosen = -1;
+  for (std::size_t i = 0; i < order.size() && i < 14; ++i) {
+    if (pathsConsistent(prob, results[std::size_t(order[i])].p)) {
+      chosen = order[i];
+      res.consistent = true;
+      break;
+    }
+    ++res.rejected;
+  }
+  if (chosen < 0) chosen = best;
+  // Polish with the longer iteration limit (the early exit accepts J/(N m) < k;
+  // the validation target needs the local optimum); kept only if still consistent.
+  if (chosen >= 0 && std::isfinite(results[std::size_t(chosen)].cost)) {
     SolveOptions so = opt.solve;
     so.max_iterations = opt.final_max_iterations;
-    SolveResult polished = solveNgvFrom(prob, results[std::size_t(best)].p, so);
+    SolveResult polished = solveNgvFrom(prob, results[std::size_t(chosen)].p, so);
     out.cpu_time_s += polished.time_s;
-    if (polished.cost <= results[std::size_t(best)].cost) {
-      const auto& h0 = results[std::size_t(best)].history;
+    if (polished.cost <= results[std::size_t(chosen)].cost && (!res.consistent || pathsConsistent(prob, polished.p))) {
+      const auto& h0 = results[std::size_t(chosen)].history;
       polished.history.insert(polished.history.begin(), h0.begin(), h0.end());
-      polished.cost_initial = results[std::size_t(best)].cost_initial;
-      polished.iterations += results[std::size_t(best)].iterations;
-      polished.fevals += results[std::size_t(best)].fevals;
-      results[std::size_t(best)] = polished;
+      polished.cost_initial = results[std::size_t(chosen)].cost_initial;
+      polished.iterations += results[std::size_t(chosen)].iterations;
+      polished.fevals += results[std::size_t(chosen)].fevals;
+      results[std::size_t(chosen)] = polished;
     }
   }
   out.starts_run = ran;
-  out.best_start = best - offset;
-  if (best >= 0) out.best = results[std::size_t(best)];
+  out.best_start = chosen - offset;
+  if (chosen >= 0) out.best = results[std::size_t(chosen)];
   else out.best.cost = kInf;
-  out.normalized_cost = bestNorm();
+  out.normalized_cost = norm(chosen);
   for (int s = 0; s < ran; ++s) out.start_costs.push_back(results[std::size_t(s)].cost);
   out.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return out;
+  return res;
 }
 
 NgvValidation validateNgv(const NgvFitProblem& prob, const Eigen::VectorXd& p) {

@@ -142,7 +142,10 @@ TEST(NgvFit, RecoversPerturbedSingleCylinderMuscle) {
   mo.batch = 2;
   mo.jobs = 2;
   mo.seed = 7;
-  const cal::MultiStartResult ms = cal::calibrateNgvMultiStart(prob, mo);
+  const cal::NgvMultiStartResult nms = cal::calibrateNgvMultiStart(prob, mo);
+  const cal::MultiStartResult& ms = nms.ms;
+  EXPECT_TRUE(nms.consistent);
+  EXPECT_TRUE(cal::pathsConsistent(prob, ms.best.p));
   ASSERT_TRUE(std::isfinite(ms.best.cost)) << ms.best.termination;
   EXPECT_GE(ms.best_start, 0) << "the model's own parameters are not a start by default";
   const double moved = (ms.best.p - prob.p_initial).norm();

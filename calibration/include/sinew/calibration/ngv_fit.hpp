@@ -110,10 +110,22 @@ struct NgvMultiStartOptions {
   std::uint64_t seed = 1;
 };
 
+/// NGV paths can have several solutions: a fit may end where the engine, warm
+/// started along another motion, finds a different one. True if at every
+/// configuration of prob the path converges both warm (along prob.Q) and cold
+/// (fresh evaluator) and the two moment arms agree to tol_m.
+bool pathsConsistent(const NgvFitProblem& prob, const Eigen::VectorXd& p, double tol_m = 1e-7);
+
 /// Rounds of `batch` random starts (in parallel) until the best J / (N m) < k or
-/// `starts` are used; then the best is polished with final_max_iterations.
-/// stage: 1 = early exit after the first round, 2 = in a later round, 5 = never.
-MultiStartResult calibrateNgvMultiStart(const NgvFitProblem& prob, const NgvMultiStartOptions& opt);
+/// `starts` are used; then the lowest-cost start whose paths are consistent
+/// (pathsConsistent, up to 14 candidates) is polished with final_max_iterations.
+/// ms.stage: 1 = early exit after the first round, 2 = in a later round, 5 = never.
+struct NgvMultiStartResult {
+  MultiStartResult ms;
+  bool consistent = false;   ///< the returned point passed pathsConsistent
+  int rejected = 0;          ///< lower-cost starts skipped as inconsistent
+};
+NgvMultiStartResult calibrateNgvMultiStart(const NgvFitProblem& prob, const NgvMultiStartOptions& opt);
 
 /// Mean |error| per crossed coordinate [mm] (Chen2025 Eq. 17) of the NGV path at
 /// p against prob's targets, plus the largest single error; failed == number of
