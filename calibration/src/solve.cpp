@@ -4,6 +4,8 @@
 #include <ceres/ceres.h>
 #include <ceres/dynamic_numeric_diff_cost_function.h>
 
+#include "ceres_run.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -49,19 +51,6 @@ struct NumericFunctor {
   }
 };
 
-class HistoryCallback final : public ceres::IterationCallback {
- public:
-  HistoryCallback(std::vector<IterationRecord>* out, const long* count) : out_(out), count_(count) {}
-  ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
-    out_->push_back({s.iteration, 2.0 * s.cost, *count_, s.cumulative_time_in_seconds});
-    return ceres::SOLVER_CONTINUE;
-  }
-
- private:
-  std::vector<IterationRecord>* out_;
-  const long* count_;
-};
-
 }  // namespace
 
 const char* toString(Algorithm a) { return a == Algorithm::LevenbergMarquardt ? "levenberg-marquardt" : "dogleg"; }
@@ -87,38 +76,8 @@ SolveResult solveFrom(const MuscleProblem& prob, const Eigen::VectorXd& p0, cons
     cost = nd;
   }
   problem.AddResidualBlock(cost, nullptr, out.p.data());
-  if (opt.bounds)
-    for (int i = 0; i < mp.dim; ++i) {
-      if (std::isfinite(mp.lower[i])) problem.SetParameterLowerBound(out.p.data(), i, mp.lower[i]);
-      if (std::isfinite(mp.upper[i])) problem.SetParameterUpperBound(out.p.data(), i, mp.upper[i]);
-    }
-  ceres::Solver::Options so;
-  so.minimizer_type = ceres::TRUST_REGION;
-  so.trust_region_strategy_type =
-      opt.algorithm == Algorithm::LevenbergMarquardt ? ceres::LEVENBERG_MARQUARDT : ceres::DOGLEG;
-  so.linear_solver_type = ceres::DENSE_QR;
-  so.max_num_iterations = opt.max_iterations;
-  so.function_tolerance = opt.function_tolerance;
-  so.gradient_tolerance = opt.gradient_tolerance;
-  so.parameter_tolerance = opt.parameter_tolerance;
-  so.num_threads = 1;
-  so.logging_type = ceres::SILENT;
-  so.minimizer_progress_to_stdout = false;
-  std::unique_ptr<HistoryCallback> cb;
-  if (opt.record_history) {
-    cb = std::make_unique<HistoryCallback>(&out.history, &count);
-    so.callbacks.push_back(cb.get());
-  }
-  ceres::Solver::Summary summary;
-  const auto t0 = std::chrono::steady_clock::now();
-  ceres::Solve(so, &problem, &summary);
-  out.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  out.cost_initial = 2.0 * summary.initial_cost;
-  out.cost = 2.0 * summary.final_cost;
-  out.iterations = static_cast<int>(summary.iterations.size()) - 1;
-  out.fevals = count;
-  out.hit_iteration_limit = summary.termination_type == ceres::NO_CONVERGENCE;
-  out.termination = ceres::TerminationTypeToString(summary.termination_type);
+  const ceres::Solver::Summary summary =
+      detail::runTrustRegion(problem, out.p.data(), mp.dim, mp.lower.data(), mp.upper.data(), opt, &count, out);
   if (summary.termination_type == ceres::FAILURE || !std::isfinite(out.cost))
     out.cost = std::numeric_limits<double>::infinity();
   Smoothing hard = prob.smoothing;
