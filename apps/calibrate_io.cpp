@@ -3,10 +3,16 @@
 
 #include <sinew/engine/engine.hpp>
 
+#include <unistd.h>
+
+#include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <random>
 #include <regex>
+#include <sstream>
 #include <stdexcept>
+#include <system_error>
 
 namespace sinew::app::calib {
 
@@ -150,6 +156,44 @@ std::map<std::string, int> engineWrapSegments(const models::Model& model, const 
   for (const auto& a : e.wrapAssignments())
     if (a.muscle == muscle) out[a.pathwrap] = a.segment;
   return out;
+}
+
+void writeText(const std::filesystem::path& f, const std::string& text) {
+  const std::filesystem::path tmp = f.string() + ".tmp-" + std::to_string(::getpid());
+  {
+    std::ofstream os(tmp);
+    os << text;
+    os.close();
+    if (!os) {
+      std::error_code ec;
+      std::filesystem::remove(tmp, ec);
+      throw std::runtime_error(f.string() + ": write failed");
+    }
+  }
+  std::filesystem::rename(tmp, f);
+}
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const double pos = q * static_cast<double>(v.size() - 1);
+  const size_t i = static_cast<size_t>(pos);
+  const double f = pos - static_cast<double>(i);
+  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
+}
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  for (std::string x; std::getline(ss, x, sep);)
+    if (!x.empty()) out.push_back(x);
+  return out;
+}
+
+nlohmann::json historyJson(const std::vector<calibration::IterationRecord>& h) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const auto& r : h) a.push_back({r.iteration, r.cost, r.fevals, r.time_s});
+  return a;
 }
 
 }  // namespace sinew::app::calib

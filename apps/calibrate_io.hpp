@@ -7,7 +7,10 @@
 #include <sinew/models/model.hpp>
 #include <sinew/models/storage.hpp>
 
+#include <nlohmann/json.hpp>
+
 #include <cstdint>
+#include <filesystem>
 #include <map>
 #include <string>
 #include <vector>
@@ -43,5 +46,15 @@ calibration::MuscleProblem makeProblem(const calibration::MusclePath& path, cons
 
 /// Engine segment assignment of each PathWrap of a muscle (0-based segment).
 std::map<std::string, int> engineWrapSegments(const models::Model& model, const std::string& muscle);
+
+/// Writes `text` to f atomically (temp file in the same directory, then rename);
+/// throws std::runtime_error naming f when the write fails.
+void writeText(const std::filesystem::path& f, const std::string& text);
+/// q-quantile (0..1) of v by linear interpolation between order statistics (0 if empty).
+double percentile(std::vector<double> v, double q);
+/// Non-empty fields of s separated by sep.
+std::vector<std::string> split(const std::string& s, char sep);
+/// Iteration history as [[iteration, J mm^2, fevals, time s], ...] (calibration.json).
+nlohmann::json historyJson(const std::vector<calibration::IterationRecord>& h);
 
 }  // namespace sinew::app::calib

@@ -30,38 +30,6 @@ namespace fs = std::filesystem;
 namespace cal = sinew::calibration;
 using nlohmann::json;
 
-void writeText(const fs::path& f, const std::string& text) {
-  const fs::path tmp = f.string() + ".tmp-" + std::to_string(::getpid());
-  {
-    std::ofstream os(tmp);
-    os << text;
-    if (!os) throw std::runtime_error(f.string() + ": write failed");
-  }
-  fs::rename(tmp, f);
-}
-
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const double pos = q * double(v.size() - 1);
-  const std::size_t i = std::size_t(pos);
-  const double f = pos - double(i);
-  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
-}
-
-std::vector<std::string> split(const std::string& s, char sep) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  for (std::string x; std::getline(ss, x, sep);)
-    if (!x.empty()) out.push_back(x);
-  return out;
-}
-
-json historyJson(const std::vector<cal::IterationRecord>& h) {
-  json a = json::array();
-  for (const auto& r : h) a.push_back({r.iteration, r.cost, r.fevals, r.time_s});
-  return a;
-}
 
 // Configurations (N x n_q, coordinate order `qnames`) of a target set; coordinates
 // missing from the motion take their default values.

@@ -31,38 +31,10 @@ namespace fs = std::filesystem;
 namespace cal = sinew::calibration;
 using nlohmann::json;
 
-void writeText(const fs::path& f, const std::string& text) {
-  const fs::path tmp = f.string() + ".tmp";
-  {
-    std::ofstream os(tmp);
-    os << text;
-    if (!os) throw std::runtime_error(f.string() + ": write failed");
-  }
-  fs::rename(tmp, f);
-}
-
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const double pos = q * static_cast<double>(v.size() - 1);
-  const size_t i = static_cast<size_t>(pos);
-  const double f = pos - static_cast<double>(i);
-  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
-}
-
-std::vector<std::string> split(const std::string& s, char sep) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  for (std::string x; std::getline(ss, x, sep);)
-    if (!x.empty()) out.push_back(x);
-  return out;
-}
-
-json historyJson(const std::vector<cal::IterationRecord>& h) {
-  json a = json::array();
-  for (const auto& r : h) a.push_back({r.iteration, r.cost, r.fevals, r.time_s});
-  return a;
-}
+using sinew::app::calib::historyJson;
+using sinew::app::calib::percentile;
+using sinew::app::calib::split;
+using sinew::app::calib::writeText;
 
 int run(int argc, char** argv) {
   CLI::App app("Muscle-path calibration from moment arms (Chen et al. 2025): smoothed obstacle-set paths, exact "
