@@ -23,7 +23,6 @@ namespace sinew::engine {
 
 namespace fs = std::filesystem;
 using report_detail::ReportTrial;
-namespace svg = sinew::engine::svg;
 
 namespace {
 
