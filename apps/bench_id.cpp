@@ -169,7 +169,7 @@ int run(int argc, char** argv) {
   const sinew::models::Model model = sinew::models::readOsim(model_file);
   const sinew::models::Storage motion = sinew::models::readStorage(motion_file);
   se::Engine engine_probe(model);
-  const std::vector<std::string> coords = engine_probe.coordinateNames();
+  const std::vector<std::string>& coords = engine_probe.coordinateNames();
   std::vector<bool> rotational;
   for (const auto& c : engine_probe.assembly().coordinates()) rotational.push_back(c.rotational);
   const bool in_degrees = motion.in_degrees.value_or(true);
