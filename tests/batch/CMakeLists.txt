@@ -48,4 +48,11 @@ if(SINEW_WITH_MPI AND MPIEXEC_EXECUTABLE AND Python3_FOUND AND TARGET sinew)
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mpi_compare.py ${MPIEXEC_EXECUTABLE}
                    $<TARGET_FILE:sinew> ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/mpi_compare)
   set_tests_properties(batch.mpi_matches_single_process PROPERTIES TIMEOUT 300)
+  if(SINEW_SANITIZE)
+    # LeakSanitizer reports OpenMPI's own allocations (ompi_op_base_op_select and MCA plugins
+    # dlclosed at MPI_Finalize, "<unknown module>"), not ours: leak checking is off for the
+    # mpirun ranks of this one test; ASan/UBSan errors still abort (docs/reliability.md).
+    set_tests_properties(batch.mpi_matches_single_process PROPERTIES
+                         ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  endif()
 endif()
