@@ -8,7 +8,11 @@ function(sinew_add_test)
     SINEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SINEW_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   include(GoogleTest)
-  gtest_discover_tests(${T_NAME} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  set(_timeout 600)
+  if(SINEW_SANITIZE)  # ASan + UBSan at -O1: the Jet-heavy calibration cases take > 600 s
+    set(_timeout 3600)
+  endif()
+  gtest_discover_tests(${T_NAME} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${_timeout})
 endfunction()
 
 # sinew_add_benchmark(NAME <name> SOURCES <files...> LIBS <targets...>)
