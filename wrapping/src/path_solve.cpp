@@ -326,6 +326,51 @@ PathSolution solvePathUnguarded(const PathProblem& pb, WarmStart& warm, const So
           changed = true;
         }
       }
+      // ... each contact on a convex obstacle must be pushed by it: the straight
+      // segment between its neighbouring path points A (previous Q or O) and B
+      // (next P or I) must pass through the obstacle. This rule is not in
+      // Scholz2015; it is needed because on a flat surface (a cylinder, K = 0) a
+      // path wrapped the other way round (around the far side, e.g. left over by
+      // a warm start after the straight line moved off the obstacle) is a true
+      // local minimum with no conjugate point, so neither kn nor Jacobi rejects
+      // it. If segment AB clears a convex obstacle, AB itself is the shortest
+      // path from A to B around it; the wrap lies in another winding class, wrong
+      // for a muscle (OpenSim does not wrap an unconstrained cylinder the line
+      // misses either). With several contacts AB may cut into a neighbouring
+      // obstacle (a path draped over two pegs whose ends moved below both): the
+      // contact is still released, as OpenSim, which wraps each object against
+      // the line between its neighbours, would not wrap it; a contact whose
+      // straight replacement then penetrates it touches down again on the side
+      // that line passes (the winding of the straight line). In 20466 random
+      // cold-solved paths over two parallel cylinders or two spheres, both in
+      // contact and both penetrated by the line O-I, no contact had AB clearing
+      // its obstacle (measured while adding this rule). An obstacle with a
+      // hint is exempt: the hint is the user's wrap side (e.g. an OpenSim
+      // quadrant) and may force the wrap. The margin 1e3 tol_len keeps a tangent
+      // contact (AB touching, distance ~ 0) and a genuine wrap (AB penetrating,
+      // distance < 0) in place; touch-down only fires for distance < -tol_len,
+      // so the two rules cannot alternate on one segment.
+      if (!changed)
+        for (std::size_t k = 0; k < ws.active.size(); ++k) {
+          const std::size_t i = std::size_t(ws.active[k]);
+          const Obstacle& o = pb.obstacles[i];
+          if (o.hint_G || !o.surface->isConvex()) continue;
+          const Eigen::Vector3d A = k == 0 ? pb.origin_G : ws.geos[k - 1].Q.x;
+          const Eigen::Vector3d B = k + 1 < ws.active.size() ? ws.geos[k + 1].P.x : pb.insertion_G;
+          double d = 0;
+          detail::deepestPoint(o, A, B, d);
+          if (d > 1e3 * tol_len) {
+            warm.in_contact[i] = false;
+            ws.events[i] = ContactEvent::Released;
+            char clear[32];
+            std::snprintf(clear, sizeof clear, "%.3g", d);
+            appendMessage(msg, "released " + obstacleLabel(pb, i) +
+                                   ": the straight segment between its neighbours clears it by " + clear +
+                                   " m (wrapped the wrong way round)");
+            changed = true;
+            recovering = true;  // the neighbours may move far: allow the full iteration count
+          }
+        }
       // ... each contact must be traversed forwards (eps = 0 also holds with the
       // segment antiparallel to the geodesic tangent) ...
       int bad = -1;

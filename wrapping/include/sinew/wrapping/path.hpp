@@ -85,6 +85,8 @@ struct SolverOptions {
   /// Check at the solution that every contact presses on its surface (kn <= 0 at
   /// P and Q) and that the path is a local length minimum (Jacobi criterion, see
   /// path_solve.cpp); release or re-initialise from the straight line otherwise.
+  /// Also releases a contact on a convex obstacle (Surface::isConvex) without a hint
+  /// when the straight segment between its neighbouring path points clears it.
   bool check_shortest = true;
   /// Reject a converged path whose straight segment passes through an obstacle other
   /// than the ones it leaves or reaches (solved again cold from a warm start, else

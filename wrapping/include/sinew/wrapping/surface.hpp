@@ -92,6 +92,13 @@ class Surface {
   /// search; analytic surfaces override with a closed form.
   virtual double minDistanceOnSegment(const Eigen::Vector3d& a_S, const Eigen::Vector3d& b_S,
                                       double& lambda) const;
+
+  /// True only if the solid bounded by the surface (the side signedDistance() < 0)
+  /// is a convex set, so that a straight segment between two outside points that
+  /// does not enter it is the shortest path around it (solvePath then releases an
+  /// unhinted contact whose neighbouring segment clears the obstacle). The default
+  /// false is always safe: it only disables that release rule.
+  virtual bool isConvex() const { return false; }
 };
 
 /// Sphere of radius R centred at the origin of S. Geodesics are great circles:
@@ -101,6 +108,7 @@ class SphereSurface final : public Surface {
   explicit SphereSurface(double radius);  // throws std::invalid_argument unless radius > 0
   double radius() const { return radius_; }
   std::string typeName() const override { return "sphere"; }
+  bool isConvex() const override { return true; }  // the solid ball
   void shoot(const GeodesicParams& g, GeodesicEnds& out,
              std::vector<Eigen::Vector3d>* samples = nullptr) const override;
   double signedDistance(const Eigen::Vector3d& p_S) const override;
@@ -125,6 +133,7 @@ class CylinderSurface final : public Surface {
   explicit CylinderSurface(double radius);  // throws std::invalid_argument unless radius > 0
   double radius() const { return radius_; }
   std::string typeName() const override { return "cylinder"; }
+  bool isConvex() const override { return true; }  // the infinite solid cylinder
   void shoot(const GeodesicParams& g, GeodesicEnds& out,
              std::vector<Eigen::Vector3d>* samples = nullptr) const override;
   double signedDistance(const Eigen::Vector3d& p_S) const override;

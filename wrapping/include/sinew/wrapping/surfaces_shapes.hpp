@@ -18,6 +18,7 @@ class EllipsoidSurface final : public ParametricSurface {
   explicit EllipsoidSurface(const Eigen::Vector3d& radii, NumericShootOptions options = {});
   const Eigen::Vector3d& radii() const { return radii_; }
   std::string typeName() const override { return "ellipsoid"; }
+  bool isConvex() const override { return true; }  // the solid ellipsoid
 
   int chartCount() const override { return 2; }
   void evaluate(int chart, double u, double v, SurfacePointDerivs& d) const override;
@@ -121,6 +122,7 @@ class ParametricCylinderSurface final : public ParametricSurface {
   explicit ParametricCylinderSurface(double radius, NumericShootOptions options = {});
   double radius() const { return R_; }
   std::string typeName() const override { return "parametric_cylinder"; }
+  bool isConvex() const override { return true; }  // as CylinderSurface
   void evaluate(int chart, double u, double v, SurfacePointDerivs& d) const override;
   Eigen::Vector2d chartCoordinates(int chart, const Eigen::Vector3d& x_S) const override;
   double signedDistance(const Eigen::Vector3d& p_S) const override;
@@ -139,6 +141,8 @@ class SuperellipsoidSurface final : public ImplicitSurface {
   const Eigen::Vector3d& radii() const { return radii_; }
   double exponent() const { return p_; }
   std::string typeName() const override { return p_ == 2.0 ? "implicit_ellipsoid" : "superellipsoid"; }
+  /// The solid sum |x_i / r_i|^p <= 1 is convex for every p >= 1 (here p >= 2).
+  bool isConvex() const override { return true; }
   double value(const Eigen::Vector3d& x_S) const override;
   Eigen::Vector3d gradient(const Eigen::Vector3d& x_S) const override;
   Eigen::Matrix3d hessian(const Eigen::Vector3d& x_S) const override;
