@@ -201,6 +201,47 @@ TEST(NgvConvexRelease, PathDrapedOverTwoCylindersWithTheLineBelowIsReleased) {
   EXPECT_NE(s.message.find("peg2"), std::string::npos) << s.message;
 }
 
+TEST(NgvConvexRelease, MultiTurnHelixSetUpByTheWarmStartIsKept) {
+  // Scholz2015 Sec. 6.2 (Fig. 8): a path wound twice round a cylinder, started from
+  // its own helix, O and I on the tangent extensions. The line O-I clears the
+  // cylinder once the ends move sideways, but a full turn or more is a deliberate
+  // winding, not a wrong-way wrap: it is kept. With 0.9 turns the same
+  // construction is a wrong-way wrap and is released.
+  for (double turns : {2.0, 0.9}) {
+    const double R = 0.05, alpha = 0.25;
+    const double L0 = turns * 2 * M_PI * R / std::cos(alpha);
+    const Eigen::Vector3d P(R, 0, 0), tP(0, std::cos(alpha), std::sin(alpha));
+    GeodesicEnds e;
+    CylinderSurface(R).shoot(GeodesicParams{P, tP, L0}, e);
+    PathProblem pb;
+    Obstacle o;
+    o.surface = std::make_shared<CylinderSurface>(R);
+    pb.obstacles = {o};
+    // Ends 0.3 along the tangents, then pushed 2 R outwards (away from the axis).
+    pb.origin_G = P - 0.3 * tP + Eigen::Vector3d(2 * R, 0, 0);
+    pb.insertion_G = e.Q.x + 0.3 * e.Q.t + 2 * R * Eigen::Vector3d(e.Q.x.x(), e.Q.x.y(), 0).normalized();
+    WarmStart warm;
+    warm.valid = true;
+    warm.geodesics = {GeodesicParams{P, tP, L0}};
+    warm.in_contact = {true};
+    double lambda = 0;
+    ASSERT_GT(CylinderSurface(R).minDistanceOnSegment(pb.origin_G, pb.insertion_G, lambda), 0.1 * R)
+        << "test geometry: the line clears the cylinder";
+    const PathSolution s = solvePath(pb, warm, {});
+    ASSERT_EQ(s.status, SolveStatus::Converged) << turns << ": " << s.message;
+    if (turns > 1) {
+      EXPECT_TRUE(s.obstacles[0].in_contact) << s.message;
+      EXPECT_GT(s.length, straight(pb)) << s.message;
+      const GeodesicParams& g = warm.geodesics[0];  // still two turns of azimuth
+      const double azimuth = g.length * g.t_S.dot(Eigen::Vector3d(-g.p_S[1], g.p_S[0], 0).normalized()) / R;
+      EXPECT_NEAR(azimuth / (2 * M_PI), 2.0, 0.5) << s.message;
+    } else {
+      EXPECT_FALSE(s.obstacles[0].in_contact) << s.message;
+      EXPECT_NEAR(s.length, straight(pb), 1e-12 * straight(pb));
+    }
+  }
+}
+
 TEST(NgvConvexRelease, ConvexityFlags) {
   EXPECT_TRUE(ParametricCylinderSurface(1.0).isConvex());
   EXPECT_TRUE(makeImplicitEllipsoid(Eigen::Vector3d(1, 2, 3)).isConvex());

@@ -346,7 +346,12 @@ PathSolution solvePathUnguarded(const PathProblem& pb, WarmStart& warm, const So
       // contact and both penetrated by the line O-I, no contact had AB clearing
       // its obstacle (measured while adding this rule). An obstacle with a
       // hint is exempt: the hint is the user's wrap side (e.g. an OpenSim
-      // quadrant) and may force the wrap. The margin 1e3 tol_len keeps a tangent
+      // quadrant) and may force the wrap. So is a contact winding at least one
+      // full turn (the normal turns by l |dN/ds| >= 2 pi, |dN/ds| = sqrt(kn^2 +
+      // tau^2) from Scholz2015 Eq. 23, averaged over P and Q: exact on a cylinder,
+      // where it is constant): a wrong-way wrap from outside points winds less
+      // than one turn, and a multi-turn helix (Scholz2015 Sec. 6.2, Fig. 8) is
+      // set up on purpose by its warm start. The margin 1e3 tol_len keeps a tangent
       // contact (AB touching, distance ~ 0) and a genuine wrap (AB penetrating,
       // distance < 0) in place; touch-down only fires for distance < -tol_len,
       // so the two rules cannot alternate on one segment.
@@ -355,6 +360,10 @@ PathSolution solvePathUnguarded(const PathProblem& pb, WarmStart& warm, const So
           const std::size_t i = std::size_t(ws.active[k]);
           const Obstacle& o = pb.obstacles[i];
           if (o.hint_G || !o.surface->isConvex()) continue;
+          const GeodesicEnds& e = ws.geos[k].ends;
+          const double normal_turn =
+              e.length * 0.5 * (std::hypot(e.kn_P, e.tau_P) + std::hypot(e.kn_Q, e.tau_Q));
+          if (normal_turn >= 6.283185307179586) continue;  // 2 pi
           const Eigen::Vector3d A = k == 0 ? pb.origin_G : ws.geos[k - 1].Q.x;
           const Eigen::Vector3d B = k + 1 < ws.active.size() ? ws.geos[k + 1].P.x : pb.insertion_G;
           double d = 0;
