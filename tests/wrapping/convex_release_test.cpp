@@ -9,8 +9,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <memory>
+#include <random>
 #include <string>
 
 namespace sinew::wrapping {
@@ -240,6 +242,48 @@ TEST(NgvConvexRelease, MultiTurnHelixSetUpByTheWarmStartIsKept) {
       EXPECT_NEAR(s.length, straight(pb), 1e-12 * straight(pb));
     }
   }
+}
+
+TEST(NgvConvexRelease, WarmStartThatDoesNotConvergeRestartsFromTheLine) {
+  // Random far-off warm starts on a cylinder the line clears (as after a large
+  // configuration jump in the engine, arm26 BRA): with the full iteration budget
+  // Newton may run off along the axis; the solve must then restart from the
+  // straight line, not return MaxIterations (which then poisons every later warm
+  // start). Every result converges, and is the straight line unless it winds a
+  // full turn or more (kept on purpose, see MultiTurnHelixSetUpByTheWarmStartIsKept).
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::normal_distribution<double> nd(0, 1);
+  int straight_results = 0, restarts = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const double y = 1.2 + 1.5 * u(rng);
+    PathProblem pb;
+    pb.origin_G = Eigen::Vector3d(-3, y, 0);
+    pb.insertion_G = Eigen::Vector3d(3, y, u(rng) - 0.5);
+    Obstacle o;
+    o.surface = std::make_shared<CylinderSurface>(1.0);
+    pb.obstacles = {o};
+    const double ph = 2 * M_PI * u(rng);
+    const Eigen::Vector3d N(std::cos(ph), std::sin(ph), 0), d(nd(rng), nd(rng), nd(rng));
+    WarmStart warm;
+    warm.valid = true;
+    warm.geodesics = {GeodesicParams{Eigen::Vector3d(N.x(), N.y(), nd(rng)), (d - d.dot(N) * N).normalized(), 6 * u(rng)}};
+    warm.in_contact = {true};
+    const PathSolution s = solvePath(pb, warm, {});
+    ASSERT_EQ(s.status, SolveStatus::Converged) << "trial " << trial << ": " << s.message;
+    restarts += s.message.find("restarted from the straight line") != std::string::npos;
+    if (std::abs(s.length - straight(pb)) <= 1e-12 * straight(pb)) {
+      ++straight_results;
+      continue;
+    }
+    ASSERT_TRUE(s.obstacles[0].in_contact) << "trial " << trial;
+    const GeodesicParams& g = warm.geodesics[0];
+    const double azimuth = g.length * std::abs(g.t_S.dot(Eigen::Vector3d(-g.p_S[1], g.p_S[0], 0).normalized()));
+    EXPECT_GE(azimuth, 2 * M_PI * 0.99) << "trial " << trial << ": a wrap of less than a turn is kept";
+  }
+  std::printf("bad warm starts: %d/300 straight, %d restarted from the line\n", straight_results, restarts);
+  EXPECT_GT(straight_results, 270);
+  EXPECT_GT(restarts, 10);  // the case this test is about does occur
 }
 
 TEST(NgvConvexRelease, ConvexityFlags) {

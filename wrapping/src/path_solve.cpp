@@ -278,6 +278,19 @@ PathSolution solvePathUnguarded(const PathProblem& pb, WarmStart& warm, const So
         continue;
       }
     }
+    if (!cold && !nout.converged && !nout.stalled && cap == opt.max_iterations && restarts == 0 &&
+        round < max_rounds) {
+      // A warm start that the full iteration budget did not converge (e.g. the
+      // configuration jumped far since the last solve and Newton runs off along a
+      // cylinder) would be returned and then poison every later warm start:
+      // start again from the straight line and the hints instead.
+      appendMessage(msg, "warm start did not converge in " + std::to_string(cap) +
+                             " iterations: restarted from the straight line with hints");
+      coldStart(pb, warm, tol_len, true);
+      restarts = 1;
+      cold = recovering = true;
+      continue;
+    }
     if (nout.stalled && !nout.converged) break;
     if (cold && !nout.converged) break;
     if (round >= max_rounds) {
