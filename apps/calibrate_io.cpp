@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -194,6 +195,34 @@ nlohmann::json historyJson(const std::vector<calibration::IterationRecord>& h) {
   nlohmann::json a = nlohmann::json::array();
   for (const auto& r : h) a.push_back({r.iteration, r.cost, r.fevals, r.time_s});
   return a;
+}
+
+nlohmann::json validationStatsJson(const std::vector<double>& v) {
+  const double mx = v.empty() ? 0 : *std::max_element(v.begin(), v.end());
+  return nlohmann::json{{"median", percentile(v, 0.5)}, {"p95", percentile(v, 0.95)}, {"max", mx},
+                        {"count_over_5mm", std::count_if(v.begin(), v.end(), [](double x) { return x > 5; })},
+                        {"count_over_10mm", std::count_if(v.begin(), v.end(), [](double x) { return x > 10; })},
+                        {"moment_arms", v.size()}};
+}
+
+void addValidationSummary(nlohmann::json& report, std::ostream& md, const ValidationSummary& s,
+                          const std::vector<double>& val_errors, const std::vector<double>& engine_errors) {
+  report["validation"] = validationStatsJson(val_errors);
+  report["engine_validation"] = validationStatsJson(engine_errors);
+  const nlohmann::json& v = report["validation"];
+  const nlohmann::json& ev = report["engine_validation"];
+  md << "| " << s.first_header
+     << " | Calib. data | serial [s] | parallel [s] | median [mm] | 95-pct [mm] | max [mm] | >5 mm | >10 mm |\n"
+        "|---|---|---|---|---|---|---|---|---|\n"
+     << "| " << s.first_value << " | " << (s.noise.empty() ? "noise-free" : "noisy " + s.noise) << " | " << s.serial_s
+     << " | " << s.parallel_s << " | " << v["median"] << " | " << v["p95"] << " | " << v["max"] << " | "
+     << v["count_over_5mm"] << " | " << v["count_over_10mm"] << " |\n\n"
+     << s.engine_what << " on the calibrated .osim, same held-out configurations: median " << ev["median"]
+     << " mm, 95-pct " << ev["p95"] << " mm, max " << ev["max"] << " mm\n";
+  std::printf("validation (Eq. 17, %zu moment arms): median %.3g mm, 95-pct %.3g mm, max %.3g mm; engine on the "
+              "calibrated .osim: median %.3g, max %.3g mm\n",
+              val_errors.size(), v["median"].get<double>(), v["p95"].get<double>(), v["max"].get<double>(),
+              ev["median"].get<double>(), ev["max"].get<double>());
 }
 
 }  // namespace sinew::app::calib

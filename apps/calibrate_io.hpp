@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -56,5 +57,19 @@ double percentile(std::vector<double> v, double q);
 std::vector<std::string> split(const std::string& s, char sep);
 /// Iteration history as [[iteration, J mm^2, fevals, time s], ...] (calibration.json).
 nlohmann::json historyJson(const std::vector<calibration::IterationRecord>& h);
+
+/// Validation statistics over per-moment-arm mean errors [mm] (Chen2025 Eq. 17,
+/// Table I): {median, p95, max, count_over_5mm, count_over_10mm, moment_arms}.
+nlohmann::json validationStatsJson(const std::vector<double>& v);
+
+/// Both methods' closing summary: report["validation"] / ["engine_validation"],
+/// the Table-I row appended to md (first column `first_header` = `first_value`),
+/// and one line on stdout. `engine_what` names the engine check in md.
+struct ValidationSummary {
+  std::string first_header, first_value, noise, engine_what;
+  double serial_s = 0, parallel_s = 0;
+};
+void addValidationSummary(nlohmann::json& report, std::ostream& md, const ValidationSummary& s,
+                          const std::vector<double>& val_errors, const std::vector<double>& engine_errors);
 
 }  // namespace sinew::app::calib

@@ -72,14 +72,6 @@ Eigen::MatrixXd targets(const TargetSet& t, const std::string& muscle, const std
   return T;
 }
 
-json statsJson(const std::vector<double>& v) {
-  const double mx = v.empty() ? 0 : *std::max_element(v.begin(), v.end());
-  return json{{"median", percentile(v, 0.5)}, {"p95", percentile(v, 0.95)}, {"max", mx},
-              {"count_over_5mm", std::count_if(v.begin(), v.end(), [](double x) { return x > 5; })},
-              {"count_over_10mm", std::count_if(v.begin(), v.end(), [](double x) { return x > 10; })},
-              {"moment_arms", v.size()}};
-}
-
 }  // namespace
 
 int runNgvCommand(const NgvCommandOptions& opt, const models::Model& model) {
@@ -265,22 +257,9 @@ int runNgvCommand(const NgvCommandOptions& opt, const models::Model& model) {
      << noise_rel << " rel + " << noise_abs << " mm, " << opt.algorithm << " (" << opt.gradient << " Jacobian), jobs "
      << opt.jobs << "\n\n"
      << table.str() << "\n";
-  if (vset) {
-    report["validation"] = statsJson(val_errors);
-    report["engine_validation"] = statsJson(engine_errors);
-    const json& v = report["validation"];
-    const json& ev = report["engine_validation"];
-    md << "| Method | Calib. data | serial [s] | parallel [s] | median [mm] | 95-pct [mm] | max [mm] | >5 mm | >10 mm |\n"
-          "|---|---|---|---|---|---|---|---|---|\n"
-       << "| ngv | " << (opt.noise.empty() ? "noise-free" : "noisy " + opt.noise) << " | " << total_cpu << " | "
-       << total_wall << " | " << v["median"] << " | " << v["p95"] << " | " << v["max"] << " | " << v["count_over_5mm"]
-       << " | " << v["count_over_10mm"] << " |\n\nEngine on the calibrated .osim, same held-out configurations: median "
-       << ev["median"] << " mm, 95-pct " << ev["p95"] << " mm, max " << ev["max"] << " mm\n";
-    std::printf("validation (Eq. 17, %zu moment arms): median %.3g mm, 95-pct %.3g mm, max %.3g mm; engine on the "
-                "calibrated .osim: median %.3g, max %.3g mm\n",
-                val_errors.size(), v["median"].get<double>(), v["p95"].get<double>(), v["max"].get<double>(),
-                ev["median"].get<double>(), ev["max"].get<double>());
-  }
+  if (vset)
+    addValidationSummary(report, md, {"Method", "ngv", opt.noise, "Engine", total_cpu, total_wall}, val_errors,
+                         engine_errors);
   std::printf("time: %.2f s wall, %.2f s summed over solves; wrote %s\n", total_wall, total_cpu, opt.out_dir.c_str());
   writeText(fs::path(opt.out_dir) / "calibration.json", report.dump(1) + "\n");
   writeText(fs::path(opt.out_dir) / "summary.md", md.str());

@@ -31,8 +31,8 @@ namespace fs = std::filesystem;
 namespace cal = sinew::calibration;
 using nlohmann::json;
 
+using sinew::app::calib::addValidationSummary;
 using sinew::app::calib::historyJson;
-using sinew::app::calib::percentile;
 using sinew::app::calib::split;
 using sinew::app::calib::writeText;
 
@@ -254,33 +254,13 @@ int run(int argc, char** argv) {
     }
     report["engine_validation_mean_abs_mm"] = ej;
   }
-  auto stats = [](const std::vector<double>& v) {
-    const double mx = v.empty() ? 0 : *std::max_element(v.begin(), v.end());
-    return json{{"median", percentile(v, 0.5)}, {"p95", percentile(v, 0.95)}, {"max", mx},
-                {"count_over_5mm", std::count_if(v.begin(), v.end(), [](double x) { return x > 5; })},
-                {"count_over_10mm", std::count_if(v.begin(), v.end(), [](double x) { return x > 10; })},
-                {"moment_arms", v.size()}};
-  };
   std::ostringstream md;
   md << "# sinew calibrate: " << model_file << "\n\nstructure " << structure << ", noise " << noise_rel << " rel + "
      << noise_abs << " mm, " << algorithm << " (" << gradient << " Jacobian), jobs " << jobs << "\n\n"
      << table.str() << "\n";
-  if (vtargets) {
-    report["validation"] = stats(val_errors);
-    report["engine_validation"] = stats(engine_errors);
-    const json& v = report["validation"];
-    const json& ev = report["engine_validation"];
-    md << "| Param. struct. | Calib. data | serial [s] | parallel [s] | median [mm] | 95-pct [mm] | max [mm] | >5 mm | >10 mm |\n"
-          "|---|---|---|---|---|---|---|---|---|\n"
-       << "| " << structure << " | " << (noise.empty() ? "noise-free" : "noisy " + noise) << " | " << total_cpu << " | "
-       << total_wall << " | " << v["median"] << " | " << v["p95"] << " | " << v["max"] << " | " << v["count_over_5mm"]
-       << " | " << v["count_over_10mm"] << " |\n\nEngine (NGV) on the calibrated .osim, same held-out configurations: median "
-       << ev["median"] << " mm, 95-pct " << ev["p95"] << " mm, max " << ev["max"] << " mm\n";
-    std::printf("validation (Eq. 17, %zu moment arms): median %.3g mm, 95-pct %.3g mm, max %.3g mm; engine on the "
-                "calibrated .osim: median %.3g, max %.3g mm\n",
-                val_errors.size(), v["median"].get<double>(), v["p95"].get<double>(), v["max"].get<double>(),
-                ev["median"].get<double>(), ev["max"].get<double>());
-  }
+  if (vtargets)
+    addValidationSummary(report, md, {"Param. struct.", structure, noise, "Engine (NGV)", total_cpu, total_wall},
+                         val_errors, engine_errors);
   std::printf("time: %.2f s wall, %.2f s summed over solves; wrote %s\n", total_wall, total_cpu, out_dir.c_str());
   writeText(fs::path(out_dir) / "calibration.json", report.dump(1) + "\n");
   writeText(fs::path(out_dir) / "summary.md", md.str());

@@ -1,9 +1,6 @@
 // Calibrated .osim output (see osim_output.hpp).
 #include <sinew/calibration/osim_output.hpp>
-
-#include <pugixml.hpp>
-
-#include <unistd.h>
+#include <sinew/calibration/osim_edit.hpp>
 
 #include <cstdio>
 #include <sstream>
@@ -12,19 +9,6 @@
 namespace sinew::calibration {
 
 namespace {
-
-std::string vec3(double a, double b, double c) {
-  std::ostringstream os;
-  os.precision(17);
-  os << a << " " << b << " " << c;
-  return os.str();
-}
-
-void setChild(pugi::xml_node n, const char* name, const std::string& text) {
-  pugi::xml_node c = n.child(name);
-  if (!c) c = n.append_child(name);
-  c.text().set(text.c_str());
-}
 
 pugi::xml_node findNamed(pugi::xml_node root, const char* xpath_fmt, const std::string& name) {
   char buf[512];
@@ -36,27 +20,20 @@ pugi::xml_node findNamed(pugi::xml_node root, const char* xpath_fmt, const std::
 
 void writeCalibratedOsim(const std::string& in_osim, const std::vector<CalibratedMuscle>& muscles,
                          const std::vector<std::string>& body_names, const std::string& out_osim) {
-  pugi::xml_document doc;
-  const pugi::xml_parse_result pr = doc.load_file(in_osim.c_str(), pugi::parse_default | pugi::parse_comments);
-  if (!pr) throw std::runtime_error(in_osim + ": cannot parse XML: " + pr.description());
-  pugi::xml_node model = doc.child("OpenSimDocument").child("Model");
-  if (!model) throw std::runtime_error(in_osim + ": no <OpenSimDocument><Model>");
+  const OsimEditor ed(in_osim);
+  const pugi::xml_node model = ed.model();
   for (const auto& cm : muscles) {
     const MusclePath& mp = *cm.path;
-    const std::string who = in_osim + ": muscle '" + mp.muscle + "'";
-    pugi::xml_node mus = findNamed(model, "ForceSet/objects/*[@name='%s']", mp.muscle);
-    if (!mus) throw std::runtime_error(who + ": not found under ForceSet/objects");
-    pugi::xml_node gp = mus.child("GeometryPath");
-    pugi::xml_node pts = gp.child("PathPointSet").child("objects");
-    if (!pts) throw std::runtime_error(who + ": no GeometryPath/PathPointSet/objects (OpenSim 4 layout expected)");
-    std::vector<pugi::xml_node> points;
-    for (pugi::xml_node c = pts.first_child(); c; c = c.next_sibling())
-      if (c.type() == pugi::node_element) points.push_back(c);
+    const OsimEditor::MusclePath xp = ed.musclePath(mp.muscle);
+    const std::string& who = xp.who;
+    pugi::xml_node gp = xp.geometry_path;
+    pugi::xml_node pts = xp.points_parent;
+    const std::vector<pugi::xml_node>& points = xp.points;
     for (const auto& a : mp.anchors) {
       if (a.model_point < 0 || a.model_point >= static_cast<int>(points.size()))
         throw std::runtime_error(who + ": path point " + std::to_string(a.model_point + 1) + " not in the file");
       const Eigen::Vector3d u = 1e-3 * cm.p.segment<3>(a.param);
-      setChild(points[a.model_point], "location", vec3(u[0], u[1], u[2]));
+      setXmlChild(points[a.model_point], "location", xmlVec3(u[0], u[1], u[2]));
     }
     const bool drop_via = mp.kind != StructureKind::Original;
     if (drop_via)
@@ -92,30 +69,23 @@ void writeCalibratedOsim(const std::string& in_osim, const std::vector<Calibrate
       pugi::xml_node wc = wobj.append_child("WrapCylinder");
       wc.append_attribute("name") = cd.name.c_str();
       const double* q = cm.p.data() + cd.param;
-      setChild(wc, "active", "true");
-      setChild(wc, "xyz_body_rotation", vec3(q[4], q[5], 0));
-      setChild(wc, "translation", vec3(1e-3 * q[1], 1e-3 * q[2], 1e-3 * q[3]));
-      setChild(wc, "quadrant", "all");
-      std::ostringstream r, len;
-      r.precision(17);
-      r << 1e-3 * q[0];
+      setXmlChild(wc, "active", "true");
+      setXmlChild(wc, "xyz_body_rotation", xmlVec3(q[4], q[5], 0));
+      setXmlChild(wc, "translation", xmlVec3(1e-3 * q[1], 1e-3 * q[2], 1e-3 * q[3]));
+      setXmlChild(wc, "quadrant", "all");
+      std::ostringstream len;  // default precision: "0.1"
       len << kWrittenCylinderLength;
-      setChild(wc, "radius", r.str());
-      setChild(wc, "length", len.str());
+      setXmlChild(wc, "radius", xmlNumber(1e-3 * q[0]));
+      setXmlChild(wc, "length", len.str());
       pugi::xml_node pw = pwo.append_child("PathWrap");
       pw.append_attribute("name") = ("pathwrap_" + cd.name).c_str();
-      setChild(pw, "wrap_object", cd.name);
-      setChild(pw, "method", "hybrid");
+      setXmlChild(pw, "wrap_object", cd.name);
+      setXmlChild(pw, "method", "hybrid");
       const int a = drop_via ? 1 : cd.segment_first_point;
-      setChild(pw, "range", std::to_string(a) + " " + std::to_string(a + 1));
+      setXmlChild(pw, "range", std::to_string(a) + " " + std::to_string(a + 1));
     }
   }
-  const std::string tmp = out_osim + ".tmp-" + std::to_string(::getpid());
-  if (!doc.save_file(tmp.c_str(), "\t")) throw std::runtime_error(out_osim + ": write failed");
-  if (std::rename(tmp.c_str(), out_osim.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(out_osim + ": rename failed");
-  }
+  ed.save(out_osim);
 }
 
 }  // namespace sinew::calibration
