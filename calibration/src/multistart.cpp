@@ -113,7 +113,7 @@ MultiStartResult calibrateMultiStart(const MuscleProblem& prob, const MultiStart
       for (int s : lim) pts.push_back(results[s].p);
       SolveOptions so = opt.solve;
       so.max_iterations = opt.final_max_iterations;
-      results.resize(static_cast<size_t>(ran + static_cast<int>(lim.size())));
+      results.resize(static_cast<size_t>(ran) + lim.size());
       runRange(ran, ran + static_cast<int>(lim.size()), so, &pts);
       for (size_t i = 0; i < lim.size(); ++i) {
         const SolveResult& r = results[static_cast<size_t>(ran) + i];

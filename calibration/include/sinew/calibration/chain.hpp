@@ -67,7 +67,7 @@ class Chain {
   template <class T>
   V3<T> partialVelocity(const ChainPose& pose, int b, const V3<T>& p_G, int c) const {
     if (!depends_[b][c]) return V3<T>::Zero();
-    const V3<T> a = pose.axis_G[c].template cast<T>();
+    V3<T> a = pose.axis_G[c].template cast<T>();  // not const: returned by move
     if (slider_[c]) return a;
     return a.cross(p_G - pose.origin_G[c].template cast<T>());
   }
