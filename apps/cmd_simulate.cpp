@@ -84,7 +84,6 @@ int runModel(const std::string& model_file, const std::string& controls_file, co
     engine::initialStateFromStorage(eng, models::readStorage(initial_file), start, q, u, a,
                                     fiber_from_states ? &opt.initial_fiber_lengths : nullptr);
   if (activations) a = controls.at(start);
-  StopSignals stop;
   const engine::MuscleForwardResult r = engine::simulateMuscleDriven(eng, controls, q, u, a, opt);
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
@@ -105,6 +104,9 @@ int runModel(const std::string& model_file, const std::string& controls_file, co
 }
 
 int run(int argc, char** argv) {
+  // First, so that a signal during model/scene set-up (seconds under sanitizers)
+  // still ends in a clean stop with complete outputs rather than the default death.
+  StopSignals stop;
   CLI::App app{"Forward simulation of a wrapping scene (JSON): point masses, fixed and prescribed bodies,\n"
                "elastic cables wrapping over NGV surfaces. Writes states.sto, cables.sto, paths.json and\n"
                "summary.json into --out.",
@@ -158,7 +160,6 @@ int run(int argc, char** argv) {
     throw sinew::engine::SimSceneError("--integrator: unknown integrator '" + integrator + "' (rkm, rkf, rk3, verlet)");
 
   sinew::engine::SceneSystem sys(spec);
-  StopSignals stop;
   const sinew::engine::SimRunStats st = sinew::engine::runSceneToFiles(sys, out);
   std::printf("scene        %s\n", scene.c_str());
   std::printf("integrator   %s, accuracy %.1e\n", spec.integrator.type.c_str(), spec.integrator.accuracy);

@@ -189,7 +189,14 @@ SceneSystem::SceneSystem(const SimSceneSpec& spec)
       od.body = mobodOf(it->body);
       od.X_BS = toTransform(it->X_BS);
       od.surface = it->surface;
-      if (co.hint_S) od.hint_S = toSimTK(*co.hint_S);
+      if (co.hint_S) {
+        od.hint_S = toSimTK(*co.hint_S);
+      } else if (co.initial) {
+        // An 'initial' geodesic fixes the side as a hint does: the scene lays the cable
+        // over the surface there (e.g. a pulley the straight line misses), so the convex
+        // clear-line release of wrapping/src/path_solve.cpp must not undo it.
+        od.hint_S = toSimTK(Eigen::Vector3d(it->surface->projectToSurface(co.initial->p_S)));
+      }
       seg.obstacles.push_back(int(c->def.obstacles.size()));
       c->def.obstacles.push_back(od);
       ws.geodesics.push_back(co.initial ? *co.initial : wrapping::GeodesicParams{});

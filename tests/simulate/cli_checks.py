@@ -95,7 +95,9 @@ def stop(args):
     if summary.get("interrupted") is not True:
         fail("summary.json: interrupted is not true")
     frames = summary["output_frames"]
-    if frames < 2:
+    # >= 1: the handler is installed before set-up, so a signal that arrives
+    # before the first step (slow machine, sanitizers) stops at the initial frame.
+    if frames < 1:
         fail("implausible frame count %d" % frames)
     for f in ("states.sto", "cables.sto"):
         if sto_rows(os.path.join(out, f)) != frames:
