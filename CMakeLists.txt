@@ -24,7 +24,10 @@ endif()
 if(SINEW_SANITIZE)
   # GCC 12 reports false maybe-uninitialized warnings inside libstdc++ (std::regex's
   # std::function) under -fsanitize; they are not ours.
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -Wno-maybe-uninitialized)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs dependencies, builds Sinew with warnings as errors and runs the test
 # suite (ctest). `--sanitize` builds and tests under ASan + UBSan in build-asan/
-# (RelWithDebInfo, no benchmarks; any UBSan report or leak fails the test;
+# (clang, -O1 -g1, no benchmarks; any UBSan report or leak fails the test;
 # docs/reliability.md). Extra arguments go to ctest (e.g. -R models).
 # Works from any directory; reuses the build folder if present.
 set -euo pipefail
@@ -9,7 +9,10 @@ source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 DIR="$ROOT/build"; EXTRA=(-DCMAKE_BUILD_TYPE=Release)
 if [ "${1:-}" = "--sanitize" ]; then
   DIR="$ROOT/build-asan"; # -O1 -g1: line tables for the sanitizer stack traces at a fraction of the -O2 -g
-  # compile time (the 2-core CI budget, docs/reliability.md).
+  # compile time (the 2-core CI budget, docs/reliability.md). clang (installed for the
+  # fuzzers) compiles the Jet-heavy TUs ~2.3x faster than GCC under -fsanitize
+  # (calibration/src/eval.cpp: 84 s vs 194 s); an existing build-asan keeps its compiler.
+  export CC="${SINEW_SANITIZE_CC:-clang}" CXX="${SINEW_SANITIZE_CXX:-clang++}"
   EXTRA=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1"
          -DSINEW_SANITIZE=ON -DSINEW_BUILD_BENCHMARKS=OFF)
   export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:strict_string_checks=1}"

@@ -16,7 +16,6 @@ namespace sm = sinew::models;
 namespace {
 
 const std::string kArm26 = std::string(SINEW_DATA_DIR) + "/arm26/";
-constexpr double kPi = 3.14159265358979323846;
 
 void expectVec(const sm::Vec3& a, const sm::Vec3& b, double tol, const std::string& what) {
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(a[i], b[i], tol) << what << " component " << i;

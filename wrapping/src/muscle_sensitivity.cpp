@@ -345,7 +345,8 @@ MomentArmFit calcMomentArmFit(MuscleSensitivityEvaluator& ev, const Eigen::Matri
     for (Eigen::Index j = 0; j < nq; ++j) {
       if (std::isnan(r_target(n, j))) continue;
       fit.residual[n * nq + j] = r_target(n, j) - s.moment_arm[j];
-      fit.jacobian.row(n * nq + j) = -s.dmoment_arm.row(j);
+      // np == 0 (residuals only): no row to copy; row() of a 0-column matrix offsets a null pointer (UB).
+      if (np > 0) fit.jacobian.row(n * nq + j) = -s.dmoment_arm.row(j);
     }
   }
   fit.cost = fit.residual.squaredNorm();
