@@ -123,7 +123,9 @@ int run(int argc, char** argv) {
               const double h = 1e-6 * std::max(1.0, std::abs(p[j]));
               q[j] += h;
               cal::evalResiduals(prob, q.data(), res2.data(), nullptr);
-              for (int i = 0; i < nres; ++i) jac[static_cast<size_t>(i * path.dim + j)] = (res2[i] - res[i]) / h;
+              for (int i = 0; i < nres; ++i)
+                jac[static_cast<size_t>(i) * static_cast<size_t>(path.dim) + static_cast<size_t>(j)] =
+                    (res2[i] - res[i]) / h;
               q[j] = p[j];
             }
           },

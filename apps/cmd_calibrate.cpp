@@ -220,7 +220,7 @@ int run(int argc, char** argv) {
 
   const std::string stem = model.name.empty() ? "model" : model.name;
   const fs::path osim = fs::path(out_dir) / (stem + "_calibrated.osim");
-  std::vector<std::string> body_names = chain.bodyNames();
+  const std::vector<std::string>& body_names = chain.bodyNames();
   cal::writeCalibratedOsim(model_file, calibrated, body_names, osim.string());
   report["calibrated_osim"] = osim.string();
 

@@ -3,9 +3,11 @@
 # (.clang-tidy: bugprone-*, performance-*) over the library and app sources
 # using build-tidy/compile_commands.json. Exits non-zero on any finding.
 #   scripts/static_checks.sh            everything
-#   scripts/static_checks.sh --no-simbody   clang-tidy only on the Simbody-free TUs
-#                                       verified clean (wrapping, muscles, models, batch
-#                                       manifest; CI): a Simbody TU costs 1-15 min each
+#   scripts/static_checks.sh --no-simbody   clang-tidy only on the CI subset: the TUs
+#                                       verified clean that take < 2 min each (wrapping,
+#                                       muscles, models, batch manifest, calibration but
+#                                       eval.cpp, the calibrate/simulate/model/wrap apps);
+#                                       the engine's Simbody TUs cost 1-15 min each
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 "$ROOT/scripts/install-deps.sh"
@@ -19,7 +21,11 @@ echo "cppcheck: clean ($((SECONDS - t0)) s)"
 
 t0=$SECONDS
 cmake -S "$ROOT" -B "$ROOT/build-tidy" -DSINEW_BUILD_BENCHMARKS=OFF -DSINEW_BUILD_TESTS=OFF >/dev/null
-files=(wrapping/src/*.cpp muscles/src/*.cpp models/src/*.cpp engine/src/batch_manifest.cpp)
+files=(wrapping/src/*.cpp muscles/src/*.cpp models/src/*.cpp engine/src/batch_manifest.cpp
+       calibration/src/{ceres_run,chain,multistart,ngv_fit,osim_edit,osim_output,path_structure,solve}.cpp
+       apps/calibrate_*.cpp apps/cli_common.cpp apps/cmd_{batch,bench,calibrate,id,model,reactions,report,simulate,version,wrap}.cpp
+       apps/bench_{calibrate,simulate}.cpp
+       apps/main.cpp apps/wrap_scene.cpp apps/wrap_shapes_numeric.cpp)
 if [ "${1:-}" != "--no-simbody" ]; then
   files=(wrapping/src/*.cpp muscles/src/*.cpp models/src/*.cpp calibration/src/*.cpp engine/src/*.cpp apps/*.cpp)
 fi
