@@ -130,7 +130,8 @@ class CableForceElement final : public SimTK::Force::Custom::Implementation {
 
 SceneSystem::SceneSystem(const SimSceneSpec& spec)
     : spec_(spec), matter_(system_), forces_(system_) {
-  SimTK::Force::Gravity(forces_, matter_, toSimTK(spec_.gravity));
+  // The handle's constructor adopts the element into the force subsystem (Simbody idiom).
+  SimTK::Force::Gravity(forces_, matter_, toSimTK(spec_.gravity));  // NOLINT(bugprone-unused-raii)
   SimTK::MobilizedBody& ground = matter_.updGround();
   for (const SimBodySpec& b : spec_.bodies) {
     const SimTK::Rotation R_GB = toRotation(b.R_GB);
@@ -154,7 +155,9 @@ SceneSystem::SceneSystem(const SimSceneSpec& spec)
         const SimTK::Rotation R_BM = ~R_GB * R_GF;  // body orientation R_GB = R_GF ~R_BM
         SimTK::MobilizedBody::Slider sl(ground, SimTK::Transform(R_GF, toSimTK(b.position)), pointBody(b.mass),
                                         SimTK::Transform(R_BM));
-        SimTK::Motion::Sinusoid(sl, SimTK::Motion::Position, b.amplitude, 2 * SimTK::Pi * b.frequency, b.phase);
+        // Adopted by the mobilizer `sl` on construction (Simbody idiom).
+        SimTK::Motion::Sinusoid(sl, SimTK::Motion::Position, b.amplitude,  // NOLINT(bugprone-unused-raii)
+                                2 * SimTK::Pi * b.frequency, b.phase);
         body_mobod_.push_back(sl.getMobilizedBodyIndex());
         break;
       }
@@ -214,7 +217,8 @@ SceneSystem::SceneSystem(const SimSceneSpec& spec)
     c->def.segments = {seg};
     c->accepted.resize(1);
     c->accepted[0] = ws;
-    SimTK::Force::Custom(forces_, new CableForceElement(matter_, c.get()));
+    // Adopted by the force subsystem on construction (Simbody idiom).
+    SimTK::Force::Custom(forces_, new CableForceElement(matter_, c.get()));  // NOLINT(bugprone-unused-raii)
     cables_.push_back(std::move(c));
   }
   system_.realizeTopology();
@@ -347,7 +351,7 @@ nlohmann::json SceneSystem::bodyPoses(const SimTK::State& s) const {
   return out;
 }
 
-SimRunStats runScene(SceneSystem& sys, SimTK::State initial, const SimFrameCallback& frame) {
+SimRunStats runScene(SceneSystem& sys, const SimTK::State& initial, const SimFrameCallback& frame) {
   const SimSceneSpec& spec = sys.spec();
   SimTK::MultibodySystem& system = sys.updSystem();
   std::unique_ptr<SimTK::Integrator> integ;

@@ -204,7 +204,7 @@ using SimFrameCallback = std::function<void(const SimTK::State&)>;
 /// Integrates from `initial` to spec.end_time with the scene's integrator,
 /// stopping exactly at every output time (no interpolation), committing warm
 /// starts after every accepted step. Throws SimSceneError if the integrator fails.
-SimRunStats runScene(SceneSystem& sys, SimTK::State initial, const SimFrameCallback& frame);
+SimRunStats runScene(SceneSystem& sys, const SimTK::State& initial, const SimFrameCallback& frame);
 
 /// Runs the scene and writes into out_dir (created if needed), each file
 /// atomically (temp file, then rename):
