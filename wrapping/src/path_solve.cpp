@@ -377,8 +377,8 @@ PathSolution solvePathUnguarded(const PathProblem& pb, WarmStart& warm, const So
           const double normal_turn =
               e.length * 0.5 * (std::hypot(e.kn_P, e.tau_P) + std::hypot(e.kn_Q, e.tau_Q));
           if (normal_turn >= 6.283185307179586) continue;  // 2 pi
-          const Eigen::Vector3d A = k == 0 ? pb.origin_G : ws.geos[k - 1].Q.x;
-          const Eigen::Vector3d B = k + 1 < ws.active.size() ? ws.geos[k + 1].P.x : pb.insertion_G;
+          Eigen::Vector3d A, B;
+          detail::neighbourPoints(pb, ws, int(i), A, B);
           double d = 0;
           detail::deepestPoint(o, A, B, d);
           if (d > 1e3 * tol_len) {

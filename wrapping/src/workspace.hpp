@@ -42,8 +42,8 @@ bool evaluate(const PathProblem& pb, Workspace& ws, bool trial, bool with_jacobi
 NewtonOutcome runNewton(const PathProblem& pb, Workspace& ws, int max_iterations,
                         const SolverOptions& opt);
 
-/// Straight segment of the current path around obstacle i (which is not active):
-/// from the previous active Q (or O) to the next active P (or I), in G.
+/// Straight segment of the current path around obstacle i (active or not; its own
+/// contact is skipped): from the previous active Q (or O) to the next active P (or I), in G.
 /// Uses ws.active and ws.geos (valid after evaluate).
 void neighbourPoints(const PathProblem& pb, const Workspace& ws, int i, Eigen::Vector3d& A_G,
                      Eigen::Vector3d& B_G);
