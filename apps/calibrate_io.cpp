@@ -77,6 +77,11 @@ TargetSet makeTargets(const models::Model& model, int n, std::uint64_t seed, int
       if (lo < -1e3 || hi > 1e3) lo = -3.14159, hi = 3.14159;  // unbounded coordinate
       q[j] = std::uniform_real_distribution<double>(lo, hi)(rng);
     }
+    // Sampled configurations are unrelated: each is solved cold (straight line and
+    // hints), so a target does not depend on the one drawn before it (BIClong's
+    // ellipsoid has two geodesics near r_shoulder_elev -60..-90 deg, and the warm
+    // start picked either: moment arms +19 and -11 mm at neighbouring angles).
+    e.resetWarmStarts();
     e.setFrame(row, q, Eigen::VectorXd::Zero(nc));
     bool ok = true;
     for (int i = 0; i < nm; ++i) ok = ok && e.pathDiagnostics(i).converged;
@@ -157,6 +162,39 @@ std::map<std::string, int> engineWrapSegments(const models::Model& model, const 
   for (const auto& a : e.wrapAssignments())
     if (a.muscle == muscle) out[a.pathwrap] = a.segment;
   return out;
+}
+
+std::set<std::string> idleWrapObjects(const models::Model& model, const std::string& muscle, const TargetSet& t) {
+  engine::Engine e(model);
+  const auto& names = e.muscleNames();
+  const auto it = std::find(names.begin(), names.end(), muscle);
+  if (it == names.end()) throw std::invalid_argument("muscle '" + muscle + "' is not in the engine's model");
+  const int m = static_cast<int>(it - names.begin());
+  const auto& obstacles = e.paths()[static_cast<size_t>(m)].obstacles;
+  std::vector<bool> touched(obstacles.size(), false);
+  const int nc = e.numCoordinates();
+  const auto coords = model.coordinates();
+  std::vector<int> col(static_cast<size_t>(nc));
+  Eigen::VectorXd q0 = Eigen::VectorXd::Zero(nc), q(nc);
+  for (int j = 0; j < nc; ++j) {
+    const std::string& cn = e.coordinateNames()[static_cast<size_t>(j)];
+    col[static_cast<size_t>(j)] = t.motion.columnIndex(cn);
+    for (const auto* c : coords)
+      if (c->name == cn) q0[j] = c->default_value;
+  }
+  for (size_t i = 0; i < t.motion.rows(); ++i) {
+    for (int j = 0; j < nc; ++j) {
+      const int c = col[static_cast<size_t>(j)];
+      q[j] = c >= 0 ? t.motion.data[i][static_cast<size_t>(c)] : q0[j];
+    }
+    e.setFrame(static_cast<double>(i), q, Eigen::VectorXd::Zero(nc), false);
+    const auto& d = e.pathDiagnostics(m);
+    for (size_t k = 0; k < touched.size() && k < d.in_contact.size(); ++k) touched[k] = touched[k] || d.in_contact[k];
+  }
+  std::set<std::string> idle;
+  for (size_t k = 0; k < obstacles.size(); ++k)
+    if (!touched[k]) idle.insert(obstacles[k].name);
+  return idle;
 }
 
 void writeText(const std::filesystem::path& f, const std::string& text) {

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <map>
 #include <ostream>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,11 @@ calibration::MuscleProblem makeProblem(const calibration::MusclePath& path, cons
 
 /// Engine segment assignment of each PathWrap of a muscle (0-based segment).
 std::map<std::string, int> engineWrapSegments(const models::Model& model, const std::string& muscle);
+
+/// The engine on the model as given, at every configuration of `t`: wrap objects of
+/// `muscle` that are in contact at none of them (wrap object names). Coordinates
+/// missing from t.motion take their default values.
+std::set<std::string> idleWrapObjects(const models::Model& model, const std::string& muscle, const TargetSet& t);
 
 /// Writes `text` to f atomically (temp file in the same directory, then rename);
 /// throws std::runtime_error naming f when the write fails.

@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -44,7 +45,7 @@ int run(int argc, char** argv) {
   std::string model_file, motion_file, muscles_arg = "all", structure = "original", method = "obstacle-set";
   std::string noise, algorithm = "dogleg", gradient = "analytic", out_dir = "sinew_calibration";
   std::vector<std::string> arm_files, validate;
-  std::string make_targets;
+  std::string make_targets, idle_obstacles = "drop";
   int starts = 0, jobs = 2, compare = 0;
   double threshold = 0.01;
   std::uint64_t seed = 1;
@@ -56,6 +57,11 @@ int run(int argc, char** argv) {
   app.add_option("--method", method, "obstacle-set|ngv")->check(CLI::IsMember({"obstacle-set", "ngv"}));
   bool ngv_include_initial = false;
   app.add_flag("--include-initial", ngv_include_initial, "--method ngv: also start at the model's own parameters");
+  app.add_option("--idle-obstacles", idle_obstacles,
+                 "original structure: wrap objects the model's path touches at no calibration configuration "
+                 "(engine): drop (not calibrated, kept as in the model) or keep")
+      ->check(CLI::IsMember({"drop", "keep"}))
+      ->capture_default_str();
   app.add_option("--noise", noise, "REL,ABS_MM: uniform target noise, e.g. 0.2,2 (Chen2025: +-20 % + +-2 mm)");
   app.add_option("--starts", starts, "initial points per muscle (0: 14 dim(p))")->capture_default_str();
   app.add_option("--jobs", jobs, "parallel threads")->capture_default_str();
@@ -126,7 +132,8 @@ int run(int argc, char** argv) {
 
   json report = {{"model", model_file}, {"motion", motion_file}, {"structure", structure},
                  {"noise", {{"relative", noise_rel}, {"absolute_mm", noise_abs}}}, {"algorithm", algorithm},
-                 {"gradient", gradient}, {"jobs", jobs}, {"seed", seed}, {"threshold_mm2", threshold}};
+                 {"gradient", gradient}, {"jobs", jobs}, {"seed", seed}, {"threshold_mm2", threshold},
+                 {"idle_obstacles", idle_obstacles}};
   std::ostringstream hist;
   hist << "muscle,run,algorithm,gradient,start,iteration,cost_mm2,fevals,time_s\n";
   std::vector<std::unique_ptr<cal::MusclePath>> paths;
@@ -139,11 +146,17 @@ int run(int argc, char** argv) {
   json jm = json::array();
   for (size_t mi = 0; mi < muscles.size(); ++mi) {
     const std::string& name = muscles[mi];
+    const bool original = kind == cal::StructureKind::Original;
+    std::set<std::string> idle;
+    if (original && idle_obstacles == "drop") idle = sinew::app::calib::idleWrapObjects(model, name, targets);
     paths.push_back(std::make_unique<cal::MusclePath>(cal::buildMusclePath(
         model, chain, name, kind,
-        kind == cal::StructureKind::Original ? sinew::app::calib::engineWrapSegments(model, name)
-                                             : std::map<std::string, int>{})));
+        original ? sinew::app::calib::engineWrapSegments(model, name) : std::map<std::string, int>{}, idle)));
     const cal::MusclePath& path = *paths.back();
+    for (const auto& w : idle)
+      std::printf("%-10s wrap object %s: in contact at none of the %zu calibration configurations (engine, initial "
+                  "model): not calibrated, kept as in the model (--idle-obstacles keep to calibrate it)\n",
+                  name.c_str(), w.c_str(), targets.motion.rows());
     const cal::MuscleProblem prob =
         sinew::app::calib::makeProblem(path, chain, targets, noise_rel, noise_abs, seed * 977 + mi);
     const auto ms = cal::calibrateMultiStart(prob, mo);
@@ -153,7 +166,8 @@ int run(int argc, char** argv) {
     json j = {{"muscle", name}, {"dim", path.dim}, {"coordinates", json::array()}, {"configurations", prob.poses.size()},
               {"starts_run", ms.starts_run}, {"starts_available", ms.starts_available}, {"stage", ms.stage},
               {"cost_mm2", ms.best.cost}, {"normalized_cost_mm2", ms.normalized_cost}, {"wall_s", ms.time_s},
-              {"cpu_s", ms.cpu_time_s}, {"best_start", ms.best_start}, {"iterations", ms.best.iterations},
+              {"cpu_s", ms.cpu_time_s}, {"best_start", ms.best_start}, {"block_starts", ms.block_starts},
+              {"iterations", ms.best.iterations},
               {"termination", ms.best.termination}, {"notes", path.notes}, {"history", historyJson(ms.best.history)}};
     for (int c : path.coordinates) j["coordinates"].push_back(chain.coordinateNames()[c]);
     json params = json::object();

@@ -77,7 +77,8 @@ Eigen::Vector3d cylinderAxis(double alpha, double beta) {
 }
 
 MusclePath buildMusclePath(const models::Model& model, const Chain& chain, const std::string& name,
-                           StructureKind kind, const std::map<std::string, int>& segment_of_wrap) {
+                           StructureKind kind, const std::map<std::string, int>& segment_of_wrap,
+                           const std::set<std::string>& idle_wrap_objects) {
   const models::Muscle* m = model.findMuscle(name);
   const std::string who = (model.source_file.empty() ? model.name : model.source_file) + ": muscle '" + name + "'";
   if (!m) throw std::invalid_argument(who + ": not in the model");
@@ -108,6 +109,11 @@ MusclePath buildMusclePath(const models::Model& model, const Chain& chain, const
       const models::WrapObject* w = model.findWrapObject(pw.wrap_object);
       if (!w) throw std::invalid_argument(who + ": PathWrap '" + pw.name + "': unknown wrap object '" + pw.wrap_object + "'");
       if (!w->active) continue;
+      if (idle_wrap_objects.count(w->name)) {
+        mp.notes.push_back("wrap object '" + w->name + "' never touches the model's path at the calibration "
+                           "configurations: not calibrated (kept as in the model)");
+        continue;
+      }
       int seg = -1;
       if (auto it = segment_of_wrap.find(pw.name); it != segment_of_wrap.end()) seg = it->second;
       else if (pw.range[0] > 0 && pw.range[1] == pw.range[0] + 1) seg = pw.range[0] - 1;
@@ -252,6 +258,60 @@ MusclePath buildMusclePath(const models::Model& model, const Chain& chain, const
   mp.p_initial.conservativeResize(mp.dim);
   if (mp.has_reference) mp.p_reference = mp.p_initial;
   return mp;
+}
+
+std::vector<ParameterBlock> separableBlocks(const MusclePath& mp, const Chain& chain) {
+  const size_t ns = mp.segments.size();
+  std::vector<std::set<int>> params(ns), cols(ns);
+  auto column = [&](int c) {
+    return static_cast<int>(std::find(mp.coordinates.begin(), mp.coordinates.end(), c) - mp.coordinates.begin());
+  };
+  for (size_t k = 0; k < ns; ++k) {
+    const SegmentDef& sd = mp.segments[k];
+    const AnchorDef& a = mp.anchors[static_cast<size_t>(sd.anchor_a)];
+    const AnchorDef& b = mp.anchors[static_cast<size_t>(sd.anchor_b)];
+    for (int i = 0; i < 3; ++i) params[k].insert({a.param + i, b.param + i});
+    for (int c : chain.coordinatesBetween(a.body, b.body)) cols[k].insert(column(c));
+    for (int ci : sd.cylinders) {
+      const CylinderDef& cd = mp.cylinders[static_cast<size_t>(ci)];
+      for (int i = 0; i < 6; ++i) params[k].insert(cd.param + i);
+      for (int c : chain.coordinatesBetween(a.body, cd.body)) cols[k].insert(column(c));
+    }
+  }
+  auto meets = [](const std::set<int>& x, const std::set<int>& y) {
+    return std::any_of(x.begin(), x.end(), [&](int v) { return y.count(v) > 0; });
+  };
+  // Union of segments (connected components; ns is a handful).
+  std::vector<size_t> root(ns);
+  for (size_t k = 0; k < ns; ++k) root[k] = k;
+  auto find = [&](size_t k) {
+    while (root[k] != k) k = root[k];
+    return k;
+  };
+  for (size_t i = 0; i < ns; ++i)
+    for (size_t j = i + 1; j < ns; ++j)
+      if (meets(params[i], params[j]) || meets(cols[i], cols[j])) root[find(j)] = find(i);
+  std::map<size_t, std::pair<std::set<int>, std::set<int>>> groups;
+  for (size_t k = 0; k < ns; ++k) {
+    auto& g = groups[find(k)];
+    g.first.insert(params[k].begin(), params[k].end());
+    g.second.insert(cols[k].begin(), cols[k].end());
+  }
+  std::vector<ParameterBlock> out;
+  std::set<int> covered;
+  for (auto& [r, g] : groups) {
+    out.push_back({{g.first.begin(), g.first.end()}, {g.second.begin(), g.second.end()}});
+    covered.insert(g.first.begin(), g.first.end());
+  }
+  // Anything not on a segment (none in the structures built here) joins the first block.
+  if (out.empty()) out.push_back({});
+  for (int i = 0; i < mp.dim; ++i)
+    if (!covered.count(i)) out.front().params.push_back(i);
+  std::sort(out.front().params.begin(), out.front().params.end());
+  std::sort(out.begin(), out.end(), [](const ParameterBlock& x, const ParameterBlock& y) {
+    return (x.params.empty() ? 1 << 30 : x.params.front()) < (y.params.empty() ? 1 << 30 : y.params.front());
+  });
+  return out;
 }
 
 }  // namespace sinew::calibration

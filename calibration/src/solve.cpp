@@ -82,8 +82,17 @@ SolveResult solveFrom(const MuscleProblem& prob, const Eigen::VectorXd& p0, cons
     out.cost = std::numeric_limits<double>::infinity();
   Smoothing hard = prob.smoothing;
   hard.smooth = false;
-  out.cost_nonsmooth = std::isfinite(out.cost) ? costJ(prob, out.p, hard) : out.cost;
-  if (!std::isfinite(out.cost_nonsmooth)) out.cost_nonsmooth = std::numeric_limits<double>::infinity();
+  const double inf = std::numeric_limits<double>::infinity();
+  const Eigen::Index nc = static_cast<Eigen::Index>(mp.coordinates.size());
+  out.column_cost_nonsmooth = Eigen::VectorXd::Constant(nc, inf);
+  if (std::isfinite(out.cost)) {
+    out.column_cost_nonsmooth =
+        (evalMomentArmsMm(prob, out.p, hard) - prob.target_mm).colwise().squaredNorm().transpose();  // Eq. (1) per column
+    for (Eigen::Index k = 0; k < nc; ++k)
+      if (!std::isfinite(out.column_cost_nonsmooth[k])) out.column_cost_nonsmooth[k] = inf;
+  }
+  out.cost_nonsmooth = std::isfinite(out.cost) ? out.column_cost_nonsmooth.sum() : inf;
+  if (!std::isfinite(out.cost_nonsmooth)) out.cost_nonsmooth = inf;
   return out;
 }
 

@@ -88,6 +88,12 @@ void Engine::ensurePaths(const SimTK::State& s) {
   if (!same) solvePaths(s);
 }
 
+void Engine::resetWarmStarts() {
+  for (auto& ps : path_states_)
+    for (auto& w : ps.warm) w.valid = false;
+  paths_valid_ = false;
+}
+
 void Engine::setFrame(double time, const Eigen::VectorXd& q, const Eigen::VectorXd& u, bool with_kinematics) {
   if (q.size() != nc_ || u.size() != nc_)
     throw InputError("Engine::setFrame: expected q and u of size " + std::to_string(nc_) + ", got " +

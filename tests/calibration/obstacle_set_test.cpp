@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <set>
 
 namespace cal = sinew::calibration;
 
@@ -38,12 +39,13 @@ struct Fixture {
   cal::MuscleProblem prob;
   Eigen::MatrixXd engine_r_mm;   // N x ncoords
   Eigen::VectorXd engine_L;
-  Fixture(const std::string& muscle, cal::StructureKind kind, int n) {
+  Fixture(const std::string& muscle, cal::StructureKind kind, int n, const std::set<std::string>& idle = {},
+          bool cold = false) {
     sinew::engine::Engine e(arm26());
     std::map<std::string, int> seg;
     for (const auto& a : e.wrapAssignments())
       if (a.muscle == muscle) seg[a.pathwrap] = a.segment;
-    path = cal::buildMusclePath(arm26(), chain, muscle, kind, seg);
+    path = cal::buildMusclePath(arm26(), chain, muscle, kind, seg, idle);
     prob.path = &path;
     prob.chain = &chain;
     const int mi = [&] {
@@ -55,6 +57,7 @@ struct Fixture {
     engine_r_mm.resize(n, static_cast<Eigen::Index>(path.coordinates.size()));
     engine_L.resize(n);
     for (int i = 0; i < n; ++i) {
+      if (cold) e.resetWarmStarts();
       e.setFrame(0, qs[i], Eigen::VectorXd::Zero(2));
       prob.poses.push_back(chain.calcPose(qs[i]));
       for (size_t k = 0; k < path.coordinates.size(); ++k)
@@ -117,6 +120,76 @@ TEST(ObstacleSet, CylinderPathsMatchEngineGeodesics) {
     // The smooth form differs from the non-smooth one by far less than the 0.01 mm target.
     const Eigen::MatrixXd rs = cal::evalMomentArmsMm(f.prob, p, cal::Smoothing{});
     EXPECT_LT((rs - r).cwiseAbs().maxCoeff(), 1e-3) << m;
+  }
+}
+
+TEST(ObstacleSet, TrilongWithoutIdleEllipsoidMatchesEngine) {
+  // TRIlonghh never touches TRIlong's path (engine, sampled poses): left out, the
+  // original structure is two single-cylinder segments (TRIlongglen on the
+  // base-humerus segment, TRI on humerus-ulna) and reproduces the engine, with warm
+  // starts and cold (Engine::resetWarmStarts). Shoulder -0.4..1.2 rad: above it the
+  // engine wraps the 3 mm TRIlongglen either way round, the obstacle set one way.
+  for (bool cold : {false, true}) {
+    Fixture f("TRIlong", cal::StructureKind::Original, 40, {"TRIlonghh"}, cold);
+    ASSERT_EQ(f.path.cylinders.size(), 2u);
+    EXPECT_EQ(f.path.dim, 24);
+    const Eigen::VectorXd p = orientedReference(f);
+    const Eigen::MatrixXd r = cal::evalMomentArmsMm(f.prob, p, hard());
+    EXPECT_LT((r - f.engine_r_mm).cwiseAbs().maxCoeff(), 1e-5) << "cold " << cold << "\n" << r << "\n--\n" << f.engine_r_mm;
+  }
+  Fixture f("TRIlong", cal::StructureKind::Original, 16, {"TRIlonghh"});
+  // Shoulder and elbow are separable: base-humerus and humerus-ulna segments share
+  // no anchor and no coordinate.
+  const auto blocks = cal::separableBlocks(f.path, f.chain);
+  ASSERT_EQ(blocks.size(), 2u);
+  EXPECT_EQ(blocks[0].params.size() + blocks[1].params.size(), 24u);
+  ASSERT_EQ(blocks[0].columns.size(), 1u);
+  ASSERT_EQ(blocks[1].columns.size(), 1u);
+  EXPECT_NE(blocks[0].columns[0], blocks[1].columns[0]);
+}
+
+TEST(ObstacleSet, SeparableBlocksAreIndependent) {
+  // J = sum_b J_b(p_b): taking one block's parameters from another random point
+  // changes exactly that block's moment arms (separableBlocks, used by the
+  // multi-start to combine blocks across starts).
+  struct Case {
+    const char* muscle;
+    cal::StructureKind kind;
+    std::set<std::string> idle;
+    size_t blocks;
+  };
+  for (const Case& c : {Case{"TRIlong", cal::StructureKind::Original, {"TRIlonghh"}, 2},
+                        Case{"BIClong", cal::StructureKind::Original, {}, 2},
+                        Case{"BICshort", cal::StructureKind::Original, {}, 2},
+                        Case{"TRIlat", cal::StructureKind::Original, {}, 1},
+                        Case{"BIClong", cal::StructureKind::Modified, {}, 1}}) {
+    Fixture f(c.muscle, c.kind, 12, c.idle);
+    const auto blocks = cal::separableBlocks(f.path, f.chain);
+    ASSERT_EQ(blocks.size(), c.blocks) << c.muscle;
+    std::vector<int> seen(static_cast<size_t>(f.path.dim), 0), cols(f.path.coordinates.size(), 0);
+    for (const auto& b : blocks) {
+      for (int i : b.params) ++seen[static_cast<size_t>(i)];
+      for (int k : b.columns) ++cols[static_cast<size_t>(k)];
+    }
+    for (int n : seen) EXPECT_EQ(n, 1) << c.muscle << ": every parameter in exactly one block";
+    for (int n : cols) EXPECT_EQ(n, 1) << c.muscle << ": every moment arm in exactly one block";
+    const Eigen::VectorXd p1 = cal::randomInitialPoint(f.path, f.chain, 7, 0);
+    const Eigen::VectorXd p2 = cal::randomInitialPoint(f.path, f.chain, 7, 1);
+    const Eigen::MatrixXd r1 = cal::evalMomentArmsMm(f.prob, p1, hard());
+    const Eigen::MatrixXd r2 = cal::evalMomentArmsMm(f.prob, p2, hard());
+    for (const auto& b : blocks) {
+      Eigen::VectorXd mixed = p1;
+      for (int i : b.params) mixed[i] = p2[i];
+      const Eigen::MatrixXd rm = cal::evalMomentArmsMm(f.prob, mixed, hard());
+      for (int k = 0; k < static_cast<int>(f.path.coordinates.size()); ++k) {
+        const bool in_b = std::find(b.columns.begin(), b.columns.end(), k) != b.columns.end();
+        const Eigen::MatrixXd& expect = in_b ? r2 : r1;
+        EXPECT_LT((rm.col(k) - expect.col(k)).cwiseAbs().maxCoeff(), 1e-9) << c.muscle << " column " << k;
+        if (c.blocks > 1 && in_b) {  // not vacuous: the two points differ in this moment arm
+          EXPECT_GT((r1.col(k) - r2.col(k)).cwiseAbs().maxCoeff(), 1e-3) << c.muscle << " column " << k;
+        }
+      }
+    }
   }
 }
 

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -237,4 +238,35 @@ TEST(Arm26Validation, WrappedMomentArmsAndPowerAreExact) {
   EXPECT_GT(std::abs(expected), 1.0);
   EXPECT_NEAR(P, expected, 1e-9 * std::abs(expected));
   EXPECT_LT((Ldot + R.transpose() * u).norm(), 1e-12);
+}
+
+TEST(Arm26Validation, ResetWarmStartsMakesAFrameIndependentOfTheLastOne) {
+  // Engine::resetWarmStarts: after it, a frame gives what a fresh engine gives,
+  // whatever frame came before (sampled targets must not depend on their order).
+  const auto model = models::readOsim(kArm26 + "arm26.osim");
+  engine::Engine fresh(model), used(model);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(2);
+  Eigen::VectorXd q(2), before(2);
+  int compared = 0;
+  // The first pair: without the reset, BIClong takes its other geodesic over the
+  // ellipsoid BIClonghh (shoulder moment arm -10.5 mm instead of +19.1 mm, measured).
+  for (const auto& [qs, qe, bs, be] : {std::array<double, 4>{-1.1186, 1.1587, 2.7168, 1.7639}, {-1.29, 0.39, 0.5, 2.0},
+                                       {0.3, 1.2, -1.5, 0.1}, {2.6, 1.0, -1.0, 2.2}}) {
+    q << qs, qe;
+    before << bs, be;
+    fresh.resetWarmStarts();
+    fresh.setFrame(0, q, zero);
+    used.setFrame(0, before, zero);
+    used.resetWarmStarts();
+    used.setFrame(0, q, zero);
+    for (int m = 0; m < fresh.numMuscles(); ++m) {
+      ASSERT_TRUE(fresh.pathDiagnostics(m).converged) << fresh.muscleNames()[m];
+      EXPECT_EQ(fresh.pathDiagnostics(m).in_contact, used.pathDiagnostics(m).in_contact) << fresh.muscleNames()[m];
+      for (int j = 0; j < 2; ++j) {
+        EXPECT_NEAR(fresh.momentArms()(j, m), used.momentArms()(j, m), 1e-9) << fresh.muscleNames()[m] << " q " << qs;
+        ++compared;
+      }
+    }
+  }
+  EXPECT_EQ(compared, 4 * 2 * fresh.numMuscles());
 }

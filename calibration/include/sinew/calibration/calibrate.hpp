@@ -75,6 +75,10 @@ struct SolveResult {
   /// optimum can sit where the soft functions are far from the non-smooth ones
   /// (e.g. a 1 mm cylinder, whose d_P and s lie inside the soft steps' width).
   double cost_nonsmooth = 0;
+  /// The same per moment arm (path->coordinates order): sum_n of the squared
+  /// non-smooth residuals; cost_nonsmooth is their sum. The multi-start combines
+  /// separable blocks (separableBlocks) by these.
+  Eigen::VectorXd column_cost_nonsmooth;
   int iterations = 0;
   long fevals = 0;
   double time_s = 0;
@@ -114,11 +118,18 @@ struct MultiStartResult {
   double time_s = 0;                ///< wall
   double cpu_time_s = 0;            ///< sum over solves
   std::vector<double> start_costs;  ///< final J per start run
+  /// Per separable block (separableBlocks): the start whose block parameters the
+  /// result took (-1: refined or polished point). With one block: {best_start}.
+  std::vector<int> block_starts;
 };
 
 /// Chen2025 §II-C schedule: 42 starts; if J/(N m) >= k another 42; if still
 /// >= 100k the rest until < 100k; if none reached k, the 14 best that stopped at
-/// the iteration limit are continued with final_max_iterations.
+/// the iteration limit are continued with final_max_iterations. "Best" is over
+/// separable blocks: when J = sum_b J_b(p_b) (separableBlocks), each block takes
+/// its parameters from the start with the lowest non-smooth J_b, so a start that
+/// solved the shoulder part counts even if it failed the elbow part (the joint
+/// success rate of independent parts is the product of theirs).
 MultiStartResult calibrateMultiStart(const MuscleProblem& prob, const MultiStartOptions& opt);
 
 /// Eq. (17): mean absolute error per moment arm (ncoords) [mm] of the

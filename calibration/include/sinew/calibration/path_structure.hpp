@@ -17,6 +17,7 @@
 #include <Eigen/Core>
 
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -73,10 +74,30 @@ struct MusclePath {
 /// entries use the PathWrap range, else the segment nearest to the wrap object
 /// origin at the default pose. Throws std::invalid_argument naming the muscle on
 /// unsupported input (more than two obstacles on one segment, unknown body).
+/// `idle_wrap_objects` (original structure): wrap objects the model's own path
+/// never touches at the calibration configurations. They are left out of p (no
+/// moment-arm target can identify their parameters) and stay in the written
+/// model as they are; each one gets a note.
 MusclePath buildMusclePath(const models::Model& model, const Chain& chain, const std::string& muscle,
-                           StructureKind kind, const std::map<std::string, int>& segment_of_wrap = {});
+                           StructureKind kind, const std::map<std::string, int>& segment_of_wrap = {},
+                           const std::set<std::string>& idle_wrap_objects = {});
 
 /// Cylinder axis z_C in its body frame from (alpha, beta).
 Eigen::Vector3d cylinderAxis(double alpha, double beta);
+
+/// Separable parameter blocks: J(p) = sum_b J_b(p_b), J_b over the moment arms
+/// `columns` (indices into MusclePath::coordinates), which depend on the
+/// parameters `params` only. A segment's length changes with a coordinate only if
+/// the coordinate lies between its end bodies or an end body and its cylinders'
+/// body, so the moment arm (Chen2025 Eq. 3, sum over segments) is a sum over
+/// those segments; segments sharing an anchor or a coordinate are one block.
+/// E.g. TRIlong (original structure, TRIlonghh idle): shoulder = base-humerus
+/// segment, elbow = humerus-ulna segment, 2 blocks. Blocks ordered by their first
+/// parameter, params and columns ascending.
+struct ParameterBlock {
+  std::vector<int> params;
+  std::vector<int> columns;
+};
+std::vector<ParameterBlock> separableBlocks(const MusclePath& mp, const Chain& chain);
 
 }  // namespace sinew::calibration

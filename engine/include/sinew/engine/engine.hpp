@@ -83,6 +83,10 @@ class Engine {
   /// Generalized muscle forces are tau_muscle = R * T.
   const Eigen::MatrixXd& momentArms() const { return moment_arms_; }
   const PathDiagnostics& pathDiagnostics(int muscle) const { return diagnostics_.at(muscle); }
+  /// Forgets every path's warm start: the next setFrame() solves each path from the
+  /// straight line and the wrap objects' hints, independent of earlier frames (for
+  /// unrelated configurations, e.g. sampled targets; along a motion keep them).
+  void resetWarmStarts();
   /// Solved path of one muscle (stations, ground points) of the latest frame.
   const MusclePathState& pathState(int muscle) const { return path_states_.at(muscle); }
 
