@@ -181,8 +181,11 @@ int run(int argc, char** argv) {
     std::vector<double> val;
     json wm = json::array();
     for (const auto& m : model.muscles) {
-      const cal::MusclePath path = cal::buildMusclePath(model, chain, m.name, cal::StructureKind::Original,
-                                                        sinew::app::calib::engineWrapSegments(model, m.name));
+      // As `sinew calibrate` (default --idle-obstacles drop).
+      const cal::MusclePath path =
+          cal::buildMusclePath(model, chain, m.name, cal::StructureKind::Original,
+                               sinew::app::calib::engineWrapSegments(model, m.name),
+                               sinew::app::calib::idleWrapObjects(model, m.name, targets));
       const cal::MuscleProblem prob = sinew::app::calib::makeProblem(path, chain, targets, 0, 0, 0);
       const cal::MultiStartResult ms = cal::calibrateMultiStart(prob, mo);
       wall += ms.time_s;

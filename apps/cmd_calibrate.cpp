@@ -166,7 +166,7 @@ int run(int argc, char** argv) {
     json j = {{"muscle", name}, {"dim", path.dim}, {"coordinates", json::array()}, {"configurations", prob.poses.size()},
               {"starts_run", ms.starts_run}, {"starts_available", ms.starts_available}, {"stage", ms.stage},
               {"cost_mm2", ms.best.cost}, {"normalized_cost_mm2", ms.normalized_cost}, {"wall_s", ms.time_s},
-              {"cpu_s", ms.cpu_time_s}, {"best_start", ms.best_start}, {"block_starts", ms.block_starts},
+              {"cpu_s", ms.cpu_time_s}, {"best_start", ms.best_start}, {"block_starts", ms.block_starts}, {"start_costs_mm2", ms.start_costs},
               {"iterations", ms.best.iterations},
               {"termination", ms.best.termination}, {"notes", path.notes}, {"history", historyJson(ms.best.history)}};
     for (int c : path.coordinates) j["coordinates"].push_back(chain.coordinateNames()[c]);
