@@ -77,18 +77,61 @@ MultiStartResult calibrateMultiStart(const MuscleProblem& prob, const MultiStart
     worker();
     for (auto& t : pool) t.join();
   };
-  int best = -1;
-  auto bestNorm = [&]() { return best < 0 ? std::numeric_limits<double>::infinity() : results[best].cost_nonsmooth / per; };
+  // Best so far over separable blocks (separableBlocks): each block takes its
+  // parameters from the start with the lowest non-smooth J_b. The combination is
+  // evaluated as a whole and kept only if it beats the best single start.
+  const std::vector<ParameterBlock> blocks = separableBlocks(mp, *prob.chain);
+  auto blockCost = [&](const SolveResult& r, const ParameterBlock& b) {
+    double c = 0;
+    for (int col : b.columns) c += r.column_cost_nonsmooth[col];
+    return c;
+  };
+  SolveResult best_r;
+  bool have_best = false;
+  int best_single = -1;
+  std::vector<int> best_from;
+  const Smoothing hard = [&] {
+    Smoothing h = prob.smoothing;
+    h.smooth = false;
+    return h;
+  }();
+  auto recombine = [&](int count) {
+    int single = -1;
+    for (int s = 0; s < count; ++s)
+      if (single < 0 || results[s].cost_nonsmooth < results[single].cost_nonsmooth) single = s;
+    if (single < 0) return;
+    best_single = single;
+    best_r = results[single];
+    best_from.assign(blocks.size(), single);
+    have_best = true;
+    if (blocks.size() < 2) return;
+    SolveResult comb = results[single];
+    std::vector<int> from(blocks.size(), single);
+    for (size_t b = 0; b < blocks.size(); ++b) {
+      for (int s = 0; s < count; ++s)
+        if (blockCost(results[s], blocks[b]) < blockCost(results[from[b]], blocks[b])) from[b] = s;
+      for (int i : blocks[b].params) comb.p[i] = results[from[b]].p[i];
+      comb.hit_iteration_limit = comb.hit_iteration_limit || results[from[b]].hit_iteration_limit;
+      comb.iterations = std::max(comb.iterations, results[from[b]].iterations);
+    }
+    if (from == best_from) return;
+    comb.column_cost_nonsmooth =
+        (evalMomentArmsMm(prob, comb.p, hard) - prob.target_mm).colwise().squaredNorm().transpose();
+    comb.cost_nonsmooth = comb.column_cost_nonsmooth.sum();
+    if (!(comb.cost_nonsmooth < best_r.cost_nonsmooth)) return;
+    comb.cost = costJ(prob, comb.p, prob.smoothing);
+    best_r = std::move(comb);
+    best_from = from;
+  };
+  auto bestNorm = [&]() { return have_best ? best_r.cost_nonsmooth / per : std::numeric_limits<double>::infinity(); };
   int ran = 0;
   auto stageTo = [&](int to) {
     to = std::min(to, total);
     if (to <= ran) return;
     runRange(ran, to, opt.solve, nullptr);
-    for (int s = ran; s < to; ++s) {
-      out.cpu_time_s += results[s].time_s;
-      if (best < 0 || results[s].cost_nonsmooth < results[best].cost_nonsmooth) best = s;
-    }
+    for (int s = ran; s < to; ++s) out.cpu_time_s += results[s].time_s;
     ran = to;
+    recombine(ran);
   };
   const double k = opt.threshold;
   stageTo(kFirstStage);
@@ -102,12 +145,21 @@ MultiStartResult calibrateMultiStart(const MuscleProblem& prob, const MultiStart
     if (bestNorm() < 100 * k) out.stage = 3;
   }
   if (bestNorm() >= k) {
-    // The 14 lowest costs that stopped at the iteration limit, continued (Chen2025 §II-C).
-    std::vector<int> lim;
+    // The 14 lowest costs that stopped at the iteration limit, continued (Chen2025 §II-C);
+    // with separable blocks the 14 lowest J_b of each block (a start good in one
+    // block can be poor in another), so up to 14 per block.
+    std::vector<int> limited;
     for (int s = 0; s < ran; ++s)
-      if (results[s].hit_iteration_limit && std::isfinite(results[s].cost)) lim.push_back(s);
-    std::sort(lim.begin(), lim.end(), [&](int a, int b) { return results[a].cost_nonsmooth < results[b].cost_nonsmooth; });
-    if (lim.size() > static_cast<size_t>(kRefineCount)) lim.resize(kRefineCount);
+      if (results[s].hit_iteration_limit && std::isfinite(results[s].cost)) limited.push_back(s);
+    std::vector<int> lim;
+    for (const ParameterBlock& b : blocks) {
+      std::vector<int> order = limited;
+      std::stable_sort(order.begin(), order.end(),
+                       [&](int x, int y) { return blockCost(results[x], b) < blockCost(results[y], b); });
+      if (order.size() > static_cast<size_t>(kRefineCount)) order.resize(kRefineCount);
+      for (int s : order)
+        if (std::find(lim.begin(), lim.end(), s) == lim.end()) lim.push_back(s);
+    }
     if (!lim.empty()) {
       std::vector<Eigen::VectorXd> pts;
       for (int s : lim) pts.push_back(results[s].p);
@@ -115,11 +167,8 @@ MultiStartResult calibrateMultiStart(const MuscleProblem& prob, const MultiStart
       so.max_iterations = opt.final_max_iterations;
       results.resize(static_cast<size_t>(ran) + lim.size());
       runRange(ran, ran + static_cast<int>(lim.size()), so, &pts);
-      for (size_t i = 0; i < lim.size(); ++i) {
-        const SolveResult& r = results[static_cast<size_t>(ran) + i];
-        out.cpu_time_s += r.time_s;
-        if (r.cost_nonsmooth < results[best].cost_nonsmooth) best = ran + static_cast<int>(i);
-      }
+      for (size_t i = 0; i < lim.size(); ++i) out.cpu_time_s += results[static_cast<size_t>(ran) + i].time_s;
+      recombine(static_cast<int>(results.size()));
       if (bestNorm() < k) out.stage = 4;
     }
     if (!out.stage) out.stage = 5;
@@ -131,7 +180,7 @@ MultiStartResult calibrateMultiStart(const MuscleProblem& prob, const MultiStart
   {
     SolveOptions so = opt.solve;
     so.max_iterations = opt.final_max_iterations;
-    SolveResult cur = results[best];
+    SolveResult cur = best_r;
     for (double factor : opt.polish_gain_factors) {
       MuscleProblem sharper = prob;
       sharper.smoothing.step_gain *= factor;
@@ -141,11 +190,12 @@ MultiStartResult calibrateMultiStart(const MuscleProblem& prob, const MultiStart
       polished.history.insert(polished.history.begin(), cur.history.begin(), cur.history.end());
       cur = std::move(polished);
     }
-    results[best] = std::move(cur);
+    best_r = std::move(cur);
   }
   out.starts_run = ran;
-  out.best_start = best < ran ? best : -1;
-  out.best = results[best];
+  out.best_start = best_single < ran ? best_single : -1;
+  for (int s : best_from) out.block_starts.push_back(s < ran ? s : -1);
+  out.best = best_r;
   out.normalized_cost = bestNorm();
   for (int s = 0; s < ran; ++s) out.start_costs.push_back(results[s].cost);
   out.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
