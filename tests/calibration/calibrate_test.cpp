@@ -129,3 +129,31 @@ TEST(Calibrate, BadInputNamesTheMuscle) {
   }
   EXPECT_THROW(cal::parseStructureKind("triple"), std::invalid_argument);
 }
+
+TEST(Calibrate, MultiStartCombinesSeparableBlocks) {
+  // TRIlong without its idle ellipsoid: shoulder and elbow are separate blocks. The
+  // multi-start's result is never worse than any single start and says which start
+  // each block came from.
+  const Data train(20, 0.0);
+  const int mi = muscleIndex(train.model, "TRIlong");
+  const cal::MusclePath path =
+      cal::buildMusclePath(train.model, train.chain, "TRIlong", cal::StructureKind::Original, {}, {"TRIlonghh"});
+  ASSERT_EQ(cal::separableBlocks(path, train.chain).size(), 2u);
+  const cal::MuscleProblem prob = train.problem(path, mi);
+  cal::MultiStartOptions opt;
+  opt.starts = 8;
+  opt.jobs = 2;
+  opt.threshold = 1e-12;  // run every start
+  opt.final_max_iterations = 50;
+  opt.polish_gain_factors.clear();
+  const auto r = cal::calibrateMultiStart(prob, opt);
+  ASSERT_EQ(r.block_starts.size(), 2u);
+  cal::Smoothing hard;
+  hard.smooth = false;
+  EXPECT_NEAR(cal::costJ(prob, r.best.p, hard), r.best.cost_nonsmooth, 1e-9 * (1 + r.best.cost_nonsmooth));
+  for (int s = 0; s < opt.starts; ++s) {
+    const auto one = cal::solveFrom(prob, cal::randomInitialPoint(path, train.chain, opt.seed, s), opt.solve);
+    EXPECT_LE(r.best.cost_nonsmooth, one.cost_nonsmooth * (1 + 1e-12)) << "start " << s;
+  }
+  for (int s : r.block_starts) EXPECT_TRUE(s >= -1 && s < opt.starts) << s;
+}
