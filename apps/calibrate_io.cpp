@@ -197,6 +197,61 @@ std::set<std::string> idleWrapObjects(const models::Model& model, const std::str
   return idle;
 }
 
+std::vector<double> engineValidation(const std::string& osim, const TargetSet& t,
+                                     const std::vector<std::pair<std::string, std::vector<std::string>>>& fitted,
+                                     nlohmann::json& by_name) {
+  const models::Model model = models::readOsim(osim);
+  engine::Engine e(model);
+  const auto& qn = e.coordinateNames();
+  const auto& mn = e.muscleNames();
+  struct Pair {
+    int muscle, coord, column;
+    const models::Storage* arms;
+    double sum = 0;
+  };
+  std::vector<Pair> pairs;
+  for (const auto& [muscle, coords] : fitted) {
+    const auto mi = std::find(mn.begin(), mn.end(), muscle);
+    if (mi == mn.end()) throw std::invalid_argument(osim + ": no muscle '" + muscle + "'");
+    for (const std::string& c : coords) {
+      const auto ci = std::find(qn.begin(), qn.end(), c);
+      const auto at = t.arms.find(c);
+      if (ci == qn.end() || at == t.arms.end())
+        throw std::invalid_argument(osim + ": coordinate '" + c + "' missing from the model or the targets");
+      const int col = at->second.columnIndex(muscle);
+      if (col < 0) throw std::invalid_argument("MomentArm_" + c + ": no column for muscle '" + muscle + "'");
+      pairs.push_back({static_cast<int>(mi - mn.begin()), static_cast<int>(ci - qn.begin()), col, &at->second});
+    }
+  }
+  const int nc = e.numCoordinates();
+  Eigen::VectorXd q0 = Eigen::VectorXd::Zero(nc), q(nc);
+  std::vector<int> mcol(static_cast<size_t>(nc));
+  for (int j = 0; j < nc; ++j) {
+    mcol[static_cast<size_t>(j)] = t.motion.columnIndex(qn[static_cast<size_t>(j)]);
+    for (const auto* c : model.coordinates())
+      if (c->name == qn[static_cast<size_t>(j)]) q0[j] = c->default_value;
+  }
+  for (size_t i = 0; i < t.motion.rows(); ++i) {
+    for (int j = 0; j < nc; ++j) {
+      const int c = mcol[static_cast<size_t>(j)];
+      q[j] = c >= 0 ? t.motion.data[i][static_cast<size_t>(c)] : q0[j];
+    }
+    e.resetWarmStarts();
+    e.setFrame(0, q, Eigen::VectorXd::Zero(nc));
+    for (auto& p : pairs)
+      p.sum += 1e3 * std::abs(e.momentArms()(p.coord, p.muscle) - p.arms->data[i][static_cast<size_t>(p.column)]);
+  }
+  std::vector<double> out;
+  size_t k = 0;
+  for (const auto& [muscle, coords] : fitted)
+    for (const std::string& c : coords) {
+      const double mean = pairs[k++].sum / static_cast<double>(std::max<size_t>(1, t.motion.rows()));
+      out.push_back(mean);
+      by_name[muscle + "/" + c] = mean;
+    }
+  return out;
+}
+
 void writeText(const std::filesystem::path& f, const std::string& text) {
   const std::filesystem::path tmp = f.string() + ".tmp-" + std::to_string(::getpid());
   {

@@ -15,6 +15,7 @@
 #include <ostream>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace sinew::app::calib {
@@ -53,6 +54,16 @@ std::map<std::string, int> engineWrapSegments(const models::Model& model, const 
 /// `muscle` that are in contact at none of them (wrap object names). Coordinates
 /// missing from t.motion take their default values.
 std::set<std::string> idleWrapObjects(const models::Model& model, const std::string& muscle, const TargetSet& t);
+
+/// The engine on a written model (`osim`) at every configuration of `t`, each solved
+/// cold (Engine::resetWarmStarts, as --make-targets): mean |engine - target| [mm] per
+/// (muscle, coordinate) of `fitted` (Chen2025 Eq. 17), in that order; `by_name`
+/// gets {"muscle/coordinate": value}. Coordinates missing from t.motion take their
+/// default values. Throws std::invalid_argument naming a muscle or coordinate
+/// missing from the model or the targets.
+std::vector<double> engineValidation(const std::string& osim, const TargetSet& t,
+                                     const std::vector<std::pair<std::string, std::vector<std::string>>>& fitted,
+                                     nlohmann::json& by_name);
 
 /// Writes `text` to f atomically (temp file in the same directory, then rename);
 /// throws std::runtime_error naming f when the write fails.

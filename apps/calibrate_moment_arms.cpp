@@ -60,6 +60,7 @@ std::vector<Eigen::MatrixXd> engineArms(engine::Engine* e, const cal::Chain& cha
       q[k] = c >= 0 ? t.motion.data[i][static_cast<size_t>(c)] : q0[j];
     }
     Eigen::MatrixXd r = Eigen::MatrixXd::Constant(nc, static_cast<Eigen::Index>(names.size()), nan);
+    e->resetWarmStarts();  // unrelated configurations, solved cold as engineValidation does
     e->setFrame(0, q, Eigen::VectorXd::Zero(q.size()));
     for (size_t m = 0; m < names.size(); ++m) {
       if (em[m] < 0 || !e->pathDiagnostics(em[m]).converged) continue;

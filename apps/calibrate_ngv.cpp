@@ -229,27 +229,8 @@ int runNgvCommand(const NgvCommandOptions& opt, const models::Model& model) {
 
   // The written model in the engine at the held-out configurations.
   if (vset) {
-    const models::Model cm = models::readOsim(osim.string());
-    engine::Engine e(cm);
-    const auto& cn = e.coordinateNames();
-    const Eigen::MatrixXd Qv = configurations(cm, *vset, cn);
     json ej = json::object();
-    for (const auto& [mname, cnames] : fitted) {
-      const int mi = int(std::find(e.muscleNames().begin(), e.muscleNames().end(), mname) - e.muscleNames().begin());
-      for (const std::string& c : cnames) {
-        const int ci = int(std::find(cn.begin(), cn.end(), c) - cn.begin());
-        const auto& s = vset->arms.at(c);
-        const int col = s.columnIndex(mname);
-        double sum = 0;
-        for (Eigen::Index i = 0; i < Qv.rows(); ++i) {
-          e.setFrame(0, Qv.row(i).transpose(), Eigen::VectorXd::Zero(Qv.cols()));
-          sum += 1e3 * std::abs(e.momentArms()(ci, mi) - s.data[std::size_t(i)][std::size_t(col)]);
-        }
-        const double mean = sum / double(Qv.rows());
-        engine_errors.push_back(mean);
-        ej[mname + "/" + c] = mean;
-      }
-    }
+    engine_errors = engineValidation(osim.string(), *vset, fitted, ej);
     report["engine_validation_mean_abs_mm"] = ej;
   }
   std::ostringstream md;

@@ -240,32 +240,13 @@ int run(int argc, char** argv) {
 
   // The written model in the engine (NGV wrapping) at the held-out configurations.
   if (vtargets) {
-    const sinew::models::Model cm = sinew::models::readOsim(osim.string());
-    sinew::engine::Engine e(cm);
-    const auto& vt = *vtargets;
-    json ej = json::object();
+    std::vector<std::pair<std::string, std::vector<std::string>>> fitted;
     for (const auto& p : paths) {
-      const int mi = static_cast<int>(std::find(e.muscleNames().begin(), e.muscleNames().end(), p->muscle) -
-                                      e.muscleNames().begin());
-      for (int c : p->coordinates) {
-        const std::string& cn = chain.coordinateNames()[c];
-        const auto& s = vt.arms.at(cn);
-        const int col = s.columnIndex(p->muscle);
-        double sum = 0;
-        for (size_t i = 0; i < vt.motion.rows(); ++i) {
-          Eigen::VectorXd q = chain.defaultQ();
-          for (int j = 0; j < chain.numCoordinates(); ++j) {
-            const int mc = vt.motion.columnIndex(chain.coordinateNames()[j]);
-            if (mc >= 0) q[j] = vt.motion.data[i][static_cast<size_t>(mc)];
-          }
-          e.setFrame(0, q, Eigen::VectorXd::Zero(q.size()));
-          sum += 1e3 * std::abs(e.momentArms()(c, mi) - s.data[i][static_cast<size_t>(col)]);
-        }
-        const double mean = sum / static_cast<double>(vt.motion.rows());
-        engine_errors.push_back(mean);
-        ej[p->muscle + "/" + cn] = mean;
-      }
+      fitted.emplace_back(p->muscle, std::vector<std::string>{});
+      for (int c : p->coordinates) fitted.back().second.push_back(chain.coordinateNames()[c]);
     }
+    json ej = json::object();
+    engine_errors = sinew::app::calib::engineValidation(osim.string(), *vtargets, fitted, ej);
     report["engine_validation_mean_abs_mm"] = ej;
   }
   std::ostringstream md;
