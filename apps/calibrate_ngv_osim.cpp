@@ -36,7 +36,7 @@ void writeNgvCalibratedOsim(const std::string& in_osim, const std::vector<wrappi
       for (std::size_t k = 0; k < d.segment_obstacles.size(); ++k)
         for (int x : d.segment_obstacles[k])
           if (std::size_t(x) == oi) seg = int(k);
-      pugi::xml_node src = model.select_node(("//WrapObjectSet/objects/*[@name='" + o.name + "']").c_str()).node();
+      pugi::xml_node src = calibration::selectNamed(model, "//WrapObjectSet/objects/*[@name=$name]", o.name);
       if (!src) throw std::runtime_error(who + ": wrap object '" + o.name + "' not found under a WrapObjectSet");
       const std::string copy_name = o.name + "_" + d.muscle;
       if (pugi::xml_node prev = src.parent().find_child_by_attribute("name", copy_name.c_str()))

@@ -59,4 +59,11 @@ std::string xmlNumber(double x) {
 
 std::string xmlVec3(double a, double b, double c) { return xmlNumber(a) + " " + xmlNumber(b) + " " + xmlNumber(c); }
 
+pugi::xml_node selectNamed(pugi::xml_node root, const char* xpath, const std::string& name) {
+  pugi::xpath_variable_set vars;
+  vars.set("name", name.c_str());
+  const pugi::xpath_query query(xpath, &vars);
+  return root.select_node(query).node();
+}
+
 }  // namespace sinew::calibration

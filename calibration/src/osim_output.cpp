@@ -2,21 +2,11 @@
 #include <sinew/calibration/osim_output.hpp>
 #include <sinew/calibration/osim_edit.hpp>
 
-#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 
 namespace sinew::calibration {
 
-namespace {
-
-pugi::xml_node findNamed(pugi::xml_node root, const char* xpath_fmt, const std::string& name) {
-  char buf[512];
-  std::snprintf(buf, sizeof buf, xpath_fmt, name.c_str());
-  return root.select_node(buf).node();
-}
-
-}  // namespace
 
 void writeCalibratedOsim(const std::string& in_osim, const std::vector<CalibratedMuscle>& muscles,
                          const std::vector<std::string>& body_names, const std::string& out_osim) {
@@ -55,8 +45,8 @@ void writeCalibratedOsim(const std::string& in_osim, const std::vector<Calibrate
     for (size_t ci = 0; ci < mp.cylinders.size(); ++ci) {
       const CylinderDef& cd = mp.cylinders[ci];
       const std::string& bname = body_names.at(static_cast<size_t>(cd.body));
-      pugi::xml_node body = findNamed(model, "BodySet/objects/Body[@name='%s']", bname);
-      if (!body) body = findNamed(model, "Ground[@name='%s']", bname);
+      pugi::xml_node body = selectNamed(model, "BodySet/objects/Body[@name=$name]", bname);
+      if (!body) body = selectNamed(model, "Ground[@name=$name]", bname);
       if (!body) throw std::runtime_error(in_osim + ": body '" + bname + "' not found (for " + cd.name + ")");
       pugi::xml_node wos = body.child("WrapObjectSet");
       if (!wos) {
@@ -65,7 +55,7 @@ void writeCalibratedOsim(const std::string& in_osim, const std::vector<Calibrate
       }
       pugi::xml_node wobj = wos.child("objects");
       if (!wobj) wobj = wos.append_child("objects");
-      if (pugi::xml_node prev = findNamed(wobj, "WrapCylinder[@name='%s']", cd.name)) wobj.remove_child(prev);
+      if (pugi::xml_node prev = selectNamed(wobj, "WrapCylinder[@name=$name]", cd.name)) wobj.remove_child(prev);
       pugi::xml_node wc = wobj.append_child("WrapCylinder");
       wc.append_attribute("name") = cd.name.c_str();
       const double* q = cm.p.data() + cd.param;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <sinew/calibration/calibrate.hpp>
+#include <sinew/calibration/osim_edit.hpp>
 #include <sinew/calibration/osim_output.hpp>
 #include <sinew/engine/engine.hpp>
 #include <sinew/models/model.hpp>
@@ -156,4 +157,19 @@ TEST(Calibrate, MultiStartCombinesSeparableBlocks) {
     EXPECT_LE(r.best.cost_nonsmooth, one.cost_nonsmooth * (1 + 1e-12)) << "start " << s;
   }
   for (int s : r.block_starts) EXPECT_TRUE(s >= -1 && s < opt.starts) << s;
+}
+
+TEST(OsimOutput, SelectNamedMatchesNamesWithQuotes) {
+  // Names go in as an XPath variable, not pasted into the expression: quotes and
+  // brackets in a wrap object's name still match, and only that element.
+  pugi::xml_document doc;
+  ASSERT_TRUE(doc.load_string("<Model><BodySet><objects><Body name=\"it's\"/><Body name='a\"b]'/>"
+                              "<Body name=\"plain\"/></objects></BodySet></Model>"));
+  const pugi::xml_node model = doc.child("Model");
+  for (const char* n : {"it's", "a\"b]", "plain"}) {
+    const pugi::xml_node b = cal::selectNamed(model, "BodySet/objects/Body[@name=$name]", n);
+    ASSERT_TRUE(b) << n;
+    EXPECT_STREQ(b.attribute("name").value(), n);
+  }
+  EXPECT_FALSE(cal::selectNamed(model, "BodySet/objects/Body[@name=$name]", "' or '1'='1"));
 }

@@ -38,6 +38,11 @@ class OsimEditor {
   pugi::xml_node model_;
 };
 
+/// First node matching `xpath` under root, where `$name` in the expression stands
+/// for `name` as an XPath string variable (so a name with quotes still matches),
+/// e.g. selectNamed(model, "BodySet/objects/Body[@name=$name]", "r_humerus").
+pugi::xml_node selectNamed(pugi::xml_node root, const char* xpath, const std::string& name);
+
 /// Sets (creating if needed) the text of child element `name` of n.
 void setXmlChild(pugi::xml_node n, const char* name, const std::string& text);
 /// x with 17 significant digits (round-trips doubles).
