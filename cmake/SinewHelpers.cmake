@@ -1,3 +1,16 @@
+# sinew_test_timeout(<out-var> <seconds>): a CTest TIMEOUT of <seconds>, or the one
+# sanitizer timeout when SINEW_SANITIZE is on (ASan + UBSan at -O1: the Jet-heavy
+# calibration cases take > 600 s, the NGV calibration run > 120 s). The one place
+# that knows how much slower the sanitizer build is.
+set(SINEW_SANITIZER_TIMEOUT 3600)
+function(sinew_test_timeout out seconds)
+  if(SINEW_SANITIZE)
+    set(${out} ${SINEW_SANITIZER_TIMEOUT} PARENT_SCOPE)
+  else()
+    set(${out} ${seconds} PARENT_SCOPE)
+  endif()
+endfunction()
+
 # sinew_add_test(NAME <name> SOURCES <files...> LIBS <targets...>)
 # One GoogleTest executable registered with CTest (tests discovered per case).
 function(sinew_add_test)
@@ -8,10 +21,7 @@ function(sinew_add_test)
     SINEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SINEW_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
   include(GoogleTest)
-  set(_timeout 600)
-  if(SINEW_SANITIZE)  # ASan + UBSan at -O1: the Jet-heavy calibration cases take > 600 s
-    set(_timeout 3600)
-  endif()
+  sinew_test_timeout(_timeout 600)
   gtest_discover_tests(${T_NAME} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${_timeout})
 endfunction()
 

@@ -50,7 +50,6 @@ if(Python3_FOUND AND TARGET sinew)
                    --expect momentarm_charts=0 --expect validation_mean_charts=1 --expect validation_mean_series=2
                    --expect validation_max_charts=0 --expect table1_rows=2 --expect comparison_rows=8)
   set_tests_properties(calibration_report.ngv_page PROPERTIES FIXTURES_REQUIRED calib_report_ngv_page TIMEOUT 120)
-  if(SINEW_SANITIZE)  # ASan + UBSan: the NGV calibration runs > 120 s (measured: timed out at 121 s)
-    set_tests_properties(calibration_report.run calibration_report.ngv_run PROPERTIES TIMEOUT 1500)
-  endif()
+  sinew_test_timeout(_run_timeout 120)  # the sanitizer build: NGV calibration timed out at 121 s
+  set_tests_properties(calibration_report.run calibration_report.ngv_run PROPERTIES TIMEOUT ${_run_timeout})
 endif()
