@@ -46,7 +46,7 @@ int run(int argc, char** argv) {
   std::string noise, algorithm = "dogleg", gradient = "analytic", out_dir = "sinew_calibration";
   std::vector<std::string> arm_files, validate;
   std::string make_targets, idle_obstacles = "drop";
-  int starts = 0, jobs = 2, compare = 0;
+  int starts = 0, jobs = 2, compare = 0, stall_batches = 0;
   double threshold = 0.01;
   std::uint64_t seed = 1;
   app.add_option("--model", model_file, "OpenSim model (.osim)")->required();
@@ -65,6 +65,10 @@ int run(int argc, char** argv) {
   app.add_option("--noise", noise, "REL,ABS_MM: uniform target noise, e.g. 0.2,2 (Chen2025: +-20 % + +-2 mm)");
   app.add_option("--starts", starts, "initial points per muscle (0: 14 dim(p))")->capture_default_str();
   app.add_option("--jobs", jobs, "parallel threads")->capture_default_str();
+  app.add_option("--stall-batches", stall_batches,
+                 "stage 3 stops after this many batches of starts without a 1 % gain (ours; 0: run until "
+                 "J/(N m) < 100k, Chen2025)")
+      ->capture_default_str();
   app.add_option("--threshold", threshold, "k: early exit when J/(N m) < k [mm^2]")->capture_default_str();
   app.add_option("--algorithm", algorithm, "dogleg|lm")->check(CLI::IsMember({"dogleg", "lm"}));
   app.add_option("--gradient", gradient, "analytic|numeric")->check(CLI::IsMember({"analytic", "numeric"}));
@@ -129,10 +133,12 @@ int run(int argc, char** argv) {
   mo.jobs = jobs;
   mo.threshold = threshold;
   mo.seed = seed;
+  mo.stall_batches = stall_batches;
 
   json report = {{"model", model_file}, {"motion", motion_file}, {"structure", structure},
                  {"noise", {{"relative", noise_rel}, {"absolute_mm", noise_abs}}}, {"algorithm", algorithm},
                  {"gradient", gradient}, {"jobs", jobs}, {"seed", seed}, {"threshold_mm2", threshold},
+                 {"stall_batches", stall_batches},
                  {"idle_obstacles", idle_obstacles}};
   std::ostringstream hist;
   hist << "muscle,run,algorithm,gradient,start,iteration,cost_mm2,fevals,time_s\n";
@@ -166,7 +172,8 @@ int run(int argc, char** argv) {
     json j = {{"muscle", name}, {"dim", path.dim}, {"coordinates", json::array()}, {"configurations", prob.poses.size()},
               {"starts_run", ms.starts_run}, {"starts_available", ms.starts_available}, {"stage", ms.stage},
               {"cost_mm2", ms.best.cost}, {"normalized_cost_mm2", ms.normalized_cost}, {"wall_s", ms.time_s},
-              {"cpu_s", ms.cpu_time_s}, {"best_start", ms.best_start}, {"block_starts", ms.block_starts}, {"start_costs_mm2", ms.start_costs},
+              {"cpu_s", ms.cpu_time_s}, {"best_start", ms.best_start}, {"block_starts", ms.block_starts},
+              {"stalled", ms.stalled}, {"start_costs_mm2", ms.start_costs},
               {"iterations", ms.best.iterations},
               {"termination", ms.best.termination}, {"notes", path.notes}, {"history", historyJson(ms.best.history)}};
     for (int c : path.coordinates) j["coordinates"].push_back(chain.coordinateNames()[c]);
@@ -222,8 +229,9 @@ int run(int argc, char** argv) {
         }
       j["gradient_comparison"] = cj;
     }
-    std::printf("%-10s dim %2d  starts %3d/%3d  stage %d  J/(Nm) %.3g mm^2  %.2f s  validation: %s\n", name.c_str(),
-                path.dim, ms.starts_run, ms.starts_available, ms.stage, ms.normalized_cost, ms.time_s, vtxt.c_str());
+    std::printf("%-10s dim %2d  starts %3d/%3d%s  stage %d  J/(Nm) %.3g mm^2  %.2f s  validation: %s\n", name.c_str(),
+                path.dim, ms.starts_run, ms.starts_available, ms.stalled ? " (stalled)" : "", ms.stage,
+                ms.normalized_cost, ms.time_s, vtxt.c_str());
     table << "| " << name << " | " << path.dim << " | " << prob.poses.size() << " x " << path.coordinates.size()
           << " | " << ms.starts_run << " | " << ms.stage << " | " << ms.normalized_cost << " | " << ms.time_s << " | "
           << vtxt << " |\n";

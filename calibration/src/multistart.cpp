@@ -141,7 +141,20 @@ MultiStartResult calibrateMultiStart(const MuscleProblem& prob, const MultiStart
     if (bestNorm() < k) out.stage = 2;
   }
   if (!out.stage) {
-    while (bestNorm() >= 100 * k && ran < total) stageTo(ran + std::max(opt.batch, opt.jobs));
+    // Stage 3 (until < 100k), with our stall stop: no relative improvement of
+    // opt.stall_improvement over opt.stall_batches batches ends it (targets that no
+    // path of the structure fits, e.g. two geodesic branches, never reach 100k).
+    std::vector<double> after;  // best J/(N m) after each stage-3 batch
+    while (bestNorm() >= 100 * k && ran < total) {
+      stageTo(ran + std::max(opt.batch, opt.jobs));
+      after.push_back(bestNorm());
+      const size_t nb = static_cast<size_t>(std::max(0, opt.stall_batches));
+      const bool flat = after.size() > nb && after.back() > (1 - opt.stall_improvement) * after[after.size() - 1 - nb];
+      if (nb > 0 && flat) {
+        out.stalled = true;
+        break;
+      }
+    }
     if (bestNorm() < 100 * k) out.stage = 3;
   }
   if (bestNorm() >= k) {

@@ -173,3 +173,28 @@ TEST(OsimOutput, SelectNamedMatchesNamesWithQuotes) {
   }
   EXPECT_FALSE(cal::selectNamed(model, "BodySet/objects/Body[@name=$name]", "' or '1'='1"));
 }
+
+TEST(Calibrate, StallStopEndsStageThreeOnUnfittableTargets) {
+  // BICshort (straight) with +-5 mm of target noise: no start gets J/(N m) below
+  // 100k = 1 mm^2, every start lands on the same optimum. The paper's rule runs all
+  // the starts; the stall stop ends stage 3 after stall_batches flat batches.
+  const Data train(16, 0.0);
+  const int mi = muscleIndex(train.model, "BICshort");
+  const cal::MusclePath path = cal::buildMusclePath(train.model, train.chain, "BICshort", cal::StructureKind::Original);
+  cal::MuscleProblem prob = train.problem(path, mi);
+  for (Eigen::Index i = 0; i < prob.target_mm.size(); ++i) prob.target_mm(i) += 5.0 * std::sin(12.9898 * double(i + 1));
+  cal::MultiStartOptions opt;
+  opt.starts = 140;
+  opt.jobs = 2;
+  opt.polish_gain_factors.clear();
+  opt.stall_batches = 0;
+  const auto paper = cal::calibrateMultiStart(prob, opt);
+  EXPECT_GE(paper.normalized_cost, 1.0);
+  EXPECT_EQ(paper.starts_run, 140);
+  EXPECT_FALSE(paper.stalled);
+  opt.stall_batches = 2;
+  const auto stall = cal::calibrateMultiStart(prob, opt);
+  EXPECT_TRUE(stall.stalled);
+  EXPECT_EQ(stall.starts_run, 84 + 3 * 14);  // 84, then 3 batches: the third is compared with the first
+  EXPECT_NEAR(stall.normalized_cost, paper.normalized_cost, 1e-6 * paper.normalized_cost);
+}

@@ -102,6 +102,13 @@ struct MultiStartOptions {
   /// non-smooth model), a stage kept only if it lowers the non-smooth J.
   std::vector<double> polish_gain_factors{1.0, 1e2, 1e4};
   std::uint64_t seed = 1;
+  /// Ours, not Chen2025: stage 3 (the rest of the starts until J/(N m) < 100k) stops
+  /// when `stall_batches` batches in a row lowered the best J/(N m) by less than
+  /// `stall_improvement` (relative) in all. 0 batches (default): the paper's rule
+  /// only. Measured on arm26 (docs/calibration.md): 3 cuts a 36.8 s run to 29.2 s
+  /// and raises its max validation error from 0.47 to 1.43 mm.
+  int stall_batches = 0;
+  double stall_improvement = 0.01;
 };
 
 /// Random initial point s (reproducible from seed and s): anchors uniform within
@@ -114,6 +121,7 @@ struct MultiStartResult {
   int best_start = -1;
   int starts_run = 0, starts_available = 0;
   int stage = 0;                    ///< 1: first 3 batches reached k, 2: 84 reached k, 3: 100k, 4: refined, 5: none
+  bool stalled = false;             ///< stage 3 ended by the stall stop (MultiStartOptions::stall_batches)
   double normalized_cost = 0;       ///< non-smooth J / (N * ncoords) [mm^2] of the best start
   double time_s = 0;                ///< wall
   double cpu_time_s = 0;            ///< sum over solves
