@@ -80,8 +80,8 @@ MultiStartResult calibrateMultiStart(const MuscleProblem& prob, const MultiStart
   // Best so far over separable blocks (separableBlocks): each block takes its
   // parameters from the start with the lowest non-smooth J_b. The combination is
   // evaluated as a whole and kept only if it beats the best single start.
-  const std::vector<ParameterBlock> blocks = separableBlocks(mp, *prob.chain);
-  auto blockCost = [&](const SolveResult& r, const ParameterBlock& b) {
+  const std::vector<SeparableBlock> blocks = separableBlocks(mp, *prob.chain);
+  auto blockCost = [&](const SolveResult& r, const SeparableBlock& b) {
     double c = 0;
     for (int col : b.columns) c += r.column_cost_nonsmooth[col];
     return c;
@@ -165,7 +165,7 @@ MultiStartResult calibrateMultiStart(const MuscleProblem& prob, const MultiStart
     for (int s = 0; s < ran; ++s)
       if (results[s].hit_iteration_limit && std::isfinite(results[s].cost)) limited.push_back(s);
     std::vector<int> lim;
-    for (const ParameterBlock& b : blocks) {
+    for (const SeparableBlock& b : blocks) {
       std::vector<int> order = limited;
       std::stable_sort(order.begin(), order.end(),
                        [&](int x, int y) { return blockCost(results[x], b) < blockCost(results[y], b); });

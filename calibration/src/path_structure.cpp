@@ -260,7 +260,7 @@ MusclePath buildMusclePath(const models::Model& model, const Chain& chain, const
   return mp;
 }
 
-std::vector<ParameterBlock> separableBlocks(const MusclePath& mp, const Chain& chain) {
+std::vector<SeparableBlock> separableBlocks(const MusclePath& mp, const Chain& chain) {
   const size_t ns = mp.segments.size();
   std::vector<std::set<int>> params(ns), cols(ns);
   auto column = [&](int c) {
@@ -297,7 +297,7 @@ std::vector<ParameterBlock> separableBlocks(const MusclePath& mp, const Chain& c
     g.first.insert(params[k].begin(), params[k].end());
     g.second.insert(cols[k].begin(), cols[k].end());
   }
-  std::vector<ParameterBlock> out;
+  std::vector<SeparableBlock> out;
   std::set<int> covered;
   for (auto& [r, g] : groups) {
     out.push_back({{g.first.begin(), g.first.end()}, {g.second.begin(), g.second.end()}});
@@ -308,7 +308,7 @@ std::vector<ParameterBlock> separableBlocks(const MusclePath& mp, const Chain& c
   for (int i = 0; i < mp.dim; ++i)
     if (!covered.count(i)) out.front().params.push_back(i);
   std::sort(out.front().params.begin(), out.front().params.end());
-  std::sort(out.begin(), out.end(), [](const ParameterBlock& x, const ParameterBlock& y) {
+  std::sort(out.begin(), out.end(), [](const SeparableBlock& x, const SeparableBlock& y) {
     return (x.params.empty() ? 1 << 30 : x.params.front()) < (y.params.empty() ? 1 << 30 : y.params.front());
   });
   return out;

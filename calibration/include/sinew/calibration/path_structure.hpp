@@ -94,10 +94,10 @@ Eigen::Vector3d cylinderAxis(double alpha, double beta);
 /// E.g. TRIlong (original structure, TRIlonghh idle): shoulder = base-humerus
 /// segment, elbow = humerus-ulna segment, 2 blocks. Blocks ordered by their first
 /// parameter, params and columns ascending.
-struct ParameterBlock {
+struct SeparableBlock {
   std::vector<int> params;
   std::vector<int> columns;
 };
-std::vector<ParameterBlock> separableBlocks(const MusclePath& mp, const Chain& chain);
+std::vector<SeparableBlock> separableBlocks(const MusclePath& mp, const Chain& chain);
 
 }  // namespace sinew::calibration
