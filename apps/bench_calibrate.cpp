@@ -34,6 +34,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -180,12 +181,11 @@ int run(int argc, char** argv) {
     double wall = 0, cpu = 0;
     std::vector<double> val;
     json wm = json::array();
+    const auto idle = sinew::app::calib::idleWrapObjects(model, targets);  // as `sinew calibrate` (drop)
     for (const auto& m : model.muscles) {
-      // As `sinew calibrate` (default --idle-obstacles drop).
-      const cal::MusclePath path =
-          cal::buildMusclePath(model, chain, m.name, cal::StructureKind::Original,
-                               sinew::app::calib::engineWrapSegments(model, m.name),
-                               sinew::app::calib::idleWrapObjects(model, m.name, targets));
+      const cal::MusclePath path = cal::buildMusclePath(model, chain, m.name, cal::StructureKind::Original,
+                                                        sinew::app::calib::engineWrapSegments(model, m.name),
+                                                        idle.count(m.name) ? idle.at(m.name) : std::set<std::string>{});
       const cal::MuscleProblem prob = sinew::app::calib::makeProblem(path, chain, targets, 0, 0, 0);
       const cal::MultiStartResult ms = cal::calibrateMultiStart(prob, mo);
       wall += ms.time_s;

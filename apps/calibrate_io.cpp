@@ -164,36 +164,43 @@ std::map<std::string, int> engineWrapSegments(const models::Model& model, const 
   return out;
 }
 
-std::set<std::string> idleWrapObjects(const models::Model& model, const std::string& muscle, const TargetSet& t) {
-  engine::Engine e(model);
-  const auto& names = e.muscleNames();
-  const auto it = std::find(names.begin(), names.end(), muscle);
-  if (it == names.end()) throw std::invalid_argument("muscle '" + muscle + "' is not in the engine's model");
-  const int m = static_cast<int>(it - names.begin());
-  const auto& obstacles = e.paths()[static_cast<size_t>(m)].obstacles;
-  std::vector<bool> touched(obstacles.size(), false);
-  const int nc = e.numCoordinates();
+Eigen::MatrixXd configurations(const models::Model& model, const TargetSet& t, const std::vector<std::string>& qnames) {
   const auto coords = model.coordinates();
-  std::vector<int> col(static_cast<size_t>(nc));
-  Eigen::VectorXd q0 = Eigen::VectorXd::Zero(nc), q(nc);
-  for (int j = 0; j < nc; ++j) {
-    const std::string& cn = e.coordinateNames()[static_cast<size_t>(j)];
-    col[static_cast<size_t>(j)] = t.motion.columnIndex(cn);
+  const Eigen::Index N = Eigen::Index(t.motion.rows()), nq = Eigen::Index(qnames.size());
+  Eigen::MatrixXd Q(N, nq);
+  for (Eigen::Index j = 0; j < nq; ++j) {
+    const std::string& name = qnames[std::size_t(j)];
+    double q0 = 0;
     for (const auto* c : coords)
-      if (c->name == cn) q0[j] = c->default_value;
+      if (c->name == name) q0 = c->default_value;
+    const int c = t.motion.columnIndex(name);
+    for (Eigen::Index i = 0; i < N; ++i) Q(i, j) = c >= 0 ? t.motion.data[std::size_t(i)][std::size_t(c)] : q0;
   }
-  for (size_t i = 0; i < t.motion.rows(); ++i) {
-    for (int j = 0; j < nc; ++j) {
-      const int c = col[static_cast<size_t>(j)];
-      q[j] = c >= 0 ? t.motion.data[i][static_cast<size_t>(c)] : q0[j];
+  return Q;
+}
+
+std::map<std::string, std::set<std::string>> idleWrapObjects(const models::Model& model, const TargetSet& t) {
+  engine::Engine e(model);
+  const int nm = e.numMuscles();
+  std::vector<std::vector<bool>> touched(static_cast<size_t>(nm));
+  for (int m = 0; m < nm; ++m)
+    touched[static_cast<size_t>(m)].assign(e.paths()[static_cast<size_t>(m)].obstacles.size(), false);
+  const Eigen::MatrixXd Q = configurations(model, t, e.coordinateNames());
+  for (Eigen::Index i = 0; i < Q.rows(); ++i) {
+    e.setFrame(static_cast<double>(i), Q.row(i).transpose(), Eigen::VectorXd::Zero(Q.cols()), false);
+    for (int m = 0; m < nm; ++m) {
+      const auto& d = e.pathDiagnostics(m);
+      auto& tm = touched[static_cast<size_t>(m)];
+      for (size_t k = 0; k < tm.size() && k < d.in_contact.size(); ++k) tm[k] = tm[k] || d.in_contact[k];
     }
-    e.setFrame(static_cast<double>(i), q, Eigen::VectorXd::Zero(nc), false);
-    const auto& d = e.pathDiagnostics(m);
-    for (size_t k = 0; k < touched.size() && k < d.in_contact.size(); ++k) touched[k] = touched[k] || d.in_contact[k];
   }
-  std::set<std::string> idle;
-  for (size_t k = 0; k < obstacles.size(); ++k)
-    if (!touched[k]) idle.insert(obstacles[k].name);
+  std::map<std::string, std::set<std::string>> idle;
+  for (int m = 0; m < nm; ++m) {
+    auto& out = idle[e.muscleNames()[static_cast<size_t>(m)]];
+    const auto& obstacles = e.paths()[static_cast<size_t>(m)].obstacles;
+    for (size_t k = 0; k < obstacles.size(); ++k)
+      if (!touched[static_cast<size_t>(m)][k]) out.insert(obstacles[k].name);
+  }
   return idle;
 }
 
@@ -223,23 +230,13 @@ std::vector<double> engineValidation(const std::string& osim, const TargetSet& t
       pairs.push_back({static_cast<int>(mi - mn.begin()), static_cast<int>(ci - qn.begin()), col, &at->second});
     }
   }
-  const int nc = e.numCoordinates();
-  Eigen::VectorXd q0 = Eigen::VectorXd::Zero(nc), q(nc);
-  std::vector<int> mcol(static_cast<size_t>(nc));
-  for (int j = 0; j < nc; ++j) {
-    mcol[static_cast<size_t>(j)] = t.motion.columnIndex(qn[static_cast<size_t>(j)]);
-    for (const auto* c : model.coordinates())
-      if (c->name == qn[static_cast<size_t>(j)]) q0[j] = c->default_value;
-  }
-  for (size_t i = 0; i < t.motion.rows(); ++i) {
-    for (int j = 0; j < nc; ++j) {
-      const int c = mcol[static_cast<size_t>(j)];
-      q[j] = c >= 0 ? t.motion.data[i][static_cast<size_t>(c)] : q0[j];
-    }
+  const Eigen::MatrixXd Q = configurations(model, t, qn);
+  for (Eigen::Index i = 0; i < Q.rows(); ++i) {
     e.resetWarmStarts();
-    e.setFrame(0, q, Eigen::VectorXd::Zero(nc));
+    e.setFrame(0, Q.row(i).transpose(), Eigen::VectorXd::Zero(Q.cols()));
     for (auto& p : pairs)
-      p.sum += 1e3 * std::abs(e.momentArms()(p.coord, p.muscle) - p.arms->data[i][static_cast<size_t>(p.column)]);
+      p.sum += 1e3 * std::abs(e.momentArms()(p.coord, p.muscle) -
+                              p.arms->data[static_cast<size_t>(i)][static_cast<size_t>(p.column)]);
   }
   std::vector<double> out;
   size_t k = 0;

@@ -50,10 +50,14 @@ calibration::MuscleProblem makeProblem(const calibration::MusclePath& path, cons
 /// Engine segment assignment of each PathWrap of a muscle (0-based segment).
 std::map<std::string, int> engineWrapSegments(const models::Model& model, const std::string& muscle);
 
-/// The engine on the model as given, at every configuration of `t`: wrap objects of
-/// `muscle` that are in contact at none of them (wrap object names). Coordinates
-/// missing from t.motion take their default values.
-std::set<std::string> idleWrapObjects(const models::Model& model, const std::string& muscle, const TargetSet& t);
+/// Configurations (N x n_q, coordinate order `qnames`) of a target set [rad|m];
+/// coordinates missing from the motion take the model's default values.
+Eigen::MatrixXd configurations(const models::Model& model, const TargetSet& t, const std::vector<std::string>& qnames);
+
+/// The engine on the model as given, at every configuration of `t`: per muscle, the
+/// wrap objects in contact at none of them (wrap object names; one pass for all
+/// muscles).
+std::map<std::string, std::set<std::string>> idleWrapObjects(const models::Model& model, const TargetSet& t);
 
 /// The engine on a written model (`osim`) at every configuration of `t`, each solved
 /// cold (Engine::resetWarmStarts, as --make-targets): mean |engine - target| [mm] per

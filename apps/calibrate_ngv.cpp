@@ -31,20 +31,6 @@ namespace cal = sinew::calibration;
 using nlohmann::json;
 
 
-// Configurations (N x n_q, coordinate order `qnames`) of a target set; coordinates
-// missing from the motion take their default values.
-Eigen::MatrixXd configurations(const models::Model& model, const TargetSet& t, const std::vector<std::string>& qnames) {
-  const auto coords = model.coordinates();
-  const Eigen::Index N = Eigen::Index(t.motion.rows()), nq = Eigen::Index(qnames.size());
-  Eigen::MatrixXd Q(N, nq);
-  for (Eigen::Index j = 0; j < nq; ++j) {
-    const int c = t.motion.columnIndex(qnames[std::size_t(j)]);
-    for (Eigen::Index i = 0; i < N; ++i)
-      Q(i, j) = c >= 0 ? t.motion.data[std::size_t(i)][std::size_t(c)] : coords[std::size_t(j)]->default_value;
-  }
-  return Q;
-}
-
 // Target moment arms [m] (N x n_q) of `muscle` for the crossed coordinates, NaN
 // elsewhere. Noise as makeProblem (same seed and draw order, so the obstacle-set
 // and NGV methods see the same noisy targets): r (1 + U(-rel, rel)) + U(-abs, abs) [mm].

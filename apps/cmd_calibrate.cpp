@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <set>
 #include <sstream>
@@ -150,11 +151,12 @@ int run(int argc, char** argv) {
            "|---|---|---|---|---|---|---|---|\n";
   double total_wall = 0, total_cpu = 0;
   json jm = json::array();
+  const bool original = kind == cal::StructureKind::Original;
+  std::map<std::string, std::set<std::string>> idle_of;  // one engine pass for all muscles
+  if (original && idle_obstacles == "drop") idle_of = sinew::app::calib::idleWrapObjects(model, targets);
   for (size_t mi = 0; mi < muscles.size(); ++mi) {
     const std::string& name = muscles[mi];
-    const bool original = kind == cal::StructureKind::Original;
-    std::set<std::string> idle;
-    if (original && idle_obstacles == "drop") idle = sinew::app::calib::idleWrapObjects(model, name, targets);
+    const std::set<std::string> idle = idle_of.count(name) ? idle_of.at(name) : std::set<std::string>{};
     paths.push_back(std::make_unique<cal::MusclePath>(cal::buildMusclePath(
         model, chain, name, kind,
         original ? sinew::app::calib::engineWrapSegments(model, name) : std::map<std::string, int>{}, idle)));

@@ -115,8 +115,7 @@ MultiStartResult calibrateMultiStart(const MuscleProblem& prob, const MultiStart
       comb.iterations = std::max(comb.iterations, results[from[b]].iterations);
     }
     if (from == best_from) return;
-    comb.column_cost_nonsmooth =
-        (evalMomentArmsMm(prob, comb.p, hard) - prob.target_mm).colwise().squaredNorm().transpose();
+    comb.column_cost_nonsmooth = columnCosts(prob, comb.p, hard);
     comb.cost_nonsmooth = comb.column_cost_nonsmooth.sum();
     if (!(comb.cost_nonsmooth < best_r.cost_nonsmooth)) return;
     comb.cost = costJ(prob, comb.p, prob.smoothing);

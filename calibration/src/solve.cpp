@@ -56,6 +56,13 @@ struct NumericFunctor {
 const char* toString(Algorithm a) { return a == Algorithm::LevenbergMarquardt ? "levenberg-marquardt" : "dogleg"; }
 const char* toString(Gradient g) { return g == Gradient::Analytic ? "analytic" : "numeric"; }
 
+Eigen::VectorXd columnCosts(const MuscleProblem& prob, const Eigen::VectorXd& p, const Smoothing& sm) {
+  Eigen::VectorXd c = (evalMomentArmsMm(prob, p, sm) - prob.target_mm).colwise().squaredNorm().transpose();
+  for (Eigen::Index k = 0; k < c.size(); ++k)
+    if (!std::isfinite(c[k])) c[k] = std::numeric_limits<double>::infinity();
+  return c;
+}
+
 SolveResult solveFrom(const MuscleProblem& prob, const Eigen::VectorXd& p0, const SolveOptions& opt) {
   const MusclePath& mp = *prob.path;
   SolveResult out;
@@ -83,16 +90,10 @@ SolveResult solveFrom(const MuscleProblem& prob, const Eigen::VectorXd& p0, cons
   Smoothing hard = prob.smoothing;
   hard.smooth = false;
   const double inf = std::numeric_limits<double>::infinity();
-  const Eigen::Index nc = static_cast<Eigen::Index>(mp.coordinates.size());
-  out.column_cost_nonsmooth = Eigen::VectorXd::Constant(nc, inf);
-  if (std::isfinite(out.cost)) {
-    out.column_cost_nonsmooth =
-        (evalMomentArmsMm(prob, out.p, hard) - prob.target_mm).colwise().squaredNorm().transpose();  // Eq. (1) per column
-    for (Eigen::Index k = 0; k < nc; ++k)
-      if (!std::isfinite(out.column_cost_nonsmooth[k])) out.column_cost_nonsmooth[k] = inf;
-  }
-  out.cost_nonsmooth = std::isfinite(out.cost) ? out.column_cost_nonsmooth.sum() : inf;
-  if (!std::isfinite(out.cost_nonsmooth)) out.cost_nonsmooth = inf;
+  out.column_cost_nonsmooth = std::isfinite(out.cost)
+                                  ? columnCosts(prob, out.p, hard)
+                                  : Eigen::VectorXd::Constant(static_cast<Eigen::Index>(mp.coordinates.size()), inf);
+  out.cost_nonsmooth = out.column_cost_nonsmooth.sum();  // +inf if any column is
   return out;
 }
 

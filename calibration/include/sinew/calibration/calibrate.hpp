@@ -39,6 +39,9 @@ Eigen::VectorXd evalLengths(const MuscleProblem& prob, const Eigen::VectorXd& p,
 void evalResiduals(const MuscleProblem& prob, const double* p, double* res, double* jac);
 /// Eq. (1) [mm^2].
 double costJ(const MuscleProblem& prob, const Eigen::VectorXd& p, const Smoothing& sm);
+/// Eq. (1) per moment arm (path->coordinates order): sum_n of the squared residuals
+/// [mm^2] at p; a non-finite entry is +inf. Their sum is costJ.
+Eigen::VectorXd columnCosts(const MuscleProblem& prob, const Eigen::VectorXd& p, const Smoothing& sm);
 /// Largest Jet size available (dim(p) limit of the exact Jacobian).
 int maxExactDim();
 
