@@ -206,9 +206,11 @@ std::map<std::string, std::set<std::string>> idleWrapObjects(const models::Model
 
 std::vector<double> engineValidation(const std::string& osim, const TargetSet& t,
                                      const std::vector<std::pair<std::string, std::vector<std::string>>>& fitted,
-                                     nlohmann::json& by_name) {
+                                     nlohmann::json& by_name, bool one_sided_cylinders) {
   const models::Model model = models::readOsim(osim);
-  engine::Engine e(model);
+  engine::EngineOptions options;
+  options.one_sided_cylinders = one_sided_cylinders;
+  engine::Engine e(model, options);
   const auto& qn = e.coordinateNames();
   const auto& mn = e.muscleNames();
   struct Pair {
@@ -313,6 +315,44 @@ void addValidationSummary(nlohmann::json& report, std::ostream& md, const Valida
               "calibrated .osim: median %.3g, max %.3g mm\n",
               val_errors.size(), v["median"].get<double>(), v["p95"].get<double>(), v["max"].get<double>(),
               ev["median"].get<double>(), ev["max"].get<double>());
+}
+
+nlohmann::json writeCalibratedOsimChoosingSides(
+    const std::string& model_file, std::vector<calibration::CalibratedMuscle>& calibrated,
+    const std::vector<std::string>& body_names, const TargetSet& t,
+    const std::vector<std::pair<std::string, std::vector<std::string>>>& fitted, const std::filesystem::path& osim) {
+  // Per muscle: sum of Eq. 17 means over its moment arms, with every cylinder
+  // written one way, then the other (two engine passes over t).
+  auto errors = [&](bool one_sided) {
+    for (auto& cm : calibrated)
+      for (auto& c : cm.cylinders) c.one_sided = one_sided;
+    calibration::writeCalibratedOsim(model_file, calibrated, body_names, osim.string());
+    nlohmann::json unused;
+    const std::vector<double> e = engineValidation(osim.string(), t, fitted, unused, true);
+    std::map<std::string, double> per;
+    size_t k = 0;
+    for (const auto& [muscle, coords] : fitted)
+      for (size_t c = 0; c < coords.size(); ++c) per[muscle] += e[k++];
+    return per;
+  };
+  const std::map<std::string, double> two = errors(false), one = errors(true);
+  nlohmann::json out = nlohmann::json::object();
+  for (auto& cm : calibrated) {
+    if (!cm.path) continue;
+    const std::string& m = cm.path->muscle;
+    bool wraps = false;
+    for (const auto& c : cm.cylinders) wraps = wraps || c.wraps > 0;
+    if (!wraps || !one.count(m)) continue;
+    const bool pick = one.at(m) <= two.at(m) + 1e-9;  // a tie keeps the obstacle set's one-sided wrap
+    for (auto& c : cm.cylinders) c.one_sided = pick;
+    out[m] = {{"quadrant", pick ? "x" : "all"}, {"engine_calibration_mm_one_sided", one.at(m)},
+              {"engine_calibration_mm_two_sided", two.at(m)}};
+    std::printf("%-10s written cylinders: quadrant %s (engine at the calibration configurations: one-sided %.3g mm, "
+                "two-sided %.3g mm, summed over its moment arms)\n",
+                m.c_str(), pick ? "x, one-sided" : "all, two-sided", one.at(m), two.at(m));
+  }
+  calibration::writeCalibratedOsim(model_file, calibrated, body_names, osim.string());
+  return out;
 }
 
 }  // namespace sinew::app::calib

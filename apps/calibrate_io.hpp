@@ -4,6 +4,7 @@
 #pragma once
 
 #include <sinew/calibration/calibrate.hpp>
+#include <sinew/calibration/osim_output.hpp>
 #include <sinew/models/model.hpp>
 #include <sinew/models/storage.hpp>
 
@@ -65,9 +66,21 @@ std::map<std::string, std::set<std::string>> idleWrapObjects(const models::Model
 /// gets {"muscle/coordinate": value}. Coordinates missing from t.motion take their
 /// default values. Throws std::invalid_argument naming a muscle or coordinate
 /// missing from the model or the targets.
+/// `one_sided_cylinders`: engine::EngineOptions::one_sided_cylinders (on for
+/// obstacle-set models, whose cylinders are written with a quadrant).
 std::vector<double> engineValidation(const std::string& osim, const TargetSet& t,
                                      const std::vector<std::pair<std::string, std::vector<std::string>>>& fitted,
-                                     nlohmann::json& by_name);
+                                     nlohmann::json& by_name, bool one_sided_cylinders = false);
+
+/// Writes the calibrated .osim to `osim`, choosing per muscle whether its wrapping
+/// cylinders are written one-sided (quadrant "x" on the obstacle set's side) or
+/// two-sided (quadrant "all"): whichever the engine (one-sided cylinders on)
+/// reproduces better at the calibration configurations `t` (sum over the muscle's
+/// moment arms of Eq. 17's mean |error|). Returns a JSON record of the choice.
+nlohmann::json writeCalibratedOsimChoosingSides(
+    const std::string& model_file, std::vector<calibration::CalibratedMuscle>& calibrated,
+    const std::vector<std::string>& body_names, const TargetSet& t,
+    const std::vector<std::pair<std::string, std::vector<std::string>>>& fitted, const std::filesystem::path& osim);
 
 /// Writes `text` to f atomically (temp file in the same directory, then rename);
 /// throws std::runtime_error naming f when the write fails.

@@ -95,7 +95,9 @@ std::string writeMomentArmsCsv(const std::string& out_dir, const models::Model& 
   std::unique_ptr<engine::Engine> e;
   if (!calibrated_osim.empty()) {
     cm = std::make_unique<models::Model>(models::readOsim(calibrated_osim));
-    e = std::make_unique<engine::Engine>(*cm);
+    engine::EngineOptions options;
+    options.one_sided_cylinders = true;  // the written cylinders carry the obstacle set's side as a quadrant
+    e = std::make_unique<engine::Engine>(*cm, options);
   }
   std::vector<std::string> names;
   for (const auto& m : muscles) names.push_back(m.path ? m.path->muscle : "");

@@ -170,7 +170,7 @@ int run(int argc, char** argv) {
     const auto ms = cal::calibrateMultiStart(prob, mo);
     total_wall += ms.time_s;
     total_cpu += ms.cpu_time_s;
-    calibrated.push_back({&path, ms.best.p});
+    calibrated.push_back({&path, ms.best.p, cal::writtenCylinders(prob, ms.best.p)});
     json j = {{"muscle", name}, {"dim", path.dim}, {"coordinates", json::array()}, {"configurations", prob.poses.size()},
               {"starts_run", ms.starts_run}, {"starts_available", ms.starts_available}, {"stage", ms.stage},
               {"cost_mm2", ms.best.cost}, {"normalized_cost_mm2", ms.normalized_cost}, {"wall_s", ms.time_s},
@@ -245,18 +245,20 @@ int run(int argc, char** argv) {
   const std::string stem = model.name.empty() ? "model" : model.name;
   const fs::path osim = fs::path(out_dir) / (stem + "_calibrated.osim");
   const std::vector<std::string>& body_names = chain.bodyNames();
-  cal::writeCalibratedOsim(model_file, calibrated, body_names, osim.string());
+  std::vector<std::pair<std::string, std::vector<std::string>>> fitted;  // muscle -> its moment arms
+  for (const auto& p : paths) {
+    fitted.emplace_back(p->muscle, std::vector<std::string>{});
+    for (int c : p->coordinates) fitted.back().second.push_back(chain.coordinateNames()[c]);
+  }
+  report["written_quadrants"] =
+      sinew::app::calib::writeCalibratedOsimChoosingSides(model_file, calibrated, body_names, targets, fitted, osim);
   report["calibrated_osim"] = osim.string();
 
-  // The written model in the engine (NGV wrapping) at the held-out configurations.
+  // The written model in the engine (NGV wrapping, OpenSim's one-sided cylinders:
+  // the quadrants carry the obstacle set's wrap side) at the held-out configurations.
   if (vtargets) {
-    std::vector<std::pair<std::string, std::vector<std::string>>> fitted;
-    for (const auto& p : paths) {
-      fitted.emplace_back(p->muscle, std::vector<std::string>{});
-      for (int c : p->coordinates) fitted.back().second.push_back(chain.coordinateNames()[c]);
-    }
     json ej = json::object();
-    engine_errors = sinew::app::calib::engineValidation(osim.string(), *vtargets, fitted, ej);
+    engine_errors = sinew::app::calib::engineValidation(osim.string(), *vtargets, fitted, ej, true);
     report["engine_validation_mean_abs_mm"] = ej;
   }
   std::ostringstream md;

@@ -2,6 +2,7 @@
 #include <sinew/calibration/osim_output.hpp>
 #include <sinew/calibration/osim_edit.hpp>
 
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
 
@@ -59,12 +60,17 @@ void writeCalibratedOsim(const std::string& in_osim, const std::vector<Calibrate
       pugi::xml_node wc = wobj.append_child("WrapCylinder");
       wc.append_attribute("name") = cd.name.c_str();
       const double* q = cm.p.data() + cd.param;
+      const WrittenCylinder wcyl = ci < cm.cylinders.size() ? cm.cylinders[ci] : WrittenCylinder{};
       setXmlChild(wc, "active", "true");
-      setXmlChild(wc, "xyz_body_rotation", xmlVec3(q[4], q[5], 0));
+      // Body-fixed XYZ (alpha, beta, gamma) = Rx(alpha) Ry(beta) Rz(gamma): gamma
+      // turns the frame about the cylinder's own axis (path_structure's frame is
+      // Rx(alpha) Ry(beta), see cylinderFrame).
+      const bool one_sided = wcyl.wraps > 0 && wcyl.one_sided;
+      setXmlChild(wc, "xyz_body_rotation", xmlVec3(q[4], q[5], one_sided ? wcyl.gamma : 0.0));
       setXmlChild(wc, "translation", xmlVec3(1e-3 * q[1], 1e-3 * q[2], 1e-3 * q[3]));
-      setXmlChild(wc, "quadrant", "all");
+      setXmlChild(wc, "quadrant", one_sided ? "x" : "all");
       std::ostringstream len;  // default precision: "0.1"
-      len << kWrittenCylinderLength;
+      len << std::max(kWrittenCylinderLength, wcyl.length);
       setXmlChild(wc, "radius", xmlNumber(1e-3 * q[0]));
       setXmlChild(wc, "length", len.str());
       pugi::xml_node pw = pwo.append_child("PathWrap");

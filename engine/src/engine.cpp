@@ -1,4 +1,5 @@
 // Engine: assembly + muscle paths + muscle force element + per-frame kinematics.
+#include <limits>
 #include <sinew/engine/engine.hpp>
 #include <sinew/engine/errors.hpp>
 
@@ -40,6 +41,11 @@ Engine::Engine(const models::Model& model, EngineOptions options) : options_(opt
   nc_ = assembly_->numCoordinates();
   for (const auto& c : assembly_->coordinates()) coord_names_.push_back(c.name);
   path_defs_ = buildMusclePaths(*assembly_, state_, &assignments_, &warnings_, options_.strict_wrapping);
+  for (auto& def : path_defs_)
+    for (auto& ob : def.obstacles) {
+      if (!options_.one_sided_cylinders) ob.one_sided_axis = -1;
+      if (!options_.finite_cylinders) ob.half_length = std::numeric_limits<double>::infinity();
+    }
   nm_ = static_cast<int>(path_defs_.size());
   for (const auto& d : path_defs_) muscle_names_.push_back(d.muscle);
 

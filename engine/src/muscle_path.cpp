@@ -2,6 +2,7 @@
 // per-frame path solve / kinematics / force application. See muscle_path.hpp.
 #include <sinew/engine/errors.hpp>
 #include <sinew/engine/muscle_path.hpp>
+#include <sinew/engine/opensim_cylinder.hpp>
 #include <sinew/wrapping/surfaces_shapes.hpp>
 
 #include <algorithm>
@@ -30,6 +31,24 @@ Eigen::Isometry3d toEigen(const SimTK::Transform& X) {
 
 std::string where(const models::Model& m) {
   return m.source_file.empty() ? "model '" + m.name + "'" : m.source_file;
+}
+
+// Names the one-sided cylinders of a solved segment whose contact winds the other
+// way from OpenSim's choice of side (openSimCylinderWrapSide); "" when none.
+std::string wrongWay(const MusclePathDef& def, const SegmentDef& seg, const std::vector<size_t>& used,
+                     const wrapping::PathProblem& prob, const wrapping::PathSolution& sol) {
+  std::string out;
+  for (size_t j = 0; j < used.size() && j < sol.obstacles.size(); ++j) {
+    const ObstacleDef& ob = def.obstacles[seg.obstacles[used[j]]];
+    const auto& os = sol.obstacles[j];
+    if (ob.one_sided_axis < 0 || !os.in_contact) continue;
+    const Eigen::Isometry3d X_SG = prob.obstacles[j].X_GS.inverse();
+    const CylinderWrapSide side = openSimCylinderWrapSide(X_SG * prob.origin_G, X_SG * prob.insertion_G,
+                                                          ob.cylinder_radius, ob.one_sided_axis, ob.one_sided_sign);
+    if (side.decided && windingSense(X_SG * os.P_G, X_SG.linear() * os.t_P_G) != side.sense)
+      out += (out.empty() ? "" : ", ") + ("'" + ob.name + "' wraps against its quadrant");
+  }
+  return out;
 }
 
 }  // namespace
@@ -147,6 +166,18 @@ std::vector<MusclePathDef> buildMusclePaths(const Assembly& assembly, const SimT
       ob.X_BS = SimTK::Transform(bodyFixedXYZ(w->xyz_body_rotation), toVec3(w->translation));
       ob.surface = surface;
       ob.hint_S = quadrantHint(*w, file);
+      if (w->shape == models::WrapShape::Cylinder) {
+        ob.cylinder_radius = w->radius;
+        if (w->length > 0) ob.half_length = 0.5 * w->length;
+        if (ob.hint_S) {
+          const SimTK::Vec3& h = *ob.hint_S;
+          for (int a = 0; a < 2; ++a)
+            if (h[a] != 0) {
+              ob.one_sided_axis = a;
+              ob.one_sided_sign = h[a] > 0 ? 1 : -1;
+            }
+        }
+      }
 
       // Candidate segments: OpenSim range (1-based point indices, -1 = path end).
       int a = pw.range[0], b = pw.range[1];
@@ -240,34 +271,108 @@ void solveMusclePath(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::S
     prob.insertion_G = toEigen(stationG(B));
     // An obstacle with a segment end point inside it cannot be wrapped (the
     // path would start inside the surface): it is skipped for this frame, as
-    // OpenSim skips such a wrap, and the diagnostics say so.
+    // OpenSim skips such a wrap, and the diagnostics say so. A one-sided
+    // (quadrant) cylinder is in the path only where OpenSim's rule wraps it, and
+    // is then forced onto its side; a cylinder contact wholly beyond the
+    // cylinder's length is left out and the segment solved again (OpenSim's
+    // finite WrapCylinder, opensim_cylinder.hpp).
     std::vector<size_t>& used = ps.used_obstacles;
-    used.clear();
-    prob.obstacles.resize(seg.obstacles.size());
-    size_t n_used = 0;
-    for (size_t i = 0; i < seg.obstacles.size(); ++i) {
-      const ObstacleDef& ob = def.obstacles[seg.obstacles[i]];
-      const SimTK::Transform X_GS = matter.getMobilizedBody(ob.body).getBodyTransform(s) * ob.X_BS;
-      const Eigen::Isometry3d X_GS_e = toEigen(X_GS);
-      const Eigen::Isometry3d X_SG_e = X_GS_e.inverse();
-      if (ob.surface->signedDistance(X_SG_e * prob.origin_G) <= 0 ||
-          ob.surface->signedDistance(X_SG_e * prob.insertion_G) <= 0) {
-        ps.message += "segment " + std::to_string(k + 1) + ": end point inside wrap object '" + ob.name +
-                      "': wrap skipped; ";
-        continue;
+    // kUnknown: no solve recorded (e.g. a warm start given by the caller): kept.
+    static const std::vector<size_t> kUnknown{std::numeric_limits<size_t>::max()};
+    if (ps.last_used.size() != def.segments.size()) ps.last_used.assign(def.segments.size(), kUnknown);
+    std::vector<char>& off_cylinder = ps.off_cylinder;
+    off_cylinder.assign(seg.obstacles.size(), 0);
+    wrapping::PathSolution sol;
+    for (size_t attempt = 0; attempt <= seg.obstacles.size(); ++attempt) {
+      used.clear();
+      prob.obstacles.resize(seg.obstacles.size());
+      size_t n_used = 0;
+      for (size_t i = 0; i < seg.obstacles.size(); ++i) {
+        const ObstacleDef& ob = def.obstacles[seg.obstacles[i]];
+        const SimTK::Transform X_GS = matter.getMobilizedBody(ob.body).getBodyTransform(s) * ob.X_BS;
+        const Eigen::Isometry3d X_GS_e = toEigen(X_GS);
+        const Eigen::Isometry3d X_SG_e = X_GS_e.inverse();
+        const Eigen::Vector3d a_S = X_SG_e * prob.origin_G, b_S = X_SG_e * prob.insertion_G;
+        if (ob.surface->signedDistance(a_S) <= 0 || ob.surface->signedDistance(b_S) <= 0) {
+          if (attempt == 0)
+            ps.message += "segment " + std::to_string(k + 1) + ": end point inside wrap object '" + ob.name +
+                          "': wrap skipped; ";
+          continue;
+        }
+        if (off_cylinder[i]) continue;
+        const bool one_sided = ob.one_sided_axis >= 0;
+        if (one_sided &&
+            !openSimConstrainedCylinderWraps(a_S, b_S, ob.cylinder_radius, ob.one_sided_axis, ob.one_sided_sign))
+          continue;
+        wrapping::Obstacle& o = prob.obstacles[n_used++];
+        used.push_back(i);
+        o.surface = ob.surface;
+        o.X_GS = X_GS_e;
+        o.name = ob.name;
+        o.forced = one_sided;
+        o.hint_G.reset();
+        if (ob.hint_S) o.hint_G = toEigen(X_GS * *ob.hint_S);
+        if (one_sided) {
+          // OpenSim's side for this frame: start mid-arc of its wrap.
+          const CylinderWrapSide side = openSimCylinderWrapSide(a_S, b_S, ob.cylinder_radius, ob.one_sided_axis,
+                                                                ob.one_sided_sign);
+          if (side.decided) o.hint_G = X_GS_e * side.mid;
+        }
       }
-      wrapping::Obstacle& o = prob.obstacles[n_used++];
-      used.push_back(i);
-      o.surface = ob.surface;
-      o.X_GS = X_GS_e;
-      o.name = ob.name;
-      o.hint_G.reset();
-      if (ob.hint_S) o.hint_G = toEigen(X_GS * *ob.hint_S);
+      prob.obstacles.resize(n_used);
+      // The warm start belongs to the last solve's obstacle list.
+      if (ps.last_used[k] != kUnknown && used != ps.last_used[k]) ps.warm[k].valid = false;
+      ps.last_used[k] = used;
+      if (n_used == 0) break;
+      sol = solver(prob, ps.warm[k], path_options);
+      // A one-sided cylinder wound the other way round (a warm start, or Newton
+      // from the hint converging to the other side's wrap): solved again cold,
+      // from the hints, once.
+      if (attempt == 0 && sol.status == wrapping::SolveStatus::Converged && !wrongWay(def, seg, used, prob, sol).empty()) {
+        // First the one-sided cylinders alone, cold from OpenSim's side; then the
+        // whole segment warm from there (the other obstacles touch down as the
+        // straight line penetrates them).
+        const int it = sol.iterations;
+        wrapping::PathProblem only = prob;
+        only.obstacles.clear();
+        std::vector<size_t> where;
+        for (size_t j = 0; j < prob.obstacles.size(); ++j)
+          if (prob.obstacles[j].forced) {
+            only.obstacles.push_back(prob.obstacles[j]);
+            where.push_back(j);
+          }
+        wrapping::WarmStart first;
+        const wrapping::PathSolution alone = solver(only, first, path_options);
+        wrapping::WarmStart& w = ps.warm[k];
+        w.geodesics.assign(prob.obstacles.size(), wrapping::GeodesicParams{});
+        w.in_contact.assign(prob.obstacles.size(), false);
+        if (first.valid)
+          for (size_t j = 0; j < where.size(); ++j) {
+            w.geodesics[where[j]] = first.geodesics[j];
+            w.in_contact[where[j]] = first.in_contact[j];
+          }
+        w.valid = first.valid;
+        sol = solver(prob, w, path_options);
+        sol.iterations += it + alone.iterations;
+        const std::string still = wrongWay(def, seg, used, prob, sol);
+        if (!still.empty()) ps.message += "segment " + std::to_string(k + 1) + ": " + still + "; ";
+      }
+      bool left_out = false;
+      for (size_t j = 0; j < n_used; ++j) {
+        const ObstacleDef& ob = def.obstacles[seg.obstacles[used[j]]];
+        const auto& os = sol.obstacles[j];
+        if (!os.in_contact || !std::isfinite(ob.half_length)) continue;
+        const Eigen::Isometry3d X_SG_e = prob.obstacles[j].X_GS.inverse();
+        if (offFiniteCylinder(X_SG_e * os.P_G, X_SG_e * os.Q_G, ob.half_length)) {
+          off_cylinder[used[j]] = 1;
+          left_out = true;
+        }
+      }
+      if (!left_out) break;
     }
-    prob.obstacles.resize(n_used);
     for (size_t i = 0; i < seg.obstacles.size(); ++i) ps.in_contact[seg.obstacles[i]] = false;
-    if (n_used == 0) continue;
-    const wrapping::PathSolution sol = solver(prob, ps.warm[k], path_options);
+    if (used.empty()) continue;
+    const size_t n_used = used.size();
     ps.iterations += sol.iterations;
     ps.path_error = std::max(ps.path_error, sol.path_error);
     if (sol.status != wrapping::SolveStatus::Converged) {

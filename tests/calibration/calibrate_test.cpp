@@ -101,7 +101,7 @@ TEST(OsimOutput, CalibratedModelGivesTheCalibratedMomentArmsInTheEngine) {
     flipped[i + 4] += M_PI;
     flipped[i + 5] = -flipped[i + 5];
     if (cal::costJ(prob, flipped, hard) < cal::costJ(prob, p, hard)) p = flipped;
-    out.push_back({&paths.back(), p});
+    out.push_back({&paths.back(), p, {}});
     model_r.push_back(cal::evalMomentArmsMm(prob, p, hard));
   }
   cal::writeCalibratedOsim(kArm26, out, held.chain.bodyNames(), tmp.string());

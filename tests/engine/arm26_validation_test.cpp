@@ -270,3 +270,78 @@ TEST(Arm26Validation, ResetWarmStartsMakesAFrameIndependentOfTheLastOne) {
   }
   EXPECT_EQ(compared, 4 * 2 * fresh.numMuscles());
 }
+
+TEST(Arm26Validation, OneSidedTrilongglenWrapsOnItsQuadrantSideOnly) {
+  // EngineOptions::one_sided_cylinders. TRIlongglen (radius 3 mm, quadrant x) at shoulder 1.9..2.4 rad, elbow 2.1,
+  // each configuration solved cold: the straight line passes within 1 mm of the
+  // axis, so NGV alone found the wrap around either side (the shoulder moment arm
+  // jumped by ~1 mm between neighbouring angles, measured before the one-sided
+  // rule). OpenSim wraps around +x only: every contact must wind as
+  // openSimCylinderWrapSide says and the moment arm must be smooth in q.
+  const auto model = models::readOsim(kArm26 + "arm26.osim");
+  engine::EngineOptions options;
+  options.one_sided_cylinders = true;
+  engine::Engine e(model, options);
+  const int shoulder = e.assembly().findCoordinate("r_shoulder_elev");
+  const int elbow = e.assembly().findCoordinate("r_elbow_flex");
+  int tri = -1;
+  for (int i = 0; i < e.numMuscles(); ++i)
+    if (e.muscleNames()[i] == "TRIlong") tri = i;
+  ASSERT_GE(tri, 0);
+  const int n = 40;
+  std::vector<double> r;
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(e.numCoordinates()), u = q;
+  for (int k = 0; k <= n; ++k) {
+    q[shoulder] = 1.9 + 0.5 * k / n;
+    q[elbow] = 2.1;
+    e.resetWarmStarts();
+    e.setFrame(0, q, u);
+    const auto& d = e.pathDiagnostics(tri);
+    ASSERT_TRUE(d.converged) << d.message;
+    EXPECT_EQ(d.message.find("against its quadrant"), std::string::npos) << "q " << q[shoulder] << ": " << d.message;
+    r.push_back(e.momentArms()(shoulder, tri));
+  }
+  double worst = 0;  // second differences of a smooth r(q) at step 0.0125 rad
+  for (int k = 1; k < n; ++k) worst = std::max(worst, std::abs(r[k + 1] - 2 * r[k] + r[k - 1]));
+  RecordProperty("max_second_difference_m", sci(worst));
+  EXPECT_LT(worst, 1e-5) << "a jump between wrap sides is ~1e-3 m";
+  EXPECT_GT(r.back() - r.front(), 5e-3);  // measured: -1.2 mm -> 13.1 mm
+}
+
+TEST(Arm26Validation, OneSidedRuleMakesTrilongLengthJumpAsOpenSimDoes) {
+  // Why EngineOptions::one_sided_cylinders is off by default: warm sweep of the
+  // shoulder over -0.5..0 rad (elbow 0.7). TRIlong's path end on the humerus
+  // crosses TRIlongglen's x = 0 plane while the line passes the -x side; OpenSim's
+  // rule starts a wrap around +x there, so the length jumps (2.2 mm, measured);
+  // with the quadrant as a hint the length stays continuous (dL = -r dq).
+  const auto model = models::readOsim(kArm26 + "arm26.osim");
+  auto worstJump = [&](bool one_sided) {
+    engine::EngineOptions options;
+    options.one_sided_cylinders = one_sided;
+    engine::Engine e(model, options);
+    const int shoulder = e.assembly().findCoordinate("r_shoulder_elev");
+    const int elbow = e.assembly().findCoordinate("r_elbow_flex");
+    int tri = -1;
+    for (int i = 0; i < e.numMuscles(); ++i)
+      if (e.muscleNames()[i] == "TRIlong") tri = i;
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(e.numCoordinates()), u = q;
+    const int n = 200;
+    const double h = 0.5 / n;
+    double worst = 0, L_prev = 0, r_prev = 0;
+    for (int k = 0; k <= n; ++k) {
+      q[shoulder] = -0.5 + k * h;
+      q[elbow] = 0.7;
+      e.setFrame(0, q, u);
+      const double L = e.muscleLengths()[tri], r = e.momentArms()(shoulder, tri);
+      if (k > 0) worst = std::max(worst, std::abs(L - L_prev + 0.5 * h * (r + r_prev)));
+      L_prev = L;
+      r_prev = r;
+    }
+    return worst;
+  };
+  const double hinted = worstJump(false), one_sided = worstJump(true);
+  RecordProperty("hint_worst_step_m", sci(hinted));
+  RecordProperty("one_sided_worst_step_m", sci(one_sided));
+  EXPECT_LT(hinted, 1e-6);
+  EXPECT_GT(one_sided, 1e-3);
+}

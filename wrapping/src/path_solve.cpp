@@ -82,9 +82,21 @@ void storeActive(WarmStart& warm, const Workspace& ws) {
     warm.geodesics[std::size_t(ws.active[k])] = ws.params[k];
 }
 
+// Where a contact on a forced obstacle (Obstacle::forced) starts: at its hint (the
+// caller's point on the wanted side, e.g. the middle of OpenSim's wrap; projected
+// onto the surface by makeContactGeodesic); without a hint, at c, the point of the
+// segment A -> B nearest the obstacle.
+Eigen::Vector3d forcedAnchor(const Obstacle& o, const Eigen::Vector3d& A, const Eigen::Vector3d& B,
+                             const Eigen::Vector3d& c) {
+  (void)A;
+  (void)B;
+  return o.hint_G ? *o.hint_G : c;
+}
+
 // Cold start from the straight line O -> I: every obstacle the line penetrates is
 // in contact, centred at its hint (fixes the wrap side) or else at the point of the
-// line deepest inside it (the side the straight line passes).
+// line deepest inside it (the side the straight line passes). A forced obstacle the
+// line misses starts in contact at forcedAnchor.
 void coldStart(const PathProblem& pb, WarmStart& warm, double tol, bool use_hints = true) {
   const std::size_t n = pb.obstacles.size();
   warm.geodesics.assign(n, GeodesicParams{});
@@ -93,7 +105,10 @@ void coldStart(const PathProblem& pb, WarmStart& warm, double tol, bool use_hint
   for (std::size_t i = 0; i < n; ++i) {
     double d = 0;
     const Eigen::Vector3d c = detail::deepestPoint(pb.obstacles[i], pb.origin_G, pb.insertion_G, d);
-    if (d < -tol) {
+    if (pb.obstacles[i].forced && (use_hints || !(d < -tol))) {
+      warm.in_contact[i] = true;
+      anchor[i] = use_hints ? forcedAnchor(pb.obstacles[i], pb.origin_G, pb.insertion_G, c) : c;
+    } else if (d < -tol) {
       warm.in_contact[i] = true;
       anchor[i] = c;
       if (use_hints && pb.obstacles[i].hint_G) {
@@ -248,6 +263,7 @@ PathSolution solvePathUnguarded(const PathProblem& pb, WarmStart& warm, const So
   PathSolution sol;
   std::string& msg = sol.message;
   int restarts = 0, local_fixes = 0;
+  std::vector<char> unforced(n, 0);  // forced obstacles released in this solve: not forced again
   bool recovering = false;  // after a repair: allow the full iteration count
   const int max_rounds = 8 + 2 * int(n);
   detail::NewtonOutcome nout;
@@ -305,6 +321,7 @@ PathSolution solvePathUnguarded(const PathProblem& pb, WarmStart& warm, const So
         if (ws.geos[k].ends.length < -tol_len) {
           const std::size_t i = std::size_t(ws.active[k]);
           warm.in_contact[i] = false;
+          unforced[i] = 1;
           ws.events[i] = ContactEvent::LiftOff;
           changed = true;
         }
@@ -317,8 +334,11 @@ PathSolution solvePathUnguarded(const PathProblem& pb, WarmStart& warm, const So
           detail::neighbourPoints(pb, ws, int(i), A, B);
           double d = 0;
           const Eigen::Vector3d c = detail::deepestPoint(pb.obstacles[i], A, B, d);
-          if (d < -tol_len) {
-            const Eigen::Vector3d anchor = (cold && pb.obstacles[i].hint_G) ? *pb.obstacles[i].hint_G : c;
+          const bool force = pb.obstacles[i].forced && !unforced[i];
+          if (d < -tol_len || force) {
+            const Eigen::Vector3d anchor = force                                  ? forcedAnchor(pb.obstacles[i], A, B, c)
+                                           : (cold && pb.obstacles[i].hint_G) ? *pb.obstacles[i].hint_G
+                                                                              : c;
             warm.geodesics[i] = detail::makeContactGeodesic(pb.obstacles[i], A, B, anchor);
             warm.in_contact[i] = true;
             ws.events[i] = ContactEvent::TouchDown;
@@ -334,6 +354,7 @@ PathSolution solvePathUnguarded(const PathProblem& pb, WarmStart& warm, const So
         if (e.kn_P > tol_kn || e.kn_Q > tol_kn) {
           const std::size_t i = std::size_t(ws.active[k]);
           warm.in_contact[i] = false;
+          unforced[i] = 1;
           ws.events[i] = ContactEvent::Released;
           appendMessage(msg, "released " + obstacleLabel(pb, i) + ": contact does not press on the surface");
           changed = true;
@@ -372,7 +393,7 @@ PathSolution solvePathUnguarded(const PathProblem& pb, WarmStart& warm, const So
         for (std::size_t k = 0; k < ws.active.size(); ++k) {
           const std::size_t i = std::size_t(ws.active[k]);
           const Obstacle& o = pb.obstacles[i];
-          if (o.hint_G || !o.surface->isConvex()) continue;
+          if (o.hint_G || o.forced || !o.surface->isConvex()) continue;
           const GeodesicEnds& e = ws.geos[k].ends;
           const double normal_turn =
               e.length * 0.5 * (std::hypot(e.kn_P, e.tau_P) + std::hypot(e.kn_Q, e.tau_Q));
@@ -421,7 +442,10 @@ PathSolution solvePathUnguarded(const PathProblem& pb, WarmStart& warm, const So
                                                                       : pb.insertion_G;
           double d = 0;
           const Eigen::Vector3d c = detail::deepestPoint(pb.obstacles[bi], A, B, d);
-          if (d < -tol_len) {
+          if (pb.obstacles[bi].forced && !unforced[bi]) {
+            warm.geodesics[bi] = detail::makeContactGeodesic(pb.obstacles[bi], A, B, forcedAnchor(pb.obstacles[bi], A, B, c));
+            appendMessage(msg, why + " at " + who + ": forced contact re-initialised on its hint's side");
+          } else if (d < -tol_len) {
             warm.geodesics[bi] = detail::makeContactGeodesic(pb.obstacles[bi], A, B, c);
             appendMessage(msg, why + " at " + who + ": contact re-initialised from its neighbours");
           } else {

@@ -66,6 +66,17 @@ template <class T>
 CylinderWrap<T> wrapCylinder(const V3<T>& P_c, const V3<T>& S_c, const T& R, const Smoothing& sm) {
   using std::sqrt;
   CylinderWrap<T> W;
+  if (!sm.smooth && sm.inside_anchor_unwraps &&
+      (P_c.template head<2>().squaredNorm() <= R * R || S_c.template head<2>().squaredNorm() <= R * R)) {
+    // No wrap, as a switched-off one (weight 0, Eq. 12) from the anchors as given.
+    W.P = P_c;
+    W.S = S_c;
+    W.Q = S_c;
+    W.Tp = P_c;
+    W.arc = T(0);
+    W.weight = T(0);
+    return W;
+  }
   T hp, hs;
   W.P = pushOut<T>(P_c, R, sm, hp);
   W.S = pushOut<T>(S_c, R, sm, hs);

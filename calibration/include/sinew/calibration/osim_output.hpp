@@ -13,13 +13,37 @@
 
 namespace sinew::calibration {
 
+/// How a calibrated obstacle-set cylinder is written as an OpenSim WrapCylinder.
+/// The obstacle set wraps counter-clockwise about +z only (Chen2025 Eqs. 9, 12:
+/// wraps where s > 0); OpenSim's nearest equivalent is a quadrant: the frame is
+/// turned about z by `gamma` so that its +x axis points at the mean middle of the
+/// wrap arcs at the calibration configurations, and the quadrant is "x"
+/// (one-sided, see engine/opensim_cylinder.hpp). `wraps` = 0 (never wraps there):
+/// quadrant "all", gamma 0.
+struct WrittenCylinder {
+  double gamma = 0;   ///< [rad], third body-fixed XYZ angle
+  int wraps = 0;      ///< calibration configurations where the non-smooth method wraps
+  double length = 0;  ///< [m]: covers every wrap arc of those configurations
+  /// Written with quadrant "x" (one-sided) when it wraps somewhere; false: "all"
+  /// (two-sided). The caller may pick per muscle which the engine reproduces better.
+  bool one_sided = true;
+};
+
 struct CalibratedMuscle {
   const MusclePath* path = nullptr;
   Eigen::VectorXd p;  ///< optimizer units (mm, rad)
+  /// Per cylinder of `path` (writtenCylinders); empty: quadrant "all", gamma 0,
+  /// kWrittenCylinderLength.
+  std::vector<WrittenCylinder> cylinders;
 };
 
-/// Cylinder length written for OpenSim (the engine's NGV cylinders are infinite) [m].
+/// Least cylinder length written for OpenSim [m].
 constexpr double kWrittenCylinderLength = 0.1;
+
+struct MuscleProblem;
+/// Side and extent of each cylinder's wraps over prob's configurations at p (the
+/// non-smooth method, Chen2025 Fig. 1 middle).
+std::vector<WrittenCylinder> writtenCylinders(const MuscleProblem& prob, const Eigen::VectorXd& p);
 
 /// Reads `in_osim`, applies the calibrated paths and writes `out_osim`
 /// atomically (temp file + rename). Throws std::runtime_error naming the file and

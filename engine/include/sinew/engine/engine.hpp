@@ -36,6 +36,17 @@ struct EngineOptions {
   wrapping::SolverOptions solver_options{};
   /// Throw ModelError for a wrap object that cannot be built (else: warn, leave it out).
   bool strict_wrapping = false;
+  /// OpenSim's one-sided WrapCylinder (opensim_cylinder.hpp): a quadrant makes a
+  /// cylinder wrap by OpenSim's rule, always around that side. Off by default:
+  /// the rule makes path lengths jump where a segment end point crosses the
+  /// quadrant plane while the line passes the other side (arm26 TRIlong: 2.2 mm
+  /// at shoulder -0.30 rad, measured); false: the quadrant is a start hint and
+  /// NGV wraps whichever side the path is continued on.
+  bool one_sided_cylinders = false;
+  /// OpenSim's finite WrapCylinder: a contact with both ends beyond +-length/2
+  /// is no wrap (the path length jumps there, as in OpenSim). false: NGV's
+  /// infinite cylinders.
+  bool finite_cylinders = false;
 };
 
 /// Per-muscle wrapping diagnostics of the latest setFrame().

@@ -21,6 +21,7 @@
 
 #include <Simbody.h>
 
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -42,6 +43,16 @@ struct ObstacleDef {
   SimTK::Transform X_BS;        ///< surface frame S in the body frame
   std::shared_ptr<const wrapping::Surface> surface;
   std::optional<SimTK::Vec3> hint_S;  ///< contact hint from OpenSim's quadrant, in S
+  /// OpenSim WrapCylinder semantics (opensim_cylinder.hpp; EngineOptions::
+  /// opensim_cylinders). one_sided_axis 0 (x) / 1 (y) with one_sided_sign +-1: a
+  /// quadrant-constrained cylinder of radius cylinder_radius, in the path only when
+  /// OpenSim's rule says it wraps, and then forced onto that side; -1: two-sided.
+  int one_sided_axis = -1;
+  double one_sided_sign = 1;
+  double cylinder_radius = 0;
+  /// Half the cylinder's length [m]: a contact with both ends beyond it is left out
+  /// (infinity: an infinite cylinder, or not a cylinder).
+  double half_length = std::numeric_limits<double>::infinity();
 };
 
 /// Where an obstacle went and why (printed by the CLI, recorded in outputs).
@@ -108,6 +119,8 @@ struct MusclePathState {
   std::vector<wrapping::WarmStart> warm;
   std::vector<wrapping::PathProblem> problems;  // reused buffers
   std::vector<size_t> used_obstacles;           // per solve: segment obstacles not skipped (end point inside)
+  std::vector<std::vector<size_t>> last_used;   // per segment: used_obstacles of the last solve (warm start valid)
+  std::vector<char> off_cylinder;               // per solve: segment obstacles left out as beyond their length
 };
 
 /// Solves one path at the state's configuration (state realized to Position).

@@ -24,7 +24,14 @@ struct Obstacle {
   Eigen::Vector3d v_GS = Eigen::Vector3d::Zero();  ///< velocity of S's origin [m/s], in G
   Eigen::Vector3d w_GS = Eigen::Vector3d::Zero();  ///< angular velocity of S [rad/s], in G
   std::optional<Eigen::Vector3d> hint_G;  ///< ground point near the wanted contact (fixes the side)
-  std::string name;                       ///< for messages
+  /// The caller has decided that the path wraps this obstacle (e.g. OpenSim's
+  /// one-sided WrapCylinder quadrant rule, engine/src/quadrant.cpp): it starts in
+  /// contact on the hint's side even where the straight line misses it (a wrap
+  /// around the far side is then a stationary path, not the shortest). It is still
+  /// released when its geodesic length goes negative or its contact stops pressing
+  /// on the surface, and is not forced again within the same solve.
+  bool forced = false;
+  std::string name;  ///< for messages
 };
 
 /// The (constant during a solve) description of one path.
