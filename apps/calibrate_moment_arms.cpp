@@ -78,7 +78,7 @@ std::vector<Eigen::MatrixXd> engineArms(engine::Engine* e, const cal::Chain& cha
 std::string writeMomentArmsCsv(const std::string& out_dir, const models::Model& model, const cal::Chain& chain,
                                const std::vector<cal::CalibratedMuscle>& muscles, const TargetSet& calibration,
                                const TargetSet* validation, double noise_rel, double noise_abs_mm, std::uint64_t seed,
-                               const std::string& calibrated_osim) {
+                               const std::string& calibrated_osim, bool inside_anchor_unwraps) {
   const auto rot = model.rotationalCoordinateNames();
   const int nc = chain.numCoordinates();
   std::vector<bool> is_rot(static_cast<size_t>(nc));
@@ -103,6 +103,7 @@ std::string writeMomentArmsCsv(const std::string& out_dir, const models::Model& 
   for (const auto& m : muscles) names.push_back(m.path ? m.path->muscle : "");
   cal::Smoothing hard;
   hard.smooth = false;  // Chen2025 Fig. 1 middle: the validation model (Eq. 17)
+  hard.inside_anchor_unwraps = inside_anchor_unwraps;
 
   const std::pair<const char*, const TargetSet*> sets[] = {{"calibration", &calibration}, {"validation", validation}};
   for (const auto& [set_name, t] : sets) {

@@ -32,6 +32,6 @@ namespace sinew::app::calib {
 std::string writeMomentArmsCsv(const std::string& out_dir, const models::Model& model, const calibration::Chain& chain,
                                const std::vector<calibration::CalibratedMuscle>& muscles, const TargetSet& calibration,
                                const TargetSet* validation, double noise_rel, double noise_abs_mm, std::uint64_t seed,
-                               const std::string& calibrated_osim);
+                               const std::string& calibrated_osim, bool inside_anchor_unwraps = false);
 
 }  // namespace sinew::app::calib

@@ -66,6 +66,12 @@ int run(int argc, char** argv) {
   app.add_option("--noise", noise, "REL,ABS_MM: uniform target noise, e.g. 0.2,2 (Chen2025: +-20 % + +-2 mm)");
   app.add_option("--starts", starts, "initial points per muscle (0: 14 dim(p))")->capture_default_str();
   app.add_option("--jobs", jobs, "parallel threads")->capture_default_str();
+  std::string inside_anchors = "push";
+  app.add_option("--inside-anchors", inside_anchors,
+                 "non-smooth method (validation, ranking), anchor inside a cylinder: push (Chen2025 Eqs. 5-7: onto "
+                 "the surface) or unwrap (no wrap, as OpenSim and the engine)")
+      ->check(CLI::IsMember({"push", "unwrap"}))
+      ->capture_default_str();
   app.add_option("--stall-batches", stall_batches,
                  "stage 3 stops after this many batches of starts without a 1 % gain (ours; 0: run until "
                  "J/(N m) < 100k, Chen2025)")
@@ -139,7 +145,7 @@ int run(int argc, char** argv) {
   json report = {{"model", model_file}, {"motion", motion_file}, {"structure", structure},
                  {"noise", {{"relative", noise_rel}, {"absolute_mm", noise_abs}}}, {"algorithm", algorithm},
                  {"gradient", gradient}, {"jobs", jobs}, {"seed", seed}, {"threshold_mm2", threshold},
-                 {"stall_batches", stall_batches},
+                 {"stall_batches", stall_batches}, {"inside_anchors", inside_anchors},
                  {"idle_obstacles", idle_obstacles}};
   std::ostringstream hist;
   hist << "muscle,run,algorithm,gradient,start,iteration,cost_mm2,fevals,time_s\n";
@@ -165,8 +171,9 @@ int run(int argc, char** argv) {
       std::printf("%-10s wrap object %s: in contact at none of the %zu calibration configurations (engine, initial "
                   "model): not calibrated, kept as in the model (--idle-obstacles keep to calibrate it)\n",
                   name.c_str(), w.c_str(), targets.motion.rows());
-    const cal::MuscleProblem prob =
+    cal::MuscleProblem prob =
         sinew::app::calib::makeProblem(path, chain, targets, noise_rel, noise_abs, seed * 977 + mi);
+    prob.smoothing.inside_anchor_unwraps = inside_anchors == "unwrap";
     const auto ms = cal::calibrateMultiStart(prob, mo);
     total_wall += ms.time_s;
     total_cpu += ms.cpu_time_s;
@@ -183,7 +190,7 @@ int run(int argc, char** argv) {
     for (int i = 0; i < path.dim; ++i) params[path.param_names[i]] = ms.best.p[i];
     j["parameters"] = params;
     if (path.has_reference) {
-      cal::Smoothing hard;
+      cal::Smoothing hard = prob.smoothing;
       hard.smooth = false;
       j["reference_cost_mm2"] = cal::costJ(prob, path.p_reference, hard);
     }
@@ -273,7 +280,7 @@ int run(int argc, char** argv) {
   writeText(fs::path(out_dir) / "summary.md", md.str());
   writeText(fs::path(out_dir) / "cost_history.csv", hist.str());
   sinew::app::calib::writeMomentArmsCsv(out_dir, model, chain, calibrated, targets, vtargets.get(), noise_rel, noise_abs,
-                                        seed, osim.string());  // per-configuration values (report charts)
+                                        seed, osim.string(), inside_anchors == "unwrap");  // per-configuration values (report charts)
   std::printf("wrote %s\n", sinew::app::calib::writeCalibrationReport(out_dir).c_str());  // apps/calibrate_report.hpp
   return 0;
 }

@@ -60,6 +60,10 @@ int run(int argc, char** argv) {
   app.add_option("--reactions-on", on, "child|parent")->check(CLI::IsMember({"child", "parent"}));
   app.add_option("--reactions-in", in, "ground|child|parent")->check(CLI::IsMember({"ground", "child", "parent"}));
   app.add_flag("--json", as_json, "print the summary as JSON on stdout");
+  bool opensim_cylinders = false;
+  app.add_flag("--opensim-cylinders", opensim_cylinders,
+               "WrapCylinder as OpenSim: one-sided by its quadrant, finite by its length (default: quadrant = start "
+               "hint, infinite; smooth lengths)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -76,6 +80,7 @@ int run(int argc, char** argv) {
   opt.passive = passive == "on";
   opt.exponent = exponent;
   opt.run_static_optimization = !no_so;
+  opt.opensim_cylinders = opensim_cylinders;
   if (!(exponent >= 1)) throw std::invalid_argument("--exponent: expected p >= 1");
   opt.reactions.clear();
   const auto on_v = on == "child" ? sinew::engine::ReactionBody::Child : sinew::engine::ReactionBody::Parent;
@@ -104,6 +109,9 @@ int run(int argc, char** argv) {
          (degrees ? "degrees (.mot)" : "radians (.sto)") + " (override with --in-degrees yes|no)");
   }
 
+  note(std::string("wrap cylinders: ") +
+       (opensim_cylinders ? "OpenSim's one-sided quadrant and finite length (--opensim-cylinders)"
+                          : "quadrant as a start hint, infinite (default; --opensim-cylinders for OpenSim's rule)"));
   const auto r = sinew::engine::runPipeline(model, motion, degrees, opt);
 
   // Summary.
@@ -113,6 +121,7 @@ int run(int argc, char** argv) {
   s["frames"] = r.frames;
   s["lowpass_hz"] = r.lowpass_hz ? json(*r.lowpass_hz) : json("none");
   s["in_degrees"] = degrees;
+  s["opensim_cylinders"] = opensim_cylinders;
   s["static_optimization"] = {{"ran", r.so_ran},
                               {"criterion", criterion},
                               {"failed_frames", r.so_failure_times},

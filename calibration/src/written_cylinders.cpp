@@ -12,7 +12,7 @@ std::vector<WrittenCylinder> writtenCylinders(const MuscleProblem& prob, const E
   std::vector<WrittenCylinder> out(mp.cylinders.size());
   std::vector<Eigen::Vector2d> mid_sum(mp.cylinders.size(), Eigen::Vector2d::Zero());
   std::vector<double> max_z(mp.cylinders.size(), 0.0);
-  Smoothing hard;
+  Smoothing hard = prob.smoothing;
   hard.smooth = false;
   // A wrap arc runs counter-clockwise from Q to T, less than half a turn (s > 0,
   // Eq. 9): its middle is along Q_xy + T_xy.

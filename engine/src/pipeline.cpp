@@ -43,7 +43,9 @@ PipelineResult runPipeline(const models::Model& model, const models::Storage& mo
   r.model_name = model.name;
   r.lowpass_hz = opt.lowpass_hz;
 
-  Engine e(model);
+  EngineOptions eo;
+  eo.one_sided_cylinders = eo.finite_cylinders = opt.opensim_cylinders;
+  Engine e(model, eo);
   const int nc = e.numCoordinates(), nm = e.numMuscles();
   r.assignments = e.wrapAssignments();
   r.warnings = model.warnings;

@@ -319,19 +319,19 @@ TEST(ObstacleSet, NonSmoothAnchorInsideCylinderMeansNoWrap) {
   // Cylinder R = 10 mm about z; P inside (5 mm from the axis), S outside on the
   // far side, so a wrap from the pushed-out P would be long. OpenSim and the
   // engine skip a wrap with an end point inside: the non-smooth method must too
-  // (straight P -> S, weight 0), unless inside_anchor_unwraps is off (P pushed to
-  // the surface, Eqs. 5-7 with a hard step, and the path wraps).
+  // with inside_anchor_unwraps (straight P -> S, weight 0); by default (Chen2025)
+  // P is pushed to the surface (Eqs. 5-7 with a hard step) and the path wraps.
   const double R = 0.01;
   const cal::V3<double> P(0.005, 0.0, 0.0), S(-0.05, -0.001, 0.02);
   cal::Smoothing sm = hard();
+  sm.inside_anchor_unwraps = true;
   const auto W = cal::detail::wrapCylinder<double>(P, S, R, sm);
   EXPECT_EQ(W.weight, 0.0);
   EXPECT_EQ(W.arc, 0.0);
   EXPECT_EQ((W.P - P).norm(), 0.0);   // not pushed
   EXPECT_EQ((W.Tp - P).norm(), 0.0);  // the straight line starts at P itself
   EXPECT_EQ((W.Q - S).norm(), 0.0);
-  sm.inside_anchor_unwraps = false;
-  const auto Wp = cal::detail::wrapCylinder<double>(P, S, R, sm);
+  const auto Wp = cal::detail::wrapCylinder<double>(P, S, R, hard());
   EXPECT_NEAR(Wp.P.head<2>().norm(), R, 1e-12);  // pushed to the surface
   // The smooth method keeps pushing (its gradient must stay continuous).
   const auto Ws = cal::detail::wrapCylinder<double>(P, S, R, cal::Smoothing{});

@@ -40,14 +40,15 @@ double maxChange(const ceres::Jet<double, N>& a, const ceres::Jet<double, N>& b)
 /// Settings of the soft functions. Lengths are in metres inside the path code.
 struct Smoothing {
   bool smooth = true;  ///< false: the non-smooth obstacle-set method (Chen2025 Fig. 1 middle)
-  /// Non-smooth only: an anchor inside a cylinder means no wrap on that segment
-  /// (straight line between the anchors as given), as OpenSim's WrapCylinder and
-  /// the engine do (they skip a wrap with an end point inside). false: the anchor
-  /// is pushed to the surface (Eqs. 5-7 with a hard step), which a calibrated
-  /// model can exploit but no OpenSim model reproduces (measured on arm26 seed 1:
-  /// BRA's calibrated cylinder, R = 119 mm, held both anchors inside at 25 of 25
-  /// validation configurations, 17.3 mm from the engine).
-  bool inside_anchor_unwraps = true;
+  /// Non-smooth only (`sinew calibrate --inside-anchors unwrap`): an anchor
+  /// inside a cylinder means no wrap on that segment (straight line between the
+  /// anchors as given), as OpenSim's WrapCylinder and the engine do (they skip a
+  /// wrap with an end point inside). false (default, Chen2025): the anchor is
+  /// pushed to the surface (Eqs. 5-7 with a hard step), which a calibrated model
+  /// can exploit but no OpenSim model reproduces (measured on arm26 seed 1: BRA's
+  /// calibrated cylinder, R = 119 mm, held an anchor inside at 25 of 25 validation
+  /// configurations, 17.3 mm from the engine).
+  bool inside_anchor_unwraps = false;
   /// Chen2025 Eq. (8): "the input can be magnified to steepen the transition".
   /// d_P (Eq. 7) and s (Eq. 9) are areas [m^2]; the gain 1e6 makes the step act on
   /// mm^2, the paper's units: |x| = 10 mm^2 is already 1 - 2e-9 of the way.

@@ -23,6 +23,9 @@ struct PipelineOptions {
   double exponent = 2;                      ///< SO activation exponent
   std::vector<models::CoordinateActuator> reserves;
   std::vector<ReactionRequest> reactions{{"all", ReactionBody::Child, ReactionFrame::Ground}};
+  /// OpenSim's one-sided (quadrant) and finite WrapCylinder (EngineOptions); off:
+  /// quadrant as a start hint, infinite cylinders (smooth lengths).
+  bool opensim_cylinders = false;
 };
 
 struct PipelineTiming {
