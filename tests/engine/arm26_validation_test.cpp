@@ -271,6 +271,18 @@ TEST(Arm26Validation, ResetWarmStartsMakesAFrameIndependentOfTheLastOne) {
   EXPECT_EQ(compared, 4 * 2 * fresh.numMuscles());
 }
 
+namespace {
+// arm26's two coordinates and TRIlong in an engine (tri = -1 if missing).
+struct TrilongIndices {
+  int shoulder, elbow, tri = -1;
+  explicit TrilongIndices(const engine::Engine& e)
+      : shoulder(e.assembly().findCoordinate("r_shoulder_elev")), elbow(e.assembly().findCoordinate("r_elbow_flex")) {
+    for (int i = 0; i < e.numMuscles(); ++i)
+      if (e.muscleNames()[i] == "TRIlong") tri = i;
+  }
+};
+}  // namespace
+
 TEST(Arm26Validation, OneSidedTrilongglenWrapsOnItsQuadrantSideOnly) {
   // EngineOptions::one_sided_cylinders. TRIlongglen (radius 3 mm, quadrant x) at shoulder 1.9..2.4 rad, elbow 2.1,
   // each configuration solved cold: the straight line passes within 1 mm of the
@@ -282,11 +294,8 @@ TEST(Arm26Validation, OneSidedTrilongglenWrapsOnItsQuadrantSideOnly) {
   engine::EngineOptions options;
   options.one_sided_cylinders = true;
   engine::Engine e(model, options);
-  const int shoulder = e.assembly().findCoordinate("r_shoulder_elev");
-  const int elbow = e.assembly().findCoordinate("r_elbow_flex");
-  int tri = -1;
-  for (int i = 0; i < e.numMuscles(); ++i)
-    if (e.muscleNames()[i] == "TRIlong") tri = i;
+  const TrilongIndices ix(e);
+  const int shoulder = ix.shoulder, elbow = ix.elbow, tri = ix.tri;
   ASSERT_GE(tri, 0);
   const int n = 40;
   std::vector<double> r;
@@ -319,11 +328,8 @@ TEST(Arm26Validation, OneSidedRuleMakesTrilongLengthJumpAsOpenSimDoes) {
     engine::EngineOptions options;
     options.one_sided_cylinders = one_sided;
     engine::Engine e(model, options);
-    const int shoulder = e.assembly().findCoordinate("r_shoulder_elev");
-    const int elbow = e.assembly().findCoordinate("r_elbow_flex");
-    int tri = -1;
-    for (int i = 0; i < e.numMuscles(); ++i)
-      if (e.muscleNames()[i] == "TRIlong") tri = i;
+    const TrilongIndices ix(e);
+    const int shoulder = ix.shoulder, elbow = ix.elbow, tri = ix.tri;
     Eigen::VectorXd q = Eigen::VectorXd::Zero(e.numCoordinates()), u = q;
     const int n = 200;
     const double h = 0.5 / n;
