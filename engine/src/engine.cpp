@@ -1,9 +1,9 @@
 // Engine: assembly + muscle paths + muscle force element + per-frame kinematics.
-#include <limits>
 #include <sinew/engine/engine.hpp>
 #include <sinew/engine/errors.hpp>
 
 #include <cmath>
+#include <limits>
 
 namespace sinew::engine {
 

@@ -51,6 +51,35 @@ std::string wrongWay(const MusclePathDef& def, const SegmentDef& seg, const std:
   return out;
 }
 
+// Solves `prob` again after a one-sided cylinder wound the wrong way: first the
+// forced (one-sided) obstacles alone, cold from OpenSim's side (their hints), then
+// the whole segment warm from there (the other obstacles touch down as the
+// straight line penetrates them). `warm` receives the final warm start.
+wrapping::PathSolution solveOneSidedFirst(const wrapping::PathProblem& prob, wrapping::WarmStart& warm,
+                                          PathSolverFn solver, const wrapping::SolverOptions& options) {
+  wrapping::PathProblem only = prob;
+  only.obstacles.clear();
+  std::vector<size_t> where;
+  for (size_t j = 0; j < prob.obstacles.size(); ++j)
+    if (prob.obstacles[j].forced) {
+      only.obstacles.push_back(prob.obstacles[j]);
+      where.push_back(j);
+    }
+  wrapping::WarmStart first;
+  const wrapping::PathSolution alone = solver(only, first, options);
+  warm.geodesics.assign(prob.obstacles.size(), wrapping::GeodesicParams{});
+  warm.in_contact.assign(prob.obstacles.size(), false);
+  if (first.valid)
+    for (size_t j = 0; j < where.size(); ++j) {
+      warm.geodesics[where[j]] = first.geodesics[j];
+      warm.in_contact[where[j]] = first.in_contact[j];
+    }
+  warm.valid = first.valid;
+  wrapping::PathSolution sol = solver(prob, warm, options);
+  sol.iterations += alone.iterations;
+  return sol;
+}
+
 }  // namespace
 
 std::string WrapAssignment::describe() const {
@@ -326,34 +355,11 @@ void solveMusclePath(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::S
       if (n_used == 0) break;
       sol = solver(prob, ps.warm[k], path_options);
       // A one-sided cylinder wound the other way round (a warm start, or Newton
-      // from the hint converging to the other side's wrap): solved again cold,
-      // from the hints, once.
+      // from the hint converging to the other side's wrap): solved again, once.
       if (attempt == 0 && sol.status == wrapping::SolveStatus::Converged && !wrongWay(def, seg, used, prob, sol).empty()) {
-        // First the one-sided cylinders alone, cold from OpenSim's side; then the
-        // whole segment warm from there (the other obstacles touch down as the
-        // straight line penetrates them).
         const int it = sol.iterations;
-        wrapping::PathProblem only = prob;
-        only.obstacles.clear();
-        std::vector<size_t> where;
-        for (size_t j = 0; j < prob.obstacles.size(); ++j)
-          if (prob.obstacles[j].forced) {
-            only.obstacles.push_back(prob.obstacles[j]);
-            where.push_back(j);
-          }
-        wrapping::WarmStart first;
-        const wrapping::PathSolution alone = solver(only, first, path_options);
-        wrapping::WarmStart& w = ps.warm[k];
-        w.geodesics.assign(prob.obstacles.size(), wrapping::GeodesicParams{});
-        w.in_contact.assign(prob.obstacles.size(), false);
-        if (first.valid)
-          for (size_t j = 0; j < where.size(); ++j) {
-            w.geodesics[where[j]] = first.geodesics[j];
-            w.in_contact[where[j]] = first.in_contact[j];
-          }
-        w.valid = first.valid;
-        sol = solver(prob, w, path_options);
-        sol.iterations += it + alone.iterations;
+        sol = solveOneSidedFirst(prob, ps.warm[k], solver, path_options);
+        sol.iterations += it;
         const std::string still = wrongWay(def, seg, used, prob, sol);
         if (!still.empty()) ps.message += "segment " + std::to_string(k + 1) + ": " + still + "; ";
       }

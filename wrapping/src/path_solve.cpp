@@ -85,13 +85,8 @@ void storeActive(WarmStart& warm, const Workspace& ws) {
 // Where a contact on a forced obstacle (Obstacle::forced) starts: at its hint (the
 // caller's point on the wanted side, e.g. the middle of OpenSim's wrap; projected
 // onto the surface by makeContactGeodesic); without a hint, at c, the point of the
-// segment A -> B nearest the obstacle.
-Eigen::Vector3d forcedAnchor(const Obstacle& o, const Eigen::Vector3d& A, const Eigen::Vector3d& B,
-                             const Eigen::Vector3d& c) {
-  (void)A;
-  (void)B;
-  return o.hint_G ? *o.hint_G : c;
-}
+// segment between its neighbours nearest the obstacle.
+Eigen::Vector3d forcedAnchor(const Obstacle& o, const Eigen::Vector3d& c) { return o.hint_G ? *o.hint_G : c; }
 
 // Cold start from the straight line O -> I: every obstacle the line penetrates is
 // in contact, centred at its hint (fixes the wrap side) or else at the point of the
@@ -107,7 +102,7 @@ void coldStart(const PathProblem& pb, WarmStart& warm, double tol, bool use_hint
     const Eigen::Vector3d c = detail::deepestPoint(pb.obstacles[i], pb.origin_G, pb.insertion_G, d);
     if (pb.obstacles[i].forced && (use_hints || !(d < -tol))) {
       warm.in_contact[i] = true;
-      anchor[i] = use_hints ? forcedAnchor(pb.obstacles[i], pb.origin_G, pb.insertion_G, c) : c;
+      anchor[i] = use_hints ? forcedAnchor(pb.obstacles[i], c) : c;
     } else if (d < -tol) {
       warm.in_contact[i] = true;
       anchor[i] = c;
@@ -336,7 +331,7 @@ PathSolution solvePathUnguarded(const PathProblem& pb, WarmStart& warm, const So
           const Eigen::Vector3d c = detail::deepestPoint(pb.obstacles[i], A, B, d);
           const bool force = pb.obstacles[i].forced && !unforced[i];
           if (d < -tol_len || force) {
-            const Eigen::Vector3d anchor = force                                  ? forcedAnchor(pb.obstacles[i], A, B, c)
+            const Eigen::Vector3d anchor = force                                  ? forcedAnchor(pb.obstacles[i], c)
                                            : (cold && pb.obstacles[i].hint_G) ? *pb.obstacles[i].hint_G
                                                                               : c;
             warm.geodesics[i] = detail::makeContactGeodesic(pb.obstacles[i], A, B, anchor);
@@ -443,7 +438,7 @@ PathSolution solvePathUnguarded(const PathProblem& pb, WarmStart& warm, const So
           double d = 0;
           const Eigen::Vector3d c = detail::deepestPoint(pb.obstacles[bi], A, B, d);
           if (pb.obstacles[bi].forced && !unforced[bi]) {
-            warm.geodesics[bi] = detail::makeContactGeodesic(pb.obstacles[bi], A, B, forcedAnchor(pb.obstacles[bi], A, B, c));
+            warm.geodesics[bi] = detail::makeContactGeodesic(pb.obstacles[bi], A, B, forcedAnchor(pb.obstacles[bi], c));
             appendMessage(msg, why + " at " + who + ": forced contact re-initialised on its hint's side");
           } else if (d < -tol_len) {
             warm.geodesics[bi] = detail::makeContactGeodesic(pb.obstacles[bi], A, B, c);

@@ -32,6 +32,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace sinew::calibration {
 
@@ -294,9 +295,10 @@ V3<T> solveTwoCylinders(const TwoCylinders<T>& g, const Smoothing& sm, CylinderW
 
 /// Moment arms r (size mp.coordinates.size(), [m]) and length [m] of one muscle
 /// path at one configuration, for parameters p (optimizer units, MusclePath).
+/// `wraps` (optional, size mp.cylinders.size()): each cylinder's wrap, in its frame.
 template <class T>
 void evalPath(const MusclePath& mp, const Chain& chain, const ChainPose& pose, const T* p, const Smoothing& sm, T* r,
-              T* length) {
+              T* length, std::vector<detail::CylinderWrap<T>>* wraps = nullptr) {
   const size_t nc = mp.coordinates.size();
   for (size_t k = 0; k < nc; ++k) r[k] = T(0);
   T L(0);
@@ -330,6 +332,7 @@ void evalPath(const MusclePath& mp, const Chain& chain, const ChainPose& pose, c
     const T rad1 = p[c1.param] * T(1e-3);
     if (sd.cylinders.size() == 1) {
       const auto W = detail::wrapCylinder<T>(R1.transpose() * (P - o1), R1.transpose() * (S - o1), rad1, sm);
+      if (wraps) (*wraps)[static_cast<size_t>(sd.cylinders[0])] = W;
       piece(A.body, R1 * W.P + o1, c1.body, R1 * W.Q + o1);   // Eq. (13), first term
       piece(c1.body, R1 * W.Tp + o1, B.body, R1 * W.S + o1);  // Eq. (13), second term
       L += W.arc;
@@ -344,6 +347,10 @@ void evalPath(const MusclePath& mp, const Chain& chain, const ChainPose& pose, c
     detail::CylinderWrap<T> W1, W2;
     const detail::TwoCylinders<T> g{R1, R2, o1, o2, rad1, rad2, P, S};
     const V3<T> Y1 = detail::solveTwoCylinders<T>(g, sm, W1, W2);
+    if (wraps) {
+      (*wraps)[static_cast<size_t>(sd.cylinders[0])] = W1;
+      (*wraps)[static_cast<size_t>(sd.cylinders[1])] = W2;
+    }
     piece(A.body, R1 * W1.P + o1, c1.body, R1 * W1.Q + o1);
     piece(c1.body, R1 * W1.Tp + o1, c2.body, Y1);
     piece(c2.body, R2 * W2.Tp + o2, B.body, R2 * W2.S + o2);
