@@ -345,11 +345,18 @@ nlohmann::json writeCalibratedOsimChoosingSides(
     if (!wraps || !one.count(m)) continue;
     const bool pick = one.at(m) <= two.at(m) + 1e-9;  // a tie keeps the obstacle set's one-sided wrap
     for (auto& c : cm.cylinders) c.one_sided = pick;
+    int agree = 0, configs = 0;
+    for (const auto& c : cm.cylinders) {
+      agree += c.quadrant_agrees;
+      configs += c.configurations;
+    }
     out[m] = {{"quadrant", pick ? "x" : "all"}, {"engine_calibration_mm_one_sided", one.at(m)},
-              {"engine_calibration_mm_two_sided", two.at(m)}};
+              {"engine_calibration_mm_two_sided", two.at(m)}, {"quadrant_rule_agrees", agree},
+              {"quadrant_rule_configurations", configs}};
     std::printf("%-10s written cylinders: quadrant %s (engine at the calibration configurations: one-sided %.3g mm, "
-                "two-sided %.3g mm, summed over its moment arms)\n",
-                m.c_str(), pick ? "x, one-sided" : "all, two-sided", one.at(m), two.at(m));
+                "two-sided %.3g mm, summed over its moment arms; OpenSim's one-sided rule decides as the obstacle "
+                "set at %d of %d cylinder configurations)\n",
+                m.c_str(), pick ? "x, one-sided" : "all, two-sided", one.at(m), two.at(m), agree, configs);
   }
   calibration::writeCalibratedOsim(model_file, calibrated, body_names, osim.string());
   return out;

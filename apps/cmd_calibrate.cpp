@@ -68,9 +68,19 @@ int run(int argc, char** argv) {
   app.add_option("--jobs", jobs, "parallel threads")->capture_default_str();
   std::string inside_anchors = "push";
   app.add_option("--inside-anchors", inside_anchors,
-                 "non-smooth method (validation, ranking), anchor inside a cylinder: push (Chen2025 Eqs. 5-7: onto "
-                 "the surface) or unwrap (no wrap, as OpenSim and the engine)")
-      ->check(CLI::IsMember({"push", "unwrap"}))
+                 "anchor inside a cylinder: push (Chen2025 Eqs. 5-7: onto the surface), unwrap (non-smooth "
+                 "method, i.e. validation and ranking: no wrap, as OpenSim and the engine) or keep-out (unwrap, and "
+                 "the fit adds a penalty on anchors closer than --anchor-clearance to a cylinder's axis + R)")
+      ->check(CLI::IsMember({"push", "unwrap", "keep-out"}))
+      ->capture_default_str();
+  double clearance_mm = 1.0, clearance_weight = 10.0;
+  app.add_option("--anchor-clearance", clearance_mm,
+                 "--inside-anchors keep-out: clearance c [mm]; residual w max(0, R + c - rho) per anchor, cylinder "
+                 "and calibration configuration")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--clearance-weight", clearance_weight, "--inside-anchors keep-out: weight w of that residual")
+      ->check(CLI::PositiveNumber)
       ->capture_default_str();
   app.add_option("--stall-batches", stall_batches,
                  "stage 3 stops after this many batches of starts without a 1 % gain (ours; 0: run until "
@@ -146,7 +156,16 @@ int run(int argc, char** argv) {
                  {"noise", {{"relative", noise_rel}, {"absolute_mm", noise_abs}}}, {"algorithm", algorithm},
                  {"gradient", gradient}, {"jobs", jobs}, {"seed", seed}, {"threshold_mm2", threshold},
                  {"stall_batches", stall_batches}, {"inside_anchors", inside_anchors},
+                 {"anchor_clearance_mm", inside_anchors == "keep-out" ? clearance_mm : 0.0},
+                 {"clearance_weight", clearance_weight},
                  {"idle_obstacles", idle_obstacles}};
+  if (inside_anchors == "keep-out")
+    std::printf("inside anchors: keep-out (clearance %.3g mm, weight %.3g; validation and ranking unwrap)\n",
+                clearance_mm, clearance_weight);
+  else
+    std::printf("inside anchors: %s%s\n", inside_anchors.c_str(),
+                inside_anchors == "push" ? " (Chen2025 Eqs. 5-7; --inside-anchors unwrap|keep-out for OpenSim's rule)"
+                                         : " (validation and ranking)");
   std::ostringstream hist;
   hist << "muscle,run,algorithm,gradient,start,iteration,cost_mm2,fevals,time_s\n";
   std::vector<std::unique_ptr<cal::MusclePath>> paths;
@@ -173,7 +192,11 @@ int run(int argc, char** argv) {
                   name.c_str(), w.c_str(), targets.motion.rows());
     cal::MuscleProblem prob =
         sinew::app::calib::makeProblem(path, chain, targets, noise_rel, noise_abs, seed * 977 + mi);
-    prob.smoothing.inside_anchor_unwraps = inside_anchors == "unwrap";
+    prob.smoothing.inside_anchor_unwraps = inside_anchors != "push";
+    if (inside_anchors == "keep-out") {
+      prob.anchor_clearance_mm = clearance_mm;
+      prob.clearance_weight = clearance_weight;
+    }
     const auto ms = cal::calibrateMultiStart(prob, mo);
     total_wall += ms.time_s;
     total_cpu += ms.cpu_time_s;
@@ -199,7 +222,8 @@ int run(int argc, char** argv) {
            << r.cost << "," << r.fevals << "," << r.time_s << "\n";
     std::string vtxt = "-";
     if (vtargets) {
-      const cal::MuscleProblem vp = sinew::app::calib::makeProblem(path, chain, *vtargets, 0, 0, 0);
+      cal::MuscleProblem vp = sinew::app::calib::makeProblem(path, chain, *vtargets, 0, 0, 0);
+      vp.smoothing = prob.smoothing;  // the same inside-anchor rule as the fit's ranking
       const cal::ValidationResult v = cal::validate(vp, ms.best.p);  // Eq. (17)
       json vj = json::object();
       std::ostringstream vs;
@@ -280,7 +304,7 @@ int run(int argc, char** argv) {
   writeText(fs::path(out_dir) / "summary.md", md.str());
   writeText(fs::path(out_dir) / "cost_history.csv", hist.str());
   sinew::app::calib::writeMomentArmsCsv(out_dir, model, chain, calibrated, targets, vtargets.get(), noise_rel, noise_abs,
-                                        seed, osim.string(), inside_anchors == "unwrap");  // per-configuration values (report charts)
+                                        seed, osim.string(), inside_anchors != "push");  // per-configuration values (report charts)
   std::printf("wrote %s\n", sinew::app::calib::writeCalibrationReport(out_dir).c_str());  // apps/calibrate_report.hpp
   return 0;
 }

@@ -162,6 +162,17 @@ Eigen::VectorXd evalLengths(const MuscleProblem& prob, const Eigen::VectorXd& p,
   return out;
 }
 
+Eigen::MatrixXd evalClearance(const MuscleProblem& prob, const Eigen::VectorXd& p, double c, double w) {
+  const int m = clearanceCount(*prob.path);
+  Eigen::MatrixXd out(static_cast<Eigen::Index>(prob.poses.size()), m);
+  std::vector<double> row(static_cast<size_t>(m));
+  for (size_t n = 0; n < prob.poses.size(); ++n) {
+    clearanceResiduals<double>(*prob.path, prob.poses[n], p.data(), c, w, row.data());
+    for (int i = 0; i < m; ++i) out(static_cast<Eigen::Index>(n), i) = row[static_cast<size_t>(i)];
+  }
+  return out;
+}
+
 double costJ(const MuscleProblem& prob, const Eigen::VectorXd& p, const Smoothing& sm) {
   const Eigen::MatrixXd r = evalMomentArmsMm(prob, p, sm);
   return (r - prob.target_mm).squaredNorm();  // Eq. (1)

@@ -1,7 +1,9 @@
 // One local least-squares solve with Ceres (see calibrate.hpp).
 #include <sinew/calibration/calibrate.hpp>
+#include <sinew/calibration/obstacle_set.hpp>
 
 #include <ceres/ceres.h>
+#include <ceres/dynamic_autodiff_cost_function.h>
 #include <ceres/dynamic_numeric_diff_cost_function.h>
 
 #include "ceres_run.hpp"
@@ -51,6 +53,37 @@ struct NumericFunctor {
   }
 };
 
+// Anchor clearance (MuscleProblem::anchor_clearance_mm): N x clearanceCount
+// residuals, exact derivatives by Ceres' dynamic autodiff (Jets of our path
+// code) or forward differences, as the moment arms.
+struct ClearanceFunctor {
+  const MuscleProblem* prob;
+  template <class T>
+  bool operator()(T const* const* params, T* res) const {
+    const int m = clearanceCount(*prob->path);
+    for (size_t n = 0; n < prob->poses.size(); ++n)
+      clearanceResiduals<T>(*prob->path, prob->poses[n], params[0], prob->anchor_clearance_mm, prob->clearance_weight,
+                            res + n * static_cast<size_t>(m));
+    return true;
+  }
+};
+
+void addClearance(ceres::Problem& problem, const MuscleProblem& prob, double* p, Gradient gradient) {
+  const int m = clearanceCount(*prob.path) * static_cast<int>(prob.poses.size());
+  if (prob.anchor_clearance_mm <= 0 || m == 0) return;
+  if (gradient == Gradient::Analytic) {
+    auto* c = new ceres::DynamicAutoDiffCostFunction<ClearanceFunctor, 6>(new ClearanceFunctor{&prob});
+    c->AddParameterBlock(prob.path->dim);
+    c->SetNumResiduals(m);
+    problem.AddResidualBlock(c, nullptr, p);
+  } else {
+    auto* c = new ceres::DynamicNumericDiffCostFunction<ClearanceFunctor, ceres::FORWARD>(new ClearanceFunctor{&prob});
+    c->AddParameterBlock(prob.path->dim);
+    c->SetNumResiduals(m);
+    problem.AddResidualBlock(c, nullptr, p);
+  }
+}
+
 }  // namespace
 
 const char* toString(Algorithm a) { return a == Algorithm::LevenbergMarquardt ? "levenberg-marquardt" : "dogleg"; }
@@ -83,6 +116,7 @@ SolveResult solveFrom(const MuscleProblem& prob, const Eigen::VectorXd& p0, cons
     cost = nd;
   }
   problem.AddResidualBlock(cost, nullptr, out.p.data());
+  addClearance(problem, prob, out.p.data(), opt.gradient);
   const ceres::Solver::Summary summary =
       detail::runTrustRegion(problem, out.p.data(), mp.dim, mp.lower.data(), mp.upper.data(), opt, &count, out);
   if (summary.termination_type == ceres::FAILURE || !std::isfinite(out.cost))

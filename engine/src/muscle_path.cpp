@@ -2,7 +2,7 @@
 // per-frame path solve / kinematics / force application. See muscle_path.hpp.
 #include <sinew/engine/errors.hpp>
 #include <sinew/engine/muscle_path.hpp>
-#include <sinew/engine/opensim_cylinder.hpp>
+#include <sinew/wrapping/opensim_cylinder.hpp>
 #include <sinew/wrapping/surfaces_shapes.hpp>
 
 #include <algorithm>
@@ -11,6 +11,12 @@
 #include <sstream>
 
 namespace sinew::engine {
+
+using wrapping::CylinderWrapSide;
+using wrapping::offFiniteCylinder;
+using wrapping::openSimConstrainedCylinderWraps;
+using wrapping::openSimCylinderWrapSide;
+using wrapping::windingSense;
 
 namespace {
 

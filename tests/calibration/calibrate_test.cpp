@@ -80,13 +80,16 @@ TEST(Calibrate, RecoversTricepsLateralisFromEngineTargets) {
   }
 }
 
-TEST(OsimOutput, CalibratedModelGivesTheCalibratedMomentArmsInTheEngine) {
+namespace {
+
+// The model's own path parameters of BRA and TRIlat (cylinder axes oriented for
+// the obstacle set) written as per-muscle cylinders: the engine must give the
+// obstacle-set moment arms back. one_sided: the cylinders are written as
+// writtenCylinders chooses (quadrant x, frame turned by gamma) and the engine
+// runs OpenSim's one-sided rule; otherwise quadrant "all" and the default engine.
+void checkWrittenModelInEngine(bool one_sided) {
   const Data held(8, 0.21);
   const auto tmp = std::filesystem::temp_directory_path() / ("sinew_calib_" + std::to_string(::getpid()) + ".osim");
-  // The model's own path parameters (cylinder axes oriented for the obstacle set)
-  // written as per-muscle cylinders: the engine must give the obstacle-set moment
-  // arms back. (A calibrated cylinder can use the obstacle set's one-sided wrap,
-  // which NGV does not have: see docs/calibration.md.)
   std::vector<cal::MusclePath> paths;
   paths.reserve(2);
   std::vector<cal::CalibratedMuscle> out;
@@ -101,14 +104,24 @@ TEST(OsimOutput, CalibratedModelGivesTheCalibratedMomentArmsInTheEngine) {
     flipped[i + 4] += M_PI;
     flipped[i + 5] = -flipped[i + 5];
     if (cal::costJ(prob, flipped, hard) < cal::costJ(prob, p, hard)) p = flipped;
-    out.push_back({&paths.back(), p, {}});
+    std::vector<cal::WrittenCylinder> written;
+    if (one_sided) {
+      written = cal::writtenCylinders(prob, p);
+      for (const auto& w : written) {
+        EXPECT_GT(w.wraps, 0) << m;
+        EXPECT_EQ(w.quadrant_agrees, w.configurations) << m << ": OpenSim's rule disagrees with the obstacle set";
+      }
+    }
+    out.push_back({&paths.back(), p, written});
     model_r.push_back(cal::evalMomentArmsMm(prob, p, hard));
   }
   cal::writeCalibratedOsim(kArm26, out, held.chain.bodyNames(), tmp.string());
   const sinew::models::Model cm = sinew::models::readOsim(tmp.string());
   std::filesystem::remove(tmp);
   ASSERT_NE(cm.findWrapObject("TRI_BRA"), nullptr);  // per-muscle cylinder
-  sinew::engine::Engine e(cm);
+  sinew::engine::EngineOptions eo;
+  eo.one_sided_cylinders = one_sided;
+  sinew::engine::Engine e(cm, eo);
   for (size_t k = 0; k < 2; ++k) {
     const int mi = muscleIndex(cm, paths[k].muscle);
     for (size_t i = 0; i < held.qs.size(); ++i) {
@@ -117,6 +130,14 @@ TEST(OsimOutput, CalibratedModelGivesTheCalibratedMomentArmsInTheEngine) {
       EXPECT_NEAR(r_engine, model_r[k](static_cast<Eigen::Index>(i), 0), 1e-3) << paths[k].muscle << " config " << i;
     }
   }
+}
+
+}  // namespace
+
+TEST(OsimOutput, CalibratedModelGivesTheCalibratedMomentArmsInTheEngine) { checkWrittenModelInEngine(false); }
+
+TEST(OsimOutput, OneSidedCalibratedModelGivesTheCalibratedMomentArmsInTheEngine) {
+  checkWrittenModelInEngine(true);
 }
 
 TEST(Calibrate, BadInputNamesTheMuscle) {

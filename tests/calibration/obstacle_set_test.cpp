@@ -193,12 +193,49 @@ TEST(ObstacleSet, SeparableBlocksAreIndependent) {
   }
 }
 
+namespace {
+
+// Compares each column of the exact Jacobian at p with the five-point central
+// difference (through the shared helper's finiteDifference) at the best of
+// several steps. Returns the number of columns that are not ~0.
+int checkJacobianColumns(const Fixture& f, const cal::MuscleProblem& prob, const Eigen::VectorXd& p,
+                         const std::string& what) {
+  int columns = 0;
+  const int nres = static_cast<int>(prob.poses.size() * f.path.coordinates.size());
+  Eigen::VectorXd res(nres);
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> jac(nres, f.path.dim);
+  cal::evalResiduals(prob, p.data(), res.data(), jac.data());
+  EXPECT_TRUE(jac.allFinite()) << what;
+  auto at = [&](int j, double d) {
+    Eigen::VectorXd q = p, out(nres);
+    q[j] += d;
+    cal::evalResiduals(prob, q.data(), out.data(), nullptr);
+    return out;
+  };
+  // (f(h) - f(-h)) / 2h of f = (8 r(h/2) - r(h)) / 3 is the five-point stencil of r.
+  auto five = [&](int j, double d) -> Eigen::VectorXd { return (8 * at(j, d / 2) - at(j, d)) / 3; };
+  std::vector<Eigen::MatrixXd> fds;
+  for (double h : {1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5})
+    fds.push_back(sinew::wrapping::testing::finiteDifference(five, f.path.dim, h));
+  for (int j = 0; j < f.path.dim; ++j) {
+    const double scale = 1.0 + jac.col(j).lpNorm<Eigen::Infinity>();
+    double best = 1e300;
+    for (const auto& fd : fds) best = std::min(best, (fd.col(j) - jac.col(j)).lpNorm<Eigen::Infinity>() / scale);
+    EXPECT_LT(best, 1e-6) << what << " column " << j << " (" << f.path.param_names[j] << ")";
+    if (jac.col(j).lpNorm<Eigen::Infinity>() > 1e-8) {
+      ++columns;
+      EXPECT_GT((at(j, 1e-3) - at(j, -1e-3)).lpNorm<Eigen::Infinity>(), 0.0) << "perturbation had no effect";
+    }
+  }
+  return columns;
+}
+
+}  // namespace
+
 TEST(ObstacleSet, ExactJacobianMatchesCentralDifferences) {
   // Random parameter sets put anchors next to cylinder surfaces, where the tangent
   // length sqrt(rho^2 - R^2) bends sharply, and the residuals carry ~1e-10 mm of
-  // rounding: no single difference step is clean everywhere. Each column is
-  // therefore compared with the five-point central difference (through the shared
-  // helper's finiteDifference) at the best of several steps.
+  // rounding: no single difference step is clean everywhere (checkJacobianColumns).
   int columns = 0;
   // Single-cylinder paths at the calibration's random initial points; paths with a
   // two-cylinder segment near their initial values (the two-cylinder sweep is a
@@ -214,32 +251,7 @@ TEST(ObstacleSet, ExactJacobianMatchesCentralDifferences) {
         p = f.path.p_initial;
         for (int i = 0; i < f.path.dim; ++i) p[i] += std::uniform_real_distribution<double>(-2, 2)(rng) * (i % 6 >= 4 ? 0.05 : 1.0);
       }
-      const int nres = static_cast<int>(f.prob.poses.size() * f.path.coordinates.size());
-      Eigen::VectorXd res(nres);
-      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> jac(nres, f.path.dim);
-      cal::evalResiduals(f.prob, p.data(), res.data(), jac.data());
-      ASSERT_TRUE(jac.allFinite()) << m;
-      auto at = [&](int j, double d) {
-        Eigen::VectorXd q = p, out(nres);
-        q[j] += d;
-        cal::evalResiduals(f.prob, q.data(), out.data(), nullptr);
-        return out;
-      };
-      // (f(h) - f(-h)) / 2h of f = (8 r(h/2) - r(h)) / 3 is the five-point stencil of r.
-      auto five = [&](int j, double d) -> Eigen::VectorXd { return (8 * at(j, d / 2) - at(j, d)) / 3; };
-      std::vector<Eigen::MatrixXd> fds;
-      for (double h : {1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5})
-        fds.push_back(sinew::wrapping::testing::finiteDifference(five, f.path.dim, h));
-      for (int j = 0; j < f.path.dim; ++j) {
-        const double scale = 1.0 + jac.col(j).lpNorm<Eigen::Infinity>();
-        double best = 1e300;
-        for (const auto& fd : fds) best = std::min(best, (fd.col(j) - jac.col(j)).lpNorm<Eigen::Infinity>() / scale);
-        EXPECT_LT(best, 1e-6) << m << " start " << s << " column " << j << " (" << f.path.param_names[j] << ")";
-        if (jac.col(j).lpNorm<Eigen::Infinity>() > 1e-8) {
-          ++columns;
-          EXPECT_GT((at(j, 1e-3) - at(j, -1e-3)).lpNorm<Eigen::Infinity>(), 0.0) << "perturbation had no effect";
-        }
-      }
+      columns += checkJacobianColumns(f, f.prob, p, std::string(m) + " start " + std::to_string(s));
     }
   }
   EXPECT_GT(columns, 100);  // not vacuous
@@ -333,9 +345,109 @@ TEST(ObstacleSet, NonSmoothAnchorInsideCylinderMeansNoWrap) {
   EXPECT_EQ((W.Q - S).norm(), 0.0);
   const auto Wp = cal::detail::wrapCylinder<double>(P, S, R, hard());
   EXPECT_NEAR(Wp.P.head<2>().norm(), R, 1e-12);  // pushed to the surface
-  // The smooth method keeps pushing (its gradient must stay continuous).
+  // The smooth method pushes by default (Chen2025) ...
   const auto Ws = cal::detail::wrapCylinder<double>(P, S, R, cal::Smoothing{});
   EXPECT_GT(Ws.P.head<2>().norm(), 0.9 * R);
+  EXPECT_GT(Ws.weight, 0.99);
+  // ... and with inside_anchor_unwraps switches the wrap off by the anchor's soft
+  // step instead: the straight line from P as given, as the non-smooth method.
+  cal::Smoothing su;
+  su.inside_anchor_unwraps = true;
+  const auto Wu = cal::detail::wrapCylinder<double>(P, S, R, su);
+  EXPECT_LT(Wu.weight, 1e-12);
+  EXPECT_LT(Wu.arc, 1e-12);
+  EXPECT_EQ((Wu.P - P).norm(), 0.0);
+  EXPECT_LT((Wu.Tp - P).norm(), 1e-12);
+  EXPECT_LT((Wu.Q - S).norm(), 1e-12);
+}
+
+TEST(ObstacleSet, SmoothUnwrapRuleEqualsPushWithAnchorsOutside) {
+  // Anchors 2 mm and more outside a 10 mm cylinder: the rule changes nothing
+  // (f(d) = 1 to double precision for d >= 40 mm^2).
+  const double R = 0.01;
+  cal::Smoothing su;
+  su.inside_anchor_unwraps = true;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> U(-0.06, 0.06);
+  int wrapped = 0;
+  for (int k = 0; k < 200; ++k) {
+    const cal::V3<double> P(U(rng), U(rng), U(rng)), S(U(rng), U(rng), U(rng));
+    if (P.head<2>().norm() < R + 0.002 || S.head<2>().norm() < R + 0.002) continue;
+    const auto Wd = cal::detail::wrapCylinder<double>(P, S, R, cal::Smoothing{});
+    const auto Wu = cal::detail::wrapCylinder<double>(P, S, R, su);
+    EXPECT_NEAR(Wu.weight, Wd.weight, 1e-12);
+    EXPECT_LT((Wu.Q - Wd.Q).norm(), 1e-12);
+    EXPECT_LT((Wu.Tp - Wd.Tp).norm(), 1e-12);
+    EXPECT_NEAR(Wu.arc, Wd.arc, 1e-12);
+    wrapped += Wd.weight > 0.5 ? 1 : 0;
+  }
+  EXPECT_GT(wrapped, 10);  // not vacuous
+}
+
+TEST(ObstacleSet, ExactJacobianWithUnwrapRuleMatchesCentralDifferences) {
+  // The smooth unwrap rule multiplies the switch by the anchors' soft steps: its
+  // Jets must stay exact (single and double cylinder paths).
+  int columns = 0;
+  for (auto [m, kind] : {std::pair{"BRA", cal::StructureKind::Modified}, std::pair{"TRIlong", cal::StructureKind::Original}}) {
+    Fixture f(m, kind, 6);
+    cal::MuscleProblem prob = f.prob;
+    prob.smoothing.inside_anchor_unwraps = true;
+    for (int s = 0; s < 2; ++s) {
+      Eigen::VectorXd p = f.path.cylinders.size() > 1 ? f.path.p_initial : cal::randomInitialPoint(f.path, f.chain, 11, s);
+      if (f.path.cylinders.size() > 1) p.array() += 0.5 * (s + 1);
+      columns += checkJacobianColumns(f, prob, p, std::string(m) + " unwrap start " + std::to_string(s));
+    }
+  }
+  EXPECT_GT(columns, 30);
+}
+
+TEST(ObstacleSet, ClearanceResidualsMeasureHowFarAnAnchorIsInside) {
+  // BRA (original structure: one cylinder, TRI): put the first anchor 0.3 R from
+  // the cylinder's axis at the first configuration; its residual is w (0.7 R + c),
+  // the other anchor's (well outside) 0.
+  Fixture f("BRA", cal::StructureKind::Original, 1);
+  ASSERT_EQ(cal::clearanceCount(f.path), 2);
+  Eigen::VectorXd p = f.path.p_reference;
+  const auto& cd = f.path.cylinders[0];
+  const cal::ChainPose& pose = f.prob.poses[0];
+  const cal::AnchorDef& a = f.path.anchors[static_cast<size_t>(f.path.segments[0].anchor_a)];
+  Eigen::Matrix3d R_GC;
+  Eigen::Vector3d o_GC;
+  cal::detail::cylinderFrame<double>(pose, cd, p.data(), R_GC, o_GC);
+  // Anchor a (body a.body) placed 0.3 R from the axis.
+  const Eigen::Vector3d inside = o_GC + 0.3e-3 * p[cd.param] * R_GC.col(0);
+  p.segment<3>(a.param) = 1e3 * (pose.R_GB[a.body].transpose() * (inside - pose.p_GB[a.body]));
+  const Eigen::MatrixXd r = cal::evalClearance(f.prob, p, 1.0, 10.0);
+  ASSERT_EQ(r.rows(), 1);
+  EXPECT_NEAR(r(0, 0), 10.0 * (0.7 * p[cd.param] + 1.0), 1e-6);
+  EXPECT_EQ(r(0, 1), 0.0);
+}
+
+TEST(ObstacleSet, ClearanceKeepsAnchorsOutsideInTheFit) {
+  // BRA, original structure, a start with its first anchor 0.3 R from the cylinder's axis
+  // at the first configuration: with anchor_clearance_mm the solve ends with every
+  // anchor outside every cylinder at every configuration (residual < w c).
+  Fixture f("BRA", cal::StructureKind::Original, 8);
+  Eigen::VectorXd p = f.path.p_reference;
+  const auto& cd = f.path.cylinders[0];
+  const cal::AnchorDef& a = f.path.anchors[static_cast<size_t>(f.path.segments[0].anchor_a)];
+  Eigen::Matrix3d R_GC;
+  Eigen::Vector3d o_GC;
+  cal::detail::cylinderFrame<double>(f.prob.poses[0], cd, p.data(), R_GC, o_GC);
+  const Eigen::Vector3d inside = o_GC + 0.3e-3 * p[cd.param] * R_GC.col(0);  // 0.3 R from the axis
+  p.segment<3>(a.param) = 1e3 * (f.prob.poses[0].R_GB[a.body].transpose() * (inside - f.prob.poses[0].p_GB[a.body]));
+  f.prob.anchor_clearance_mm = 1.0;
+  f.prob.clearance_weight = 10.0;
+  f.prob.smoothing.inside_anchor_unwraps = true;
+  ASSERT_GT(cal::evalClearance(f.prob, p, 1.0, 10.0).maxCoeff(), 10.0);  // starts inside
+  for (auto g : {cal::Gradient::Analytic, cal::Gradient::Numeric}) {
+    cal::SolveOptions so;
+    so.gradient = g;
+    so.bounds = false;  // the start itself is outside the +-30 mm anchor box
+    const cal::SolveResult r = cal::solveFrom(f.prob, p, so);
+    ASSERT_TRUE(std::isfinite(r.cost)) << cal::toString(g);
+    EXPECT_LT(cal::evalClearance(f.prob, r.p, 1.0, 10.0).maxCoeff(), 10.0) << cal::toString(g);
+  }
 }
 
 }  // namespace

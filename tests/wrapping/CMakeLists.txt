@@ -8,3 +8,4 @@ sinew_add_test(NAME wrapping_scene_json_test
 target_include_directories(wrapping_scene_json_test PRIVATE ${PROJECT_SOURCE_DIR}/apps)
 sinew_add_test(NAME wrapping_solver_exception_test SOURCES solver_exception_test.cpp LIBS sinew_wrapping)
 sinew_add_test(NAME wrapping_convex_release_test SOURCES convex_release_test.cpp LIBS sinew_wrapping)
+sinew_add_test(NAME wrapping_opensim_cylinder_test SOURCES opensim_cylinder_test.cpp LIBS sinew_wrapping)

@@ -28,6 +28,13 @@ struct MuscleProblem {
   std::vector<ChainPose> poses;   ///< N configurations
   Eigen::MatrixXd target_mm;      ///< N x path->coordinates.size() [mm]
   Smoothing smoothing;            ///< smooth for calibration
+  /// Ours (`--inside-anchors keep-out`): > 0 adds to Eq. (1) the residuals
+  /// clearance_weight max(0, R + c - rho) [mm] of every anchor of every cylinder
+  /// segment at every configuration (clearanceResiduals, obstacle_set.hpp), so
+  /// that the fit keeps the anchors at least c [mm] outside the cylinders. 0
+  /// (default): Chen2025's cost only.
+  double anchor_clearance_mm = 0;
+  double clearance_weight = 10;
 };
 
 /// Moment arms [mm] (N x ncoords) at p with the given smoothing.
@@ -37,6 +44,9 @@ Eigen::VectorXd evalLengths(const MuscleProblem& prob, const Eigen::VectorXd& p,
 /// Residuals r_model - r_target [mm] (N * ncoords, row n, column k at n * ncoords + k)
 /// and, if jac != nullptr, their exact Jacobian (row-major, (N ncoords) x dim) by Jets.
 void evalResiduals(const MuscleProblem& prob, const double* p, double* res, double* jac);
+/// Anchor-clearance residuals [mm] (N x clearanceCount, see MuscleProblem::
+/// anchor_clearance_mm) at p, with clearance c and weight w.
+Eigen::MatrixXd evalClearance(const MuscleProblem& prob, const Eigen::VectorXd& p, double c, double w);
 /// Eq. (1) [mm^2].
 double costJ(const MuscleProblem& prob, const Eigen::VectorXd& p, const Smoothing& sm);
 /// Eq. (1) per moment arm (path->coordinates order): sum_n of the squared residuals

@@ -103,12 +103,29 @@ CylinderWrap<T> wrapCylinder(const V3<T>& P_c, const V3<T>& S_c, const T& R, con
   const T zq = W.P[2] + dz * tp / total;
   const T zt = W.P[2] + dz * (tp + arc_xy) / total;
   W.weight = stepOf<T>(s, sm);                                         // Eq. (12) switch
+  if (sm.smooth && sm.inside_anchor_unwraps) {
+    // Ours: OpenSim's rule (no wrap with an anchor inside) made smooth. The wrap
+    // is switched by f(s) f(d_P) f(d_S) (Eqs. 7-9) and the segment ends at the
+    // anchors as given; Q, T still come from the pushed anchors, which equal the
+    // given ones wherever f(d) is not ~0.
+    W.weight = W.weight * stepOf<T>(P_c.template head<2>().squaredNorm() - R2, sm) *
+               stepOf<T>(S_c.template head<2>().squaredNorm() - R2, sm);
+    W.P = P_c;
+    W.S = S_c;
+  }
   const V3<T> Q(q[0], q[1], zq), Tt(t[0], t[1], zt);
   W.Q = W.S + (Q - W.S) * W.weight;                                     // Eq. (12)
   W.Tp = W.P + (Tt - W.P) * W.weight;
   const Eigen::Matrix<T, 2, 1> arc2(arc_xy, zt - zq);
   W.arc = W.weight * normOf<T, 2>(arc2, sm);
   return W;
+}
+
+/// Anchor a in G at parameters p (optimizer units: mm).
+template <class T>
+V3<T> anchorInG(const ChainPose& pose, const AnchorDef& a, const T* p) {
+  const V3<T> u(p[a.param] * T(1e-3), p[a.param + 1] * T(1e-3), p[a.param + 2] * T(1e-3));
+  return pose.R_GB[a.body].template cast<T>() * u + pose.p_GB[a.body].template cast<T>();
 }
 
 /// Cylinder frame c in G: R_GC = R_GB Rx(alpha) Ry(beta), origin R_GB c + p_GB.
@@ -313,10 +330,7 @@ void evalPath(const MusclePath& mp, const Chain& chain, const ChainPose& pose, c
       r[k] += (chain.partialVelocity<T>(pose, bA, A, c) - chain.partialVelocity<T>(pose, bB, B, c)).dot(e);
     }
   };
-  auto anchorG = [&](const AnchorDef& a) -> V3<T> {
-    const V3<T> u(p[a.param] * T(1e-3), p[a.param + 1] * T(1e-3), p[a.param + 2] * T(1e-3));
-    return pose.R_GB[a.body].template cast<T>() * u + pose.p_GB[a.body].template cast<T>();
-  };
+  auto anchorG = [&](const AnchorDef& a) -> V3<T> { return detail::anchorInG<T>(pose, a, p); };
   for (const auto& sd : mp.segments) {
     const AnchorDef& A = mp.anchors[sd.anchor_a];
     const AnchorDef& B = mp.anchors[sd.anchor_b];
@@ -357,6 +371,42 @@ void evalPath(const MusclePath& mp, const Chain& chain, const ChainPose& pose, c
     L += W1.arc + W2.arc;
   }
   if (length) *length = L;
+}
+
+/// Number of anchor-clearance residuals per configuration: two anchors for
+/// each cylinder of each wrapping segment (clearanceResiduals).
+inline int clearanceCount(const MusclePath& mp) {
+  int n = 0;
+  for (const auto& sd : mp.segments) n += 2 * static_cast<int>(sd.cylinders.size());
+  return n;
+}
+
+/// Ours, not Chen2025 (`sinew calibrate --inside-anchors keep-out`): residuals
+/// out[i] = w max(0, R + c - rho) [mm] for each anchor of each cylinder of each
+/// segment (clearanceCount of them), rho the anchor's distance from the
+/// cylinder's axis [mm], c the clearance [mm]. They are zero on every model
+/// whose anchors stay c outside its cylinders; added to Eq. (1) they keep the
+/// fit off the pushed-anchor branch of Eqs. (5)-(7), which OpenSim's
+/// WrapCylinder and the engine do not have (they skip such a wrap).
+template <class T>
+void clearanceResiduals(const MusclePath& mp, const ChainPose& pose, const T* p, double clearance_mm, double weight,
+                        T* out) {
+  using std::sqrt;
+  int i = 0;
+  for (const auto& sd : mp.segments) {
+    for (int ci : sd.cylinders) {
+      const CylinderDef& cd = mp.cylinders[static_cast<size_t>(ci)];
+      M3<T> R_GC;
+      V3<T> o_GC;
+      detail::cylinderFrame<T>(pose, cd, p, R_GC, o_GC);
+      for (int a : {sd.anchor_a, sd.anchor_b}) {
+        const V3<T> x = R_GC.transpose() * (detail::anchorInG<T>(pose, mp.anchors[static_cast<size_t>(a)], p) - o_GC);
+        const T rho = T(1e3) * sqrt(x.template head<2>().squaredNorm() + T(1e-30));  // [mm]
+        const T gap = p[cd.param] + T(clearance_mm) - rho;
+        out[i++] = gap > T(0) ? T(weight) * gap : T(0);
+      }
+    }
+  }
 }
 
 }  // namespace sinew::calibration

@@ -16,9 +16,11 @@ namespace sinew::calibration {
 /// How a calibrated obstacle-set cylinder is written as an OpenSim WrapCylinder.
 /// The obstacle set wraps counter-clockwise about +z only (Chen2025 Eqs. 9, 12:
 /// wraps where s > 0); OpenSim's nearest equivalent is a quadrant: the frame is
-/// turned about z by `gamma` so that its +x axis points at the mean middle of the
-/// wrap arcs at the calibration configurations, and the quadrant is "x"
-/// (one-sided, see engine/opensim_cylinder.hpp). `wraps` = 0 (never wraps there):
+/// turned about z by `gamma` and the quadrant is "x" (one-sided, see
+/// wrapping/opensim_cylinder.hpp). gamma is the turn (every 5 degrees, or the
+/// mean middle of the wrap arcs) at which OpenSim's rule decides as the obstacle
+/// set does at the most calibration configurations; of equals, the one nearest
+/// that mean middle. `wraps` = 0 (never wraps there):
 /// quadrant "all", gamma 0.
 struct WrittenCylinder {
   double gamma = 0;   ///< [rad], third body-fixed XYZ angle
@@ -27,6 +29,11 @@ struct WrittenCylinder {
   /// Written with quadrant "x" (one-sided) when it wraps somewhere; false: "all"
   /// (two-sided). The caller may pick per muscle which the engine reproduces better.
   bool one_sided = true;
+  /// Calibration configurations where OpenSim's one-sided rule with this gamma
+  /// decides as the obstacle set does (wrap or not, and the side), out of
+  /// `configurations` (those where the cylinder is on the path's segments).
+  int quadrant_agrees = 0;
+  int configurations = 0;
 };
 
 struct CalibratedMuscle {

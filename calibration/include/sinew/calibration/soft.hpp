@@ -40,10 +40,12 @@ double maxChange(const ceres::Jet<double, N>& a, const ceres::Jet<double, N>& b)
 /// Settings of the soft functions. Lengths are in metres inside the path code.
 struct Smoothing {
   bool smooth = true;  ///< false: the non-smooth obstacle-set method (Chen2025 Fig. 1 middle)
-  /// Non-smooth only (`sinew calibrate --inside-anchors unwrap`): an anchor
-  /// inside a cylinder means no wrap on that segment (straight line between the
-  /// anchors as given), as OpenSim's WrapCylinder and the engine do (they skip a
-  /// wrap with an end point inside). false (default, Chen2025): the anchor is
+  /// `sinew calibrate --inside-anchors unwrap`: an anchor inside a cylinder
+  /// means no wrap on that segment (straight line between the anchors as given),
+  /// as OpenSim's WrapCylinder and the engine do (they skip a wrap with an end
+  /// point inside). The smooth method switches the wrap off by the soft steps of
+  /// the anchors' d (Eq. 7) times that of s (Eq. 9) instead of pushing them, so
+  /// that the fit and the validation follow one rule. false (default, Chen2025): the anchor is
   /// pushed to the surface (Eqs. 5-7 with a hard step), which a calibrated model
   /// can exploit but no OpenSim model reproduces (measured on arm26 seed 1: BRA's
   /// calibrated cylinder, R = 119 mm, held an anchor inside at 25 of 25 validation

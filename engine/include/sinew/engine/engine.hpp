@@ -36,7 +36,7 @@ struct EngineOptions {
   wrapping::SolverOptions solver_options{};
   /// Throw ModelError for a wrap object that cannot be built (else: warn, leave it out).
   bool strict_wrapping = false;
-  /// OpenSim's one-sided WrapCylinder (opensim_cylinder.hpp): a quadrant makes a
+  /// OpenSim's one-sided WrapCylinder (wrapping/opensim_cylinder.hpp): a quadrant makes a
   /// cylinder wrap by OpenSim's rule, always around that side. Off by default:
   /// the rule makes path lengths jump where a segment end point crosses the
   /// quadrant plane while the line passes the other side (arm26 TRIlong: 2.2 mm

@@ -43,7 +43,7 @@ struct ObstacleDef {
   SimTK::Transform X_BS;        ///< surface frame S in the body frame
   std::shared_ptr<const wrapping::Surface> surface;
   std::optional<SimTK::Vec3> hint_S;  ///< contact hint from OpenSim's quadrant, in S
-  /// OpenSim WrapCylinder semantics (opensim_cylinder.hpp; EngineOptions::
+  /// OpenSim WrapCylinder semantics (wrapping/opensim_cylinder.hpp; EngineOptions::
   /// opensim_cylinders). one_sided_axis 0 (x) / 1 (y) with one_sided_sign +-1: a
   /// quadrant-constrained cylinder of radius cylinder_radius, in the path only when
   /// OpenSim's rule says it wraps, and then forced onto that side; -1: two-sided.

@@ -18,7 +18,7 @@
 
 #include <Eigen/Core>
 
-namespace sinew::engine {
+namespace sinew::wrapping {
 
 /// OpenSim's wrap decision for a quadrant-constrained cylinder (axis z through the
 /// origin, radius R) and a segment A -> B given in the cylinder frame. `axis` is
@@ -54,4 +54,4 @@ inline bool offFiniteCylinder(const Eigen::Vector3d& P, const Eigen::Vector3d& Q
   return (P.z() < -half_length || P.z() > half_length) && (Q.z() < -half_length || Q.z() > half_length);
 }
 
-}  // namespace sinew::engine
+}  // namespace sinew::wrapping

@@ -1,10 +1,10 @@
 // OpenSim's one-sided WrapCylinder rule and its choice of side
-// (engine/include/sinew/engine/opensim_cylinder.hpp), on hand-built cases.
+// (wrapping/include/sinew/wrapping/opensim_cylinder.hpp), on hand-built cases.
 #include <gtest/gtest.h>
 
-#include "sinew/engine/opensim_cylinder.hpp"
+#include "sinew/wrapping/opensim_cylinder.hpp"
 
-namespace se = sinew::engine;
+namespace se = sinew::wrapping;
 
 namespace {
 

@@ -1,9 +1,9 @@
 // OpenSim's one-sided WrapCylinder rule (see opensim_cylinder.hpp for the source).
-#include <sinew/engine/opensim_cylinder.hpp>
+#include <sinew/wrapping/opensim_cylinder.hpp>
 
 #include <cmath>
 
-namespace sinew::engine {
+namespace sinew::wrapping {
 
 namespace {
 // OpenSim's DSIGN: +1 for x >= 0, else -1.
@@ -69,4 +69,4 @@ CylinderWrapSide openSimCylinderWrapSide(const Eigen::Vector3d& A, const Eigen::
   return out;
 }
 
-}  // namespace sinew::engine
+}  // namespace sinew::wrapping
