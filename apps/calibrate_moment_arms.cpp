@@ -119,7 +119,10 @@ std::string writeMomentArmsCsv(const std::string& out_dir, const models::Model& 
       const cal::MuscleProblem prob = makeProblem(*path, chain, *t, cal_set ? noise_rel : 0, cal_set ? noise_abs_mm : 0,
                                                   cal_set ? seed * 977 + mi : 0);
       const Eigen::MatrixXd model_mm = cal::evalMomentArmsMm(prob, muscles[mi].p, hard);
-      const Eigen::MatrixXd smooth_mm = cal::evalMomentArmsMm(prob, muscles[mi].p, prob.smoothing);
+      cal::Smoothing smooth = prob.smoothing;  // the fit's model, with the fit's inside-anchor rule
+      smooth.inside_anchor_unwraps = inside_anchor_unwraps;
+      if (muscles[mi].step_gain > 0) smooth.step_gain = muscles[mi].step_gain;  // the polished model's gain
+      const Eigen::MatrixXd smooth_mm = cal::evalMomentArmsMm(prob, muscles[mi].p, smooth);
       for (size_t k = 0; k < path->coordinates.size(); ++k) {
         const int c = path->coordinates[k];
         for (size_t i = 0; i < t->motion.rows(); ++i) {

@@ -60,17 +60,20 @@ int run(int argc, char** argv) {
   app.add_flag("--include-initial", ngv_include_initial, "--method ngv: also start at the model's own parameters");
   app.add_option("--idle-obstacles", idle_obstacles,
                  "original structure: wrap objects the model's path touches at no calibration configuration "
-                 "(engine): drop (not calibrated, kept as in the model) or keep")
+                 "(engine): drop (not calibrated, and left out of the muscle's written path: the calibrated path was "
+                 "fitted without it) or keep")
       ->check(CLI::IsMember({"drop", "keep"}))
       ->capture_default_str();
   app.add_option("--noise", noise, "REL,ABS_MM: uniform target noise, e.g. 0.2,2 (Chen2025: +-20 % + +-2 mm)");
   app.add_option("--starts", starts, "initial points per muscle (0: 14 dim(p))")->capture_default_str();
   app.add_option("--jobs", jobs, "parallel threads")->capture_default_str();
-  std::string inside_anchors = "push";
+  // Default unwrap (not Chen2025's push): the written .osim must be one OpenSim
+  // and the engine reproduce (docs/calibration.md, fifth pass).
+  std::string inside_anchors = "unwrap";
   app.add_option("--inside-anchors", inside_anchors,
-                 "anchor inside a cylinder: push (Chen2025 Eqs. 5-7: onto the surface), unwrap (non-smooth "
-                 "method, i.e. validation and ranking: no wrap, as OpenSim and the engine) or keep-out (unwrap, and "
-                 "the fit adds a penalty on anchors closer than --anchor-clearance to a cylinder's axis + R)")
+                 "anchor inside a cylinder: unwrap (no wrap on that segment, as OpenSim and the engine; fit, "
+                 "ranking and validation), push (Chen2025 Eqs. 5-7: onto the surface) or keep-out (unwrap, and the "
+                 "fit adds a penalty on anchors closer than --anchor-clearance to a cylinder's axis + R)")
       ->check(CLI::IsMember({"push", "unwrap", "keep-out"}))
       ->capture_default_str();
   double clearance_mm = 1.0, clearance_weight = 10.0;
@@ -164,8 +167,8 @@ int run(int argc, char** argv) {
                 clearance_mm, clearance_weight);
   else
     std::printf("inside anchors: %s%s\n", inside_anchors.c_str(),
-                inside_anchors == "push" ? " (Chen2025 Eqs. 5-7; --inside-anchors unwrap|keep-out for OpenSim's rule)"
-                                         : " (validation and ranking)");
+                inside_anchors == "push" ? " (Chen2025 Eqs. 5-7; the written .osim may not reproduce in OpenSim)"
+                                         : " (no wrap on that segment, as OpenSim; --inside-anchors push for Chen2025)");
   std::ostringstream hist;
   hist << "muscle,run,algorithm,gradient,start,iteration,cost_mm2,fevals,time_s\n";
   std::vector<std::unique_ptr<cal::MusclePath>> paths;
@@ -188,7 +191,7 @@ int run(int argc, char** argv) {
     const cal::MusclePath& path = *paths.back();
     for (const auto& w : idle)
       std::printf("%-10s wrap object %s: in contact at none of the %zu calibration configurations (engine, initial "
-                  "model): not calibrated, kept as in the model (--idle-obstacles keep to calibrate it)\n",
+                  "model): not calibrated, left out of the written path (--idle-obstacles keep to calibrate it)\n",
                   name.c_str(), w.c_str(), targets.motion.rows());
     cal::MuscleProblem prob =
         sinew::app::calib::makeProblem(path, chain, targets, noise_rel, noise_abs, seed * 977 + mi);
@@ -200,13 +203,13 @@ int run(int argc, char** argv) {
     const auto ms = cal::calibrateMultiStart(prob, mo);
     total_wall += ms.time_s;
     total_cpu += ms.cpu_time_s;
-    calibrated.push_back({&path, ms.best.p, cal::writtenCylinders(prob, ms.best.p)});
+    calibrated.push_back({&path, ms.best.p, cal::writtenCylinders(prob, ms.best.p), ms.best.step_gain});
     json j = {{"muscle", name}, {"dim", path.dim}, {"coordinates", json::array()}, {"configurations", prob.poses.size()},
               {"starts_run", ms.starts_run}, {"starts_available", ms.starts_available}, {"stage", ms.stage},
               {"cost_mm2", ms.best.cost}, {"normalized_cost_mm2", ms.normalized_cost}, {"wall_s", ms.time_s},
               {"cpu_s", ms.cpu_time_s}, {"best_start", ms.best_start}, {"block_starts", ms.block_starts},
               {"stalled", ms.stalled}, {"start_costs_mm2", ms.start_costs},
-              {"iterations", ms.best.iterations},
+              {"iterations", ms.best.iterations}, {"step_gain", ms.best.step_gain},
               {"termination", ms.best.termination}, {"notes", path.notes}, {"history", historyJson(ms.best.history)}};
     for (int c : path.coordinates) j["coordinates"].push_back(chain.coordinateNames()[c]);
     json params = json::object();

@@ -39,8 +39,9 @@ void writeCalibratedOsim(const std::string& in_osim, const std::vector<Calibrate
     for (pugi::xml_node c = pwo.first_child(); c; c = c.next_sibling())
       if (c.type() == pugi::node_element) old.push_back(c);
     for (auto& c : old) {
-      bool replaced = drop_via;
-      for (const auto& cd : mp.cylinders) replaced = replaced || cd.source == c.child_value("wrap_object");
+      const std::string wo = c.child_value("wrap_object");
+      bool replaced = drop_via || std::count(mp.idle_wrap_objects.begin(), mp.idle_wrap_objects.end(), wo) > 0;
+      for (const auto& cd : mp.cylinders) replaced = replaced || cd.source == wo;
       if (replaced) pwo.remove_child(c);
     }
     for (size_t ci = 0; ci < mp.cylinders.size(); ++ci) {

@@ -111,7 +111,8 @@ MusclePath buildMusclePath(const models::Model& model, const Chain& chain, const
       if (!w->active) continue;
       if (idle_wrap_objects.count(w->name)) {
         mp.notes.push_back("wrap object '" + w->name + "' never touches the model's path at the calibration "
-                           "configurations: not calibrated (kept as in the model)");
+                           "configurations: not calibrated, and left out of the written path");
+        mp.idle_wrap_objects.push_back(w->name);
         continue;
       }
       int seg = -1;

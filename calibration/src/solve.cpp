@@ -3,7 +3,6 @@
 #include <sinew/calibration/obstacle_set.hpp>
 
 #include <ceres/ceres.h>
-#include <ceres/dynamic_autodiff_cost_function.h>
 #include <ceres/dynamic_numeric_diff_cost_function.h>
 
 #include "ceres_run.hpp"
@@ -54,16 +53,27 @@ struct NumericFunctor {
 };
 
 // Anchor clearance (MuscleProblem::anchor_clearance_mm): N x clearanceCount
-// residuals, exact derivatives by Ceres' dynamic autodiff (Jets of our path
-// code) or forward differences, as the moment arms.
+// residuals in a block of their own, with the exact Jacobian
+// (evalClearanceResiduals) or forward differences, as the moment arms.
+class ClearanceCost final : public ceres::CostFunction {
+ public:
+  explicit ClearanceCost(const MuscleProblem& prob, int m) : prob_(prob) {
+    set_num_residuals(m);
+    mutable_parameter_block_sizes()->push_back(prob.path->dim);
+  }
+  bool Evaluate(double const* const* params, double* res, double** jac) const override {
+    evalClearanceResiduals(prob_, params[0], res, jac ? jac[0] : nullptr);
+    return allFinite(res, static_cast<size_t>(num_residuals()));
+  }
+
+ private:
+  const MuscleProblem& prob_;
+};
+
 struct ClearanceFunctor {
   const MuscleProblem* prob;
-  template <class T>
-  bool operator()(T const* const* params, T* res) const {
-    const int m = clearanceCount(*prob->path);
-    for (size_t n = 0; n < prob->poses.size(); ++n)
-      clearanceResiduals<T>(*prob->path, prob->poses[n], params[0], prob->anchor_clearance_mm, prob->clearance_weight,
-                            res + n * static_cast<size_t>(m));
+  bool operator()(double const* const* params, double* res) const {
+    evalClearanceResiduals(*prob, params[0], res, nullptr);
     return true;
   }
 };
@@ -72,16 +82,13 @@ void addClearance(ceres::Problem& problem, const MuscleProblem& prob, double* p,
   const int m = clearanceCount(*prob.path) * static_cast<int>(prob.poses.size());
   if (prob.anchor_clearance_mm <= 0 || m == 0) return;
   if (gradient == Gradient::Analytic) {
-    auto* c = new ceres::DynamicAutoDiffCostFunction<ClearanceFunctor, 6>(new ClearanceFunctor{&prob});
-    c->AddParameterBlock(prob.path->dim);
-    c->SetNumResiduals(m);
-    problem.AddResidualBlock(c, nullptr, p);
-  } else {
-    auto* c = new ceres::DynamicNumericDiffCostFunction<ClearanceFunctor, ceres::FORWARD>(new ClearanceFunctor{&prob});
-    c->AddParameterBlock(prob.path->dim);
-    c->SetNumResiduals(m);
-    problem.AddResidualBlock(c, nullptr, p);
+    problem.AddResidualBlock(new ClearanceCost(prob, m), nullptr, p);
+    return;
   }
+  auto* c = new ceres::DynamicNumericDiffCostFunction<ClearanceFunctor, ceres::FORWARD>(new ClearanceFunctor{&prob});
+  c->AddParameterBlock(prob.path->dim);
+  c->SetNumResiduals(m);
+  problem.AddResidualBlock(c, nullptr, p);
 }
 
 }  // namespace
@@ -100,6 +107,7 @@ SolveResult solveFrom(const MuscleProblem& prob, const Eigen::VectorXd& p0, cons
   const MusclePath& mp = *prob.path;
   SolveResult out;
   out.p = p0;
+  out.step_gain = prob.smoothing.step_gain;
   if (opt.bounds)
     for (int i = 0; i < mp.dim; ++i) out.p[i] = std::min(std::max(out.p[i], mp.lower[i]), mp.upper[i]);
   long count = 0;

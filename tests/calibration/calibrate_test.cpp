@@ -140,6 +140,30 @@ TEST(OsimOutput, OneSidedCalibratedModelGivesTheCalibratedMomentArmsInTheEngine)
   checkWrittenModelInEngine(true);
 }
 
+TEST(OsimOutput, IdleWrapObjectLeavesTheWrittenPath) {
+  // TRIlong with TRIlonghh idle (--idle-obstacles drop): the calibrated path was
+  // fitted without it, so the written path must not wrap over it; the wrap object
+  // itself, and the calibrated cylinders' PathWraps, stay.
+  const sinew::models::Model model = sinew::models::readOsim(kArm26);
+  const cal::Chain chain(model);
+  const cal::MusclePath path =
+      cal::buildMusclePath(model, chain, "TRIlong", cal::StructureKind::Original, {}, {"TRIlonghh"});
+  ASSERT_EQ(path.idle_wrap_objects, std::vector<std::string>{"TRIlonghh"});
+  const auto tmp = std::filesystem::temp_directory_path() / ("sinew_idle_" + std::to_string(::getpid()) + ".osim");
+  cal::writeCalibratedOsim(kArm26, {{&path, path.p_reference, {}}}, chain.bodyNames(), tmp.string());
+  const sinew::models::Model cm = sinew::models::readOsim(tmp.string());
+  std::filesystem::remove(tmp);
+  const int mi = muscleIndex(cm, "TRIlong");
+  ASSERT_GE(mi, 0);
+  int calibrated = 0;
+  for (const auto& w : cm.muscles[static_cast<size_t>(mi)].wraps) {
+    EXPECT_NE(w.wrap_object, "TRIlonghh");
+    calibrated += w.wrap_object.find("_TRIlong") != std::string::npos ? 1 : 0;
+  }
+  EXPECT_EQ(calibrated, static_cast<int>(path.cylinders.size()));
+  EXPECT_NE(cm.findWrapObject("TRIlonghh"), nullptr);
+}
+
 TEST(Calibrate, BadInputNamesTheMuscle) {
   const sinew::models::Model m = sinew::models::readOsim(kArm26);
   const cal::Chain chain(m);

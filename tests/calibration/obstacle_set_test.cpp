@@ -421,6 +421,30 @@ TEST(ObstacleSet, ClearanceResidualsMeasureHowFarAnAnchorIsInside) {
   ASSERT_EQ(r.rows(), 1);
   EXPECT_NEAR(r(0, 0), 10.0 * (0.7 * p[cd.param] + 1.0), 1e-6);
   EXPECT_EQ(r(0, 1), 0.0);
+  // Exact Jacobian (one Jet<9> per active residual) against central differences,
+  // at 8 configurations (some rows active, some not).
+  Fixture g("BRA", cal::StructureKind::Original, 8);
+  g.prob.anchor_clearance_mm = 1.0;
+  g.prob.clearance_weight = 10.0;
+  const int m = 8 * cal::clearanceCount(g.path), dim = g.path.dim;
+  Eigen::VectorXd res(m);
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> jac(m, dim);
+  cal::evalClearanceResiduals(g.prob, p.data(), res.data(), jac.data());
+  int active = 0;
+  for (int i = 0; i < m; ++i) active += res[i] > 0 ? 1 : 0;
+  ASSERT_GT(active, 0);
+  for (int j = 0; j < dim; ++j) {
+    const double h = 1e-5;
+    Eigen::VectorXd qp = p, qm = p, rp(m), rm(m);
+    qp[j] += h;
+    qm[j] -= h;
+    cal::evalClearanceResiduals(g.prob, qp.data(), rp.data(), nullptr);
+    cal::evalClearanceResiduals(g.prob, qm.data(), rm.data(), nullptr);
+    const Eigen::VectorXd fd = (rp - rm) / (2 * h);
+    EXPECT_LT((fd - jac.col(j)).lpNorm<Eigen::Infinity>(), 1e-6 * (1 + jac.col(j).lpNorm<Eigen::Infinity>()))
+        << "column " << j << " (" << g.path.param_names[j] << ")";
+  }
+  EXPECT_GT(jac.lpNorm<Eigen::Infinity>(), 1.0);  // not vacuous
 }
 
 TEST(ObstacleSet, ClearanceKeepsAnchorsOutsideInTheFit) {

@@ -44,6 +44,11 @@ Eigen::VectorXd evalLengths(const MuscleProblem& prob, const Eigen::VectorXd& p,
 /// Residuals r_model - r_target [mm] (N * ncoords, row n, column k at n * ncoords + k)
 /// and, if jac != nullptr, their exact Jacobian (row-major, (N ncoords) x dim) by Jets.
 void evalResiduals(const MuscleProblem& prob, const double* p, double* res, double* jac);
+/// The anchor-clearance residuals of MuscleProblem::anchor_clearance_mm [mm]
+/// (N * clearanceCount, configuration-major) and, if jac != nullptr, their exact
+/// Jacobian (row-major, by Jets; all zero without a Jet pass when no anchor is
+/// within the clearance).
+void evalClearanceResiduals(const MuscleProblem& prob, const double* p, double* res, double* jac);
 /// Anchor-clearance residuals [mm] (N x clearanceCount, see MuscleProblem::
 /// anchor_clearance_mm) at p, with clearance c and weight w.
 Eigen::MatrixXd evalClearance(const MuscleProblem& prob, const Eigen::VectorXd& p, double c, double w);
@@ -82,12 +87,17 @@ struct IterationRecord {
 
 struct SolveResult {
   Eigen::VectorXd p;
-  double cost_initial = 0, cost = 0;  ///< J [mm^2] of the smoothed model that was minimized
+  /// J [mm^2] of the smoothed model that was minimized (plus the squared
+  /// clearance residuals when MuscleProblem::anchor_clearance_mm > 0)
+  double cost_initial = 0, cost = 0;
   /// J [mm^2] of the non-smooth model (Chen2025 Fig. 1 middle, the one Eq. (17)
   /// validates) at p: the multi-start ranks starts by this, because a smoothed
   /// optimum can sit where the soft functions are far from the non-smooth ones
   /// (e.g. a 1 mm cylinder, whose d_P and s lie inside the soft steps' width).
   double cost_nonsmooth = 0;
+  /// Smoothing::step_gain of the solve that gave p (the multi-start's polish
+  /// raises it), i.e. the smoothed model whose J is `cost`.
+  double step_gain = 0;
   /// The same per moment arm (path->coordinates order): sum_n of the squared
   /// non-smooth residuals; cost_nonsmooth is their sum. The multi-start combines
   /// separable blocks (separableBlocks) by these.

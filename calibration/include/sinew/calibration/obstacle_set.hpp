@@ -387,26 +387,32 @@ inline int clearanceCount(const MusclePath& mp) {
 /// cylinder's axis [mm], c the clearance [mm]. They are zero on every model
 /// whose anchors stay c outside its cylinders; added to Eq. (1) they keep the
 /// fit off the pushed-anchor branch of Eqs. (5)-(7), which OpenSim's
-/// WrapCylinder and the engine do not have (they skip such a wrap).
+/// WrapCylinder and the engine do not have (they skip such a wrap). One anchor
+/// and one cylinder:
+template <class T>
+T clearanceResidual(const ChainPose& pose, const AnchorDef& a, const CylinderDef& cd, const T* p, double clearance_mm,
+                    double weight) {
+  using std::sqrt;
+  M3<T> R_GC;
+  V3<T> o_GC;
+  detail::cylinderFrame<T>(pose, cd, p, R_GC, o_GC);
+  const V3<T> x = R_GC.transpose() * (detail::anchorInG<T>(pose, a, p) - o_GC);
+  const T rho = T(1e3) * sqrt(x.template head<2>().squaredNorm() + T(1e-30));  // [mm]
+  const T gap = p[cd.param] + T(clearance_mm) - rho;
+  return gap > T(0) ? T(weight) * gap : T(0);
+}
+
+/// All clearanceCount(mp) residuals of one configuration, segment by segment,
+/// cylinder by cylinder, anchor_a then anchor_b.
 template <class T>
 void clearanceResiduals(const MusclePath& mp, const ChainPose& pose, const T* p, double clearance_mm, double weight,
                         T* out) {
-  using std::sqrt;
   int i = 0;
-  for (const auto& sd : mp.segments) {
-    for (int ci : sd.cylinders) {
-      const CylinderDef& cd = mp.cylinders[static_cast<size_t>(ci)];
-      M3<T> R_GC;
-      V3<T> o_GC;
-      detail::cylinderFrame<T>(pose, cd, p, R_GC, o_GC);
-      for (int a : {sd.anchor_a, sd.anchor_b}) {
-        const V3<T> x = R_GC.transpose() * (detail::anchorInG<T>(pose, mp.anchors[static_cast<size_t>(a)], p) - o_GC);
-        const T rho = T(1e3) * sqrt(x.template head<2>().squaredNorm() + T(1e-30));  // [mm]
-        const T gap = p[cd.param] + T(clearance_mm) - rho;
-        out[i++] = gap > T(0) ? T(weight) * gap : T(0);
-      }
-    }
-  }
+  for (const auto& sd : mp.segments)
+    for (int ci : sd.cylinders)
+      for (int a : {sd.anchor_a, sd.anchor_b})
+        out[i++] = clearanceResidual<T>(pose, mp.anchors[static_cast<size_t>(a)], mp.cylinders[static_cast<size_t>(ci)],
+                                        p, clearance_mm, weight);
 }
 
 }  // namespace sinew::calibration

@@ -42,6 +42,9 @@ struct CalibratedMuscle {
   /// Per cylinder of `path` (writtenCylinders); empty: quadrant "all", gamma 0,
   /// kWrittenCylinderLength.
   std::vector<WrittenCylinder> cylinders;
+  /// Smoothing::step_gain of the solve that gave p (SolveResult::step_gain; 0:
+  /// the default), for the report's smoothed values.
+  double step_gain = 0;
 };
 
 /// Least cylinder length written for OpenSim [m].

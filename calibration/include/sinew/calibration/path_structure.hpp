@@ -67,6 +67,10 @@ struct MusclePath {
   bool has_reference = false;
   Eigen::VectorXd p_reference;
   std::vector<std::string> notes;   ///< what was approximated or fixed, for the report
+  /// Wrap objects of the model's path left out (buildMusclePath's
+  /// idle_wrap_objects): the written path drops their PathWraps, since the
+  /// calibrated path was fitted without them.
+  std::vector<std::string> idle_wrap_objects;
 };
 
 /// Builds the structure of one muscle. `segment_of_wrap` maps a PathWrap name to
@@ -76,8 +80,11 @@ struct MusclePath {
 /// unsupported input (more than two obstacles on one segment, unknown body).
 /// `idle_wrap_objects` (original structure): wrap objects the model's own path
 /// never touches at the calibration configurations. They are left out of p (no
-/// moment-arm target can identify their parameters) and stay in the written
-/// model as they are; each one gets a note.
+/// moment-arm target can identify their parameters); the written model keeps
+/// the wrap objects but drops them from this muscle's path, because a
+/// calibrated path may touch them where the model's did not (measured on arm26:
+/// TRIlong over TRIlonghh at shoulder 40-85 deg, up to 7 mm of moment arm); each
+/// one gets a note.
 MusclePath buildMusclePath(const models::Model& model, const Chain& chain, const std::string& muscle,
                            StructureKind kind, const std::map<std::string, int>& segment_of_wrap = {},
                            const std::set<std::string>& idle_wrap_objects = {});
