@@ -155,20 +155,21 @@ int run(int argc, char** argv) {
   mo.seed = seed;
   mo.stall_batches = stall_batches;
 
+  const bool unwrap = inside_anchors != "push", keep_out = inside_anchors == "keep-out";  // keep-out unwraps too
   json report = {{"model", model_file}, {"motion", motion_file}, {"structure", structure},
                  {"noise", {{"relative", noise_rel}, {"absolute_mm", noise_abs}}}, {"algorithm", algorithm},
                  {"gradient", gradient}, {"jobs", jobs}, {"seed", seed}, {"threshold_mm2", threshold},
                  {"stall_batches", stall_batches}, {"inside_anchors", inside_anchors},
-                 {"anchor_clearance_mm", inside_anchors == "keep-out" ? clearance_mm : 0.0},
+                 {"anchor_clearance_mm", keep_out ? clearance_mm : 0.0},
                  {"clearance_weight", clearance_weight},
                  {"idle_obstacles", idle_obstacles}};
-  if (inside_anchors == "keep-out")
+  if (keep_out)
     std::printf("inside anchors: keep-out (clearance %.3g mm, weight %.3g; validation and ranking unwrap)\n",
                 clearance_mm, clearance_weight);
   else
     std::printf("inside anchors: %s%s\n", inside_anchors.c_str(),
-                inside_anchors == "push" ? " (Chen2025 Eqs. 5-7; the written .osim may not reproduce in OpenSim)"
-                                         : " (no wrap on that segment, as OpenSim; --inside-anchors push for Chen2025)");
+                !unwrap ? " (Chen2025 Eqs. 5-7; the written .osim may not reproduce in OpenSim)"
+                        : " (no wrap on that segment, as OpenSim; --inside-anchors push for Chen2025)");
   std::ostringstream hist;
   hist << "muscle,run,algorithm,gradient,start,iteration,cost_mm2,fevals,time_s\n";
   std::vector<std::unique_ptr<cal::MusclePath>> paths;
@@ -195,8 +196,8 @@ int run(int argc, char** argv) {
                   name.c_str(), w.c_str(), targets.motion.rows());
     cal::MuscleProblem prob =
         sinew::app::calib::makeProblem(path, chain, targets, noise_rel, noise_abs, seed * 977 + mi);
-    prob.smoothing.inside_anchor_unwraps = inside_anchors != "push";
-    if (inside_anchors == "keep-out") {
+    prob.smoothing.inside_anchor_unwraps = unwrap;
+    if (keep_out) {
       prob.anchor_clearance_mm = clearance_mm;
       prob.clearance_weight = clearance_weight;
     }
@@ -307,7 +308,7 @@ int run(int argc, char** argv) {
   writeText(fs::path(out_dir) / "summary.md", md.str());
   writeText(fs::path(out_dir) / "cost_history.csv", hist.str());
   sinew::app::calib::writeMomentArmsCsv(out_dir, model, chain, calibrated, targets, vtargets.get(), noise_rel, noise_abs,
-                                        seed, osim.string(), inside_anchors != "push");  // per-configuration values (report charts)
+                                        seed, osim.string(), unwrap);  // per-configuration values (report charts)
   std::printf("wrote %s\n", sinew::app::calib::writeCalibrationReport(out_dir).c_str());  // apps/calibrate_report.hpp
   return 0;
 }

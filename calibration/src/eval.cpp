@@ -194,14 +194,10 @@ void evalClearanceResiduals(const MuscleProblem& prob, const double* p, double* 
   }
 }
 
-Eigen::MatrixXd evalClearance(const MuscleProblem& prob, const Eigen::VectorXd& p, double c, double w) {
-  const int m = clearanceCount(*prob.path);
-  Eigen::MatrixXd out(static_cast<Eigen::Index>(prob.poses.size()), m);
-  std::vector<double> row(static_cast<size_t>(m));
-  for (size_t n = 0; n < prob.poses.size(); ++n) {
-    clearanceResiduals<double>(*prob.path, prob.poses[n], p.data(), c, w, row.data());
-    for (int i = 0; i < m; ++i) out(static_cast<Eigen::Index>(n), i) = row[static_cast<size_t>(i)];
-  }
+Eigen::MatrixXd evalClearance(const MuscleProblem& prob, const Eigen::VectorXd& p) {
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> out(
+      static_cast<Eigen::Index>(prob.poses.size()), clearanceCount(*prob.path));
+  evalClearanceResiduals(prob, p.data(), out.data(), nullptr);
   return out;
 }
 

@@ -417,7 +417,9 @@ TEST(ObstacleSet, ClearanceResidualsMeasureHowFarAnAnchorIsInside) {
   // Anchor a (body a.body) placed 0.3 R from the axis.
   const Eigen::Vector3d inside = o_GC + 0.3e-3 * p[cd.param] * R_GC.col(0);
   p.segment<3>(a.param) = 1e3 * (pose.R_GB[a.body].transpose() * (inside - pose.p_GB[a.body]));
-  const Eigen::MatrixXd r = cal::evalClearance(f.prob, p, 1.0, 10.0);
+  f.prob.anchor_clearance_mm = 1.0;
+  f.prob.clearance_weight = 10.0;
+  const Eigen::MatrixXd r = cal::evalClearance(f.prob, p);
   ASSERT_EQ(r.rows(), 1);
   EXPECT_NEAR(r(0, 0), 10.0 * (0.7 * p[cd.param] + 1.0), 1e-6);
   EXPECT_EQ(r(0, 1), 0.0);
@@ -463,14 +465,14 @@ TEST(ObstacleSet, ClearanceKeepsAnchorsOutsideInTheFit) {
   f.prob.anchor_clearance_mm = 1.0;
   f.prob.clearance_weight = 10.0;
   f.prob.smoothing.inside_anchor_unwraps = true;
-  ASSERT_GT(cal::evalClearance(f.prob, p, 1.0, 10.0).maxCoeff(), 10.0);  // starts inside
+  ASSERT_GT(cal::evalClearance(f.prob, p).maxCoeff(), 10.0);  // starts inside
   for (auto g : {cal::Gradient::Analytic, cal::Gradient::Numeric}) {
     cal::SolveOptions so;
     so.gradient = g;
     so.bounds = false;  // the start itself is outside the +-30 mm anchor box
     const cal::SolveResult r = cal::solveFrom(f.prob, p, so);
     ASSERT_TRUE(std::isfinite(r.cost)) << cal::toString(g);
-    EXPECT_LT(cal::evalClearance(f.prob, r.p, 1.0, 10.0).maxCoeff(), 10.0) << cal::toString(g);
+    EXPECT_LT(cal::evalClearance(f.prob, r.p).maxCoeff(), 10.0) << cal::toString(g);
   }
 }
 

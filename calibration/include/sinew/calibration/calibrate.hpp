@@ -49,9 +49,8 @@ void evalResiduals(const MuscleProblem& prob, const double* p, double* res, doub
 /// Jacobian (row-major, by Jets; all zero without a Jet pass when no anchor is
 /// within the clearance).
 void evalClearanceResiduals(const MuscleProblem& prob, const double* p, double* res, double* jac);
-/// Anchor-clearance residuals [mm] (N x clearanceCount, see MuscleProblem::
-/// anchor_clearance_mm) at p, with clearance c and weight w.
-Eigen::MatrixXd evalClearance(const MuscleProblem& prob, const Eigen::VectorXd& p, double c, double w);
+/// The same as an N x clearanceCount matrix (no Jacobian).
+Eigen::MatrixXd evalClearance(const MuscleProblem& prob, const Eigen::VectorXd& p);
 /// Eq. (1) [mm^2].
 double costJ(const MuscleProblem& prob, const Eigen::VectorXd& p, const Smoothing& sm);
 /// Eq. (1) per moment arm (path->coordinates order): sum_n of the squared residuals

@@ -67,17 +67,6 @@ template <class T>
 CylinderWrap<T> wrapCylinder(const V3<T>& P_c, const V3<T>& S_c, const T& R, const Smoothing& sm) {
   using std::sqrt;
   CylinderWrap<T> W;
-  if (!sm.smooth && sm.inside_anchor_unwraps &&
-      (P_c.template head<2>().squaredNorm() <= R * R || S_c.template head<2>().squaredNorm() <= R * R)) {
-    // No wrap, as a switched-off one (weight 0, Eq. 12) from the anchors as given.
-    W.P = P_c;
-    W.S = S_c;
-    W.Q = S_c;
-    W.Tp = P_c;
-    W.arc = T(0);
-    W.weight = T(0);
-    return W;
-  }
   T hp, hs;
   W.P = pushOut<T>(P_c, R, sm, hp);
   W.S = pushOut<T>(S_c, R, sm, hs);
@@ -103,11 +92,12 @@ CylinderWrap<T> wrapCylinder(const V3<T>& P_c, const V3<T>& S_c, const T& R, con
   const T zq = W.P[2] + dz * tp / total;
   const T zt = W.P[2] + dz * (tp + arc_xy) / total;
   W.weight = stepOf<T>(s, sm);                                         // Eq. (12) switch
-  if (sm.smooth && sm.inside_anchor_unwraps) {
-    // Ours: OpenSim's rule (no wrap with an anchor inside) made smooth. The wrap
-    // is switched by f(s) f(d_P) f(d_S) (Eqs. 7-9) and the segment ends at the
-    // anchors as given; Q, T still come from the pushed anchors, which equal the
-    // given ones wherever f(d) is not ~0.
+  if (sm.inside_anchor_unwraps) {
+    // Ours: OpenSim's rule (no wrap with an anchor inside). The wrap is switched
+    // by f(s) f(d_P) f(d_S) (Eqs. 7-9) and the segment ends at the anchors as
+    // given; Q, T still come from the pushed anchors, which equal the given ones
+    // wherever f(d) is not ~0. Non-smooth (Heaviside steps): an anchor with
+    // d <= 0 gives weight 0, i.e. Q~ = S, T~ = P, no arc (Eq. 12) exactly.
     W.weight = W.weight * stepOf<T>(P_c.template head<2>().squaredNorm() - R2, sm) *
                stepOf<T>(S_c.template head<2>().squaredNorm() - R2, sm);
     W.P = P_c;
