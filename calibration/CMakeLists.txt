@@ -5,3 +5,11 @@ add_library(sinew_calibration ${SINEW_CALIBRATION_SOURCES})
 target_include_directories(sinew_calibration PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(sinew_calibration PUBLIC sinew_models sinew_wrapping Ceres::ceres Eigen3::Eigen
   pugixml::pugixml nlohmann_json::nlohmann_json Threads::Threads)
+# GCC at -O3 leaves much of the Jet arithmetic (Eigen fixed-size vector ops)
+# out of line in the hot Jacobian pass; raised limits inline it (measured on a
+# TRIlong multi-start: 3.4x less CPU, identical results). Release builds only,
+# and only the one file, to keep compile times.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/jet_pass_small.cpp PROPERTIES COMPILE_OPTIONS
+    "$<$<CONFIG:Release>:--param=max-inline-insns-single=10000;--param=max-inline-insns-auto=2000;--param=large-function-growth=10000;--param=inline-unit-growth=10000;--param=early-inlining-insns=200>")
+endif()

@@ -2,6 +2,8 @@
 #include <sinew/calibration/calibrate.hpp>
 #include <sinew/calibration/obstacle_set.hpp>
 
+#include "jet_pass.hpp"
+
 #include <algorithm>
 #include <stdexcept>
 #include <vector>
@@ -22,43 +24,18 @@ void residualsT(const MuscleProblem& prob, const T* p, T* res, const Smoothing& 
   }
 }
 
-// Eq. (2)-(4) by forward-mode chain rule: one Jet pass gives dr/dp exactly.
-// The path mp has its own parameter numbering; local parameter j is global[j]
-// of the muscle (identity when global is null). Its moment arms [mm] are added
-// into res and its Jacobian columns into jac (row-major, row stride `stride`).
-template <int N>
-void jetPass(const MuscleProblem& prob, const MusclePath& mp, const double* p, const std::vector<int>* global,
-             int stride, double* res, double* jac) {
-  using J = ceres::Jet<double, N>;
-  const int dim = mp.dim;
-  std::vector<J> pj(static_cast<size_t>(dim));
-  for (int i = 0; i < dim; ++i) pj[static_cast<size_t>(i)] = J(p[global ? (*global)[static_cast<size_t>(i)] : i], i);
-  const size_t nc = mp.coordinates.size();
-  std::vector<J> r(nc);
-  for (size_t n = 0; n < prob.poses.size(); ++n) {
-    evalPath<J>(mp, *prob.chain, prob.poses[n], pj.data(), prob.smoothing, r.data(), nullptr);
-    for (size_t k = 0; k < nc; ++k) {
-      const size_t i = n * nc + k;
-      res[i] += 1e3 * r[k].a;
-      for (int j = 0; j < dim; ++j)
-        jac[i * static_cast<size_t>(stride) + static_cast<size_t>(global ? (*global)[static_cast<size_t>(j)] : j)] +=
-            1e3 * r[k].v[j];
-    }
-  }
-}
-
 // Jet sized to the path's dim rounded up to a multiple of 6 (parameter blocks are 3 and 6).
 void jetPassSized(const MuscleProblem& prob, const MusclePath& mp, const double* p, const std::vector<int>* global,
                   int stride, double* res, double* jac) {
   const int dim = mp.dim;
-  if (dim <= 6) return jetPass<6>(prob, mp, p, global, stride, res, jac);
-  if (dim <= 12) return jetPass<12>(prob, mp, p, global, stride, res, jac);
-  if (dim <= 18) return jetPass<18>(prob, mp, p, global, stride, res, jac);
-  if (dim <= 24) return jetPass<24>(prob, mp, p, global, stride, res, jac);
-  if (dim <= 30) return jetPass<30>(prob, mp, p, global, stride, res, jac);
-  if (dim <= 36) return jetPass<36>(prob, mp, p, global, stride, res, jac);
-  if (dim <= 48) return jetPass<48>(prob, mp, p, global, stride, res, jac);
-  if (dim <= 64) return jetPass<64>(prob, mp, p, global, stride, res, jac);
+  if (dim <= 6) return detail::jetPass<6>(prob, mp, p, global, stride, res, jac);
+  if (dim <= 12) return detail::jetPass<12>(prob, mp, p, global, stride, res, jac);
+  if (dim <= 18) return detail::jetPass<18>(prob, mp, p, global, stride, res, jac);
+  if (dim <= 24) return detail::jetPass<24>(prob, mp, p, global, stride, res, jac);
+  if (dim <= 30) return detail::jetPass<30>(prob, mp, p, global, stride, res, jac);
+  if (dim <= 36) return detail::jetPass<36>(prob, mp, p, global, stride, res, jac);
+  if (dim <= 48) return detail::jetPass<48>(prob, mp, p, global, stride, res, jac);
+  if (dim <= 64) return detail::jetPass<64>(prob, mp, p, global, stride, res, jac);
   throw std::invalid_argument("muscle '" + prob.path->muscle + "': dim(p) = " + std::to_string(dim) +
                               " exceeds the exact-Jacobian limit of " + std::to_string(maxExactDim()));
 }
