@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 namespace sinew::engine {
@@ -57,21 +58,30 @@ std::string wrongWay(const MusclePathDef& def, const SegmentDef& seg, const std:
   return out;
 }
 
-// Solves `prob` again after a one-sided cylinder wound the wrong way: first the
-// forced (one-sided) obstacles alone, cold from OpenSim's side (their hints), then
-// the whole segment warm from there (the other obstacles touch down as the
-// straight line penetrates them). `warm` receives the final warm start.
-wrapping::PathSolution solveOneSidedFirst(const wrapping::PathProblem& prob, wrapping::WarmStart& warm,
-                                          PathSolverFn solver, const wrapping::SolverOptions& options) {
+// Solves `prob` again after a one-sided cylinder wound the wrong way or the solve
+// failed: first the forced (one-sided) obstacles alone, started from OpenSim's
+// side (`helix[j]`: the closed-form wrap of obstacle j on its side,
+// openSimCylinderWrapSide; the exact solution when it is the only one), then the
+// whole segment warm from there (the other obstacles touch down as the straight
+// line penetrates them). `warm` receives the final warm start.
+wrapping::PathSolution solveOneSidedFirst(const wrapping::PathProblem& prob,
+                                          const std::vector<std::optional<wrapping::GeodesicParams>>& helix,
+                                          wrapping::WarmStart& warm, PathSolverFn solver,
+                                          const wrapping::SolverOptions& options) {
   wrapping::PathProblem only = prob;
   only.obstacles.clear();
   std::vector<size_t> where;
+  wrapping::WarmStart first;
+  first.valid = true;
   for (size_t j = 0; j < prob.obstacles.size(); ++j)
     if (prob.obstacles[j].forced) {
       only.obstacles.push_back(prob.obstacles[j]);
       where.push_back(j);
+      first.valid = first.valid && helix[j].has_value();
+      first.geodesics.push_back(helix[j].value_or(wrapping::GeodesicParams{}));
+      first.in_contact.push_back(true);
     }
-  wrapping::WarmStart first;
+  if (!first.valid) first = wrapping::WarmStart{};  // cold, from the hints
   const wrapping::PathSolution alone = solver(only, first, options);
   warm.geodesics.assign(prob.obstacles.size(), wrapping::GeodesicParams{});
   warm.in_contact.assign(prob.obstacles.size(), false);
@@ -317,9 +327,11 @@ void solveMusclePath(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::S
     if (ps.last_used.size() != def.segments.size()) ps.last_used.assign(def.segments.size(), kUnknown);
     std::vector<char>& off_cylinder = ps.off_cylinder;
     off_cylinder.assign(seg.obstacles.size(), 0);
+    std::vector<std::optional<wrapping::GeodesicParams>> helix;  // per prob obstacle: OpenSim's side, closed form
     wrapping::PathSolution sol;
     for (size_t attempt = 0; attempt <= seg.obstacles.size(); ++attempt) {
       used.clear();
+      helix.assign(seg.obstacles.size(), std::nullopt);
       prob.obstacles.resize(seg.obstacles.size());
       size_t n_used = 0;
       for (size_t i = 0; i < seg.obstacles.size(); ++i) {
@@ -351,7 +363,10 @@ void solveMusclePath(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::S
           // OpenSim's side for this frame: start mid-arc of its wrap.
           const CylinderWrapSide side = openSimCylinderWrapSide(a_S, b_S, ob.cylinder_radius, ob.one_sided_axis,
                                                                 ob.one_sided_sign);
-          if (side.decided) o.hint_G = X_GS_e * side.mid;
+          if (side.decided) {
+            o.hint_G = X_GS_e * side.mid;
+            helix[n_used - 1] = side.helix;
+          }
         }
       }
       prob.obstacles.resize(n_used);
@@ -361,11 +376,26 @@ void solveMusclePath(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::S
       if (n_used == 0) break;
       sol = solver(prob, ps.warm[k], path_options);
       // A one-sided cylinder wound the other way round (a warm start, or Newton
-      // from the hint converging to the other side's wrap): solved again, once.
-      if (attempt == 0 && sol.status == wrapping::SolveStatus::Converged && !wrongWay(def, seg, used, prob, sol).empty()) {
+      // from the hint converging to the other side's wrap), or the solve failed
+      // (measured: a forced wrap over a 1.4 mm calibrated cylinder, started from
+      // its hint, ended at max_iterations on the wrong side): solved again, once,
+      // from OpenSim's side in closed form.
+      bool any_forced = false, released = false;  // released: a decided one-sided contact let go
+      for (size_t j = 0; j < n_used; ++j) {
+        any_forced = any_forced || prob.obstacles[j].forced;
+        released = released || (helix[j] && j < sol.obstacles.size() && !sol.obstacles[j].in_contact);
+      }
+      if (attempt == 0 && any_forced &&
+          (sol.status != wrapping::SolveStatus::Converged || released || !wrongWay(def, seg, used, prob, sol).empty())) {
         const int it = sol.iterations;
-        sol = solveOneSidedFirst(prob, ps.warm[k], solver, path_options);
+        const std::string failed = sol.status != wrapping::SolveStatus::Converged
+                                       ? std::string(wrapping::toString(sol.status))
+                                       : released ? "one-sided contact released" : "";
+        sol = solveOneSidedFirst(prob, helix, ps.warm[k], solver, path_options);
         sol.iterations += it;
+        if (!failed.empty() && sol.status == wrapping::SolveStatus::Converged)
+          ps.message += "segment " + std::to_string(k + 1) + ": " + failed +
+                        ", solved again from the one-sided cylinders' closed-form wrap; ";
         const std::string still = wrongWay(def, seg, used, prob, sol);
         if (!still.empty()) ps.message += "segment " + std::to_string(k + 1) + ": " + still + "; ";
       }

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -315,6 +316,63 @@ TEST(Arm26Validation, OneSidedTrilongglenWrapsOnItsQuadrantSideOnly) {
   RecordProperty("max_second_difference_m", sci(worst));
   EXPECT_LT(worst, 1e-5) << "a jump between wrap sides is ~1e-3 m";
   EXPECT_GT(r.back() - r.front(), 5e-3);  // measured: -1.2 mm -> 13.1 mm
+}
+
+TEST(Arm26Validation, OneSidedWrapOverATinyCylinderStaysOnItsSide) {
+  // A calibrated arm26 (calibrate, target seed 1, written .osim): TRIlong's
+  // TRIlongglen became a 1.43 mm cylinder (quadrant x) and TRIlonghh left its path.
+  // At shoulder -100..-60 deg (elbow 90 deg), each configuration solved cold, NGV
+  // from the mid-arc hint ended at max_iterations on the wrong side (moment arm
+  // 41.5 mm at -85 deg between 17 and 13 mm) or let the forced contact go (38.6 mm
+  // at -95 deg between 29 and 21), measured before the engine solved such
+  // segments again from the closed-form wrap of OpenSim's side. The moment arm must
+  // be smooth in q and every solve converged on the quadrant's side.
+  auto model = models::readOsim(kArm26 + "arm26.osim");
+  for (auto& w : model.wrap_objects)
+    if (w.name == "TRIlongglen") {
+      w.translation = {-0.064010840422546109, -0.0064403542667698386, 0.1407643697968266};
+      w.xyz_body_rotation = {0.61594179172675823, -3.4162489834917413, 2.3015091940883075};
+      w.radius = 0.0014295797844119844;
+      w.length = 0.1;
+    }
+  for (auto& m : model.muscles)
+    if (m.name == "TRIlong") {
+      m.path[0].location = {-0.081087308548027759, -0.0048777736645815653, 0.14526999491173306};
+      m.path[1].location = {-0.02799145711489957, -0.062425411257562742, -0.070161340285861434};
+      m.wraps.erase(std::remove_if(m.wraps.begin(), m.wraps.end(),
+                                   [](const models::PathWrap& w) { return w.wrap_object == "TRIlonghh"; }),
+                    m.wraps.end());
+    }
+  engine::EngineOptions options;
+  options.one_sided_cylinders = true;
+  engine::Engine e(model, options);
+  const TrilongIndices ix(e);
+  ASSERT_GE(ix.tri, 0);
+  const double deg = 3.14159265358979323846 / 180;
+  const int n = 40;
+  std::vector<double> r, L;
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(e.numCoordinates()), u = q;
+  for (int k = 0; k <= n; ++k) {
+    q[ix.shoulder] = (-100.0 + 40.0 * k / n) * deg;
+    q[ix.elbow] = 90 * deg;
+    e.resetWarmStarts();
+    e.setFrame(0, q, u);
+    const auto& d = e.pathDiagnostics(ix.tri);
+    ASSERT_TRUE(d.converged) << q[ix.shoulder] << ": " << d.message;
+    EXPECT_EQ(d.message.find("against its quadrant"), std::string::npos) << q[ix.shoulder] << ": " << d.message;
+    r.push_back(e.momentArms()(ix.shoulder, ix.tri));
+    L.push_back(e.muscleLengths()[ix.tri]);
+  }
+  double worst = 0, worst_fd = 0;  // second differences of a smooth r(q) at step 1 deg; r against -dL/dq
+  for (int k = 1; k < n; ++k) {
+    worst = std::max(worst, std::abs(r[k + 1] - 2 * r[k] + r[k - 1]));
+    worst_fd = std::max(worst_fd, std::abs(r[k] + (L[k + 1] - L[k - 1]) / (2 * deg)));
+  }
+  RecordProperty("max_second_difference_m", sci(worst));
+  RecordProperty("max_moment_arm_minus_central_difference_m", sci(worst_fd));
+  EXPECT_LT(worst, 2e-4) << "the wrong side is ~2e-2 m away";
+  EXPECT_LT(worst_fd, 1e-4);
+  EXPECT_GT(r.front() - r.back(), 20e-3);  // measured: 29.3 mm at -100 deg, falling through 0 near -66 deg
 }
 
 TEST(Arm26Validation, OneSidedRuleMakesTrilongLengthJumpAsOpenSimDoes) {

@@ -3,6 +3,11 @@
 #include <gtest/gtest.h>
 
 #include "sinew/wrapping/opensim_cylinder.hpp"
+#include "sinew/wrapping/path.hpp"
+#include "sinew/wrapping/surface.hpp"
+
+#include <cmath>
+#include <memory>
 
 namespace se = sinew::wrapping;
 
@@ -53,6 +58,65 @@ TEST(OpenSimCylinder, FiniteLengthLeavesOutContactsWhollyOffTheCylinder) {
   EXPECT_TRUE(se::offFiniteCylinder({1, 0, 0.6}, {0, 1, 0.7}, 0.5));
   EXPECT_TRUE(se::offFiniteCylinder({1, 0, -0.6}, {0, 1, 0.7}, 0.5));  // both beyond, opposite ends
   EXPECT_FALSE(se::offFiniteCylinder({1, 0, 0.4}, {0, 1, 0.7}, 0.5));
+}
+
+// The forced side's helix (CylinderWrapSide::helix) checked independently: shot on
+// the cylinder it must end where the straight line to B leaves tangentially, the
+// straight line from A must arrive tangentially at its start, and NGV started from
+// it must stay there (it is the exact solution of a one-cylinder segment). The
+// cases include the wrap around the side the straight line does not pass (more
+// than half a turn), where a start from the mid-arc hint alone is poor.
+TEST(OpenSimCylinder, ForcedSideHelixIsTheNgvSolution) {
+  const double r = 0.0014;  // 1.4 mm, as a calibrated TRIlongglen
+  struct Case {
+    Eigen::Vector3d A, B;
+    int axis;
+    double sign;
+  };
+  const Case cases[] = {
+      {{0.002, -0.10, 0.01}, {0.001, 0.12, -0.03}, 0, 1.0},   // line passes +x: the short way
+      {{0.002, -0.10, 0.01}, {0.001, 0.12, -0.03}, 0, -1.0},  // forced round -x: the long way
+      {{-0.05, -0.06, 0.0}, {0.07, 0.02, 0.05}, 1, 1.0},
+      {{-0.05, -0.06, 0.0}, {0.07, 0.02, 0.05}, 1, -1.0},
+  };
+  auto surface = std::make_shared<se::CylinderSurface>(r);
+  // Each pair wraps the two sides.
+  for (int k = 0; k < 4; k += 2)
+    EXPECT_EQ(se::openSimCylinderWrapSide(cases[k].A, cases[k].B, r, cases[k].axis, cases[k].sign).sense,
+              -se::openSimCylinderWrapSide(cases[k + 1].A, cases[k + 1].B, r, cases[k + 1].axis, cases[k + 1].sign).sense);
+  for (const Case& c : cases) {
+    const se::CylinderWrapSide side = se::openSimCylinderWrapSide(c.A, c.B, r, c.axis, c.sign);
+    ASSERT_TRUE(side.decided);
+    const se::GeodesicParams& g = side.helix;
+    EXPECT_NEAR(std::hypot(g.p_S.x(), g.p_S.y()), r, 1e-15);
+    EXPECT_NEAR(g.t_S.norm(), 1.0, 1e-14);
+    EXPECT_EQ(se::windingSense(g.p_S, g.t_S), side.sense);
+    se::GeodesicEnds ends;
+    surface->shoot(g, ends);
+    // Tangent at both ends: (P - A) along t_P, (B - Q) along t_Q.
+    EXPECT_LT(((g.p_S - c.A).normalized() - g.t_S).norm(), 1e-9);
+    EXPECT_LT(((c.B - ends.Q.x).normalized() - ends.Q.t).norm(), 1e-9);
+    // NGV from the helix: converged at once, same length.
+    se::PathProblem prob;
+    prob.origin_G = c.A;
+    prob.insertion_G = c.B;
+    se::Obstacle o;
+    o.surface = surface;
+    o.forced = true;
+    o.hint_G = side.mid;
+    prob.obstacles.push_back(o);
+    se::WarmStart warm;
+    warm.valid = true;
+    warm.geodesics = {g};
+    warm.in_contact = {true};
+    const se::PathSolution sol = se::solvePath(prob, warm);
+    ASSERT_EQ(sol.status, se::SolveStatus::Converged) << sol.message;
+    EXPECT_LE(sol.iterations, 2);
+    const double L = (g.p_S - c.A).norm() + g.length + (c.B - ends.Q.x).norm();
+    EXPECT_NEAR(sol.length, L, 1e-12);
+    ASSERT_EQ(sol.obstacles.size(), 1u);
+    EXPECT_TRUE(sol.obstacles[0].in_contact);
+  }
 }
 
 }  // namespace

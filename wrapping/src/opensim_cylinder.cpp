@@ -64,8 +64,14 @@ CylinderWrapSide openSimCylinderWrapSide(const Eigen::Vector3d& A, const Eigen::
   const double mid_angle = std::atan2(r1.y(), r1.x()) + out.sense * 0.5 * sweep;
   const double tA = std::sqrt(rhoA * rhoA - R * R), tB = std::sqrt(rhoB * rhoB - R * R);
   const double total = tA + R * sweep + tB;
-  const double z = A.z() + (B.z() - A.z()) * (tA + 0.5 * R * sweep) / total;
+  const double rate = (B.z() - A.z()) / total;  // dz per unrolled length
+  const double z = A.z() + rate * (tA + 0.5 * R * sweep);
   out.mid = Eigen::Vector3d(R * std::cos(mid_angle), R * std::sin(mid_angle), z);
+  const double arc = R * sweep, dz = rate * arc;
+  out.helix.p_S = Eigen::Vector3d(r1.x(), r1.y(), A.z() + rate * tA);
+  out.helix.length = std::hypot(arc, dz);
+  const Eigen::Vector3d along(-out.sense * r1.y() / R, out.sense * r1.x() / R, 0.0);  // unit, in the winding sense
+  out.helix.t_S = Eigen::Vector3d(along.x(), along.y(), rate).normalized();
   return out;
 }
 

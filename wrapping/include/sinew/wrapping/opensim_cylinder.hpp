@@ -16,6 +16,8 @@
 // second to leave out a contact that lies wholly off the cylinder.
 #pragma once
 
+#include <sinew/wrapping/surface.hpp>
+
 #include <Eigen/Core>
 
 namespace sinew::wrapping {
@@ -34,10 +36,18 @@ bool openSimConstrainedCylinderWraps(const Eigen::Vector3d& A, const Eigen::Vect
 /// between the two tangent points (in the cylinder frame). decided = false when
 /// no tangent point of A or B is on the constrained side (or an end point is
 /// within R of the axis).
+///
+/// `helix` is that wrap itself, the shortest path from A to B on that side of the
+/// infinite cylinder: straight to the tangent point P, a helix of `helix.length`
+/// starting at P in direction `helix.t_S` (unit), straight from its end to B. The
+/// helix is the straight line of the unrolled cylinder (its height changes at a
+/// constant rate along the whole unrolled path), so it is the NGV solution of a
+/// segment whose only obstacle is this cylinder, and a start for any other.
 struct CylinderWrapSide {
   bool decided = false;
   double sense = 0;
   Eigen::Vector3d mid = Eigen::Vector3d::Zero();
+  GeodesicParams helix;
 };
 CylinderWrapSide openSimCylinderWrapSide(const Eigen::Vector3d& A, const Eigen::Vector3d& B, double R, int axis,
                                          double sign);
