@@ -383,7 +383,7 @@ void solveMusclePath(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::S
       bool any_forced = false, released = false;  // released: a decided one-sided contact let go
       for (size_t j = 0; j < n_used; ++j) {
         any_forced = any_forced || prob.obstacles[j].forced;
-        released = released || (helix[j] && j < sol.obstacles.size() && !sol.obstacles[j].in_contact);
+        released = released || (j < sol.obstacles.size() && helix[j] && !sol.obstacles[j].in_contact);
       }
       if (attempt == 0 && any_forced &&
           (sol.status != wrapping::SolveStatus::Converged || released || !wrongWay(def, seg, used, prob, sol).empty())) {
