@@ -149,26 +149,22 @@ void evalClearanceResiduals(const MuscleProblem& prob, const double* p, double* 
   // Each active residual depends on its anchor's 3 and its cylinder's 6
   // parameters only: one Jet<9> each, scattered into the row.
   using J = ceres::Jet<double, 9>;
-  for (size_t n = 0; n < prob.poses.size(); ++n) {
-    size_t i = 0;
-    for (const auto& sd : mp.segments)
-      for (int ci : sd.cylinders)
-        for (int ai : {sd.anchor_a, sd.anchor_b}) {
-          const size_t row = n * m + i++;
-          if (res[row] == 0.0) continue;
-          AnchorDef a = mp.anchors[static_cast<size_t>(ai)];
-          CylinderDef c = mp.cylinders[static_cast<size_t>(ci)];
-          const int ga = a.param, gc = c.param;
-          a.param = 0;
-          c.param = 3;
-          J pj[9];
-          for (int k = 0; k < 3; ++k) pj[k] = J(p[ga + k], k);
-          for (int k = 0; k < 6; ++k) pj[3 + k] = J(p[gc + k], 3 + k);
-          const J r = clearanceResidual<J>(prob.poses[n], a, c, pj, prob.anchor_clearance_mm, prob.clearance_weight);
-          for (int k = 0; k < 3; ++k) jac[row * dim + static_cast<size_t>(ga + k)] += r.v[k];
-          for (int k = 0; k < 6; ++k) jac[row * dim + static_cast<size_t>(gc + k)] += r.v[3 + k];
-        }
-  }
+  for (size_t n = 0; n < prob.poses.size(); ++n)
+    forEachClearance(mp, [&](int i, const AnchorDef& anchor, const CylinderDef& cylinder) {
+      const size_t row = n * m + static_cast<size_t>(i);
+      if (res[row] == 0.0) return;
+      AnchorDef a = anchor;
+      CylinderDef c = cylinder;
+      const int ga = a.param, gc = c.param;
+      a.param = 0;
+      c.param = 3;
+      J pj[9];
+      for (int k = 0; k < 3; ++k) pj[k] = J(p[ga + k], k);
+      for (int k = 0; k < 6; ++k) pj[3 + k] = J(p[gc + k], 3 + k);
+      const J r = clearanceResidual<J>(prob.poses[n], a, c, pj, prob.anchor_clearance_mm, prob.clearance_weight);
+      for (int k = 0; k < 3; ++k) jac[row * dim + static_cast<size_t>(ga + k)] += r.v[k];
+      for (int k = 0; k < 6; ++k) jac[row * dim + static_cast<size_t>(gc + k)] += r.v[3 + k];
+    });
 }
 
 Eigen::MatrixXd evalClearance(const MuscleProblem& prob, const Eigen::VectorXd& p) {

@@ -38,7 +38,6 @@ void jetPass(const MuscleProblem& prob, const MusclePath& mp, const double* p, c
   }
 }
 
-
 #define SINEW_JET_PASS(N)                                                                                     \
   template void jetPass<N>(const MuscleProblem&, const MusclePath&, const double*, const std::vector<int>*, int, \
                            double*, double*)

@@ -41,31 +41,30 @@ std::string where(const models::Model& m) {
 }
 
 // Names the one-sided cylinders of a solved segment whose contact winds the other
-// way from OpenSim's choice of side (openSimCylinderWrapSide); "" when none.
+// way from OpenSim's choice of side (`sides[j]`: openSimCylinderWrapSide of prob
+// obstacle j, decided; empty for the others); "" when none.
 std::string wrongWay(const MusclePathDef& def, const SegmentDef& seg, const std::vector<size_t>& used,
-                     const wrapping::PathProblem& prob, const wrapping::PathSolution& sol) {
+                     const std::vector<std::optional<CylinderWrapSide>>& sides, const wrapping::PathProblem& prob,
+                     const wrapping::PathSolution& sol) {
   std::string out;
   for (size_t j = 0; j < used.size() && j < sol.obstacles.size(); ++j) {
-    const ObstacleDef& ob = def.obstacles[seg.obstacles[used[j]]];
     const auto& os = sol.obstacles[j];
-    if (ob.one_sided_axis < 0 || !os.in_contact) continue;
+    if (!sides[j] || !os.in_contact) continue;
     const Eigen::Isometry3d X_SG = prob.obstacles[j].X_GS.inverse();
-    const CylinderWrapSide side = openSimCylinderWrapSide(X_SG * prob.origin_G, X_SG * prob.insertion_G,
-                                                          ob.cylinder_radius, ob.one_sided_axis, ob.one_sided_sign);
-    if (side.decided && windingSense(X_SG * os.P_G, X_SG.linear() * os.t_P_G) != side.sense)
-      out += (out.empty() ? "" : ", ") + ("'" + ob.name + "' wraps against its quadrant");
+    if (windingSense(X_SG * os.P_G, X_SG.linear() * os.t_P_G) != sides[j]->sense)
+      out += (out.empty() ? "" : ", ") + ("'" + def.obstacles[seg.obstacles[used[j]]].name + "' wraps against its quadrant");
   }
   return out;
 }
 
 // Solves `prob` again after a one-sided cylinder wound the wrong way or the solve
 // failed: first the forced (one-sided) obstacles alone, started from OpenSim's
-// side (`helix[j]`: the closed-form wrap of obstacle j on its side,
+// side (`sides[j]->helix`: the closed-form wrap of obstacle j on its side,
 // openSimCylinderWrapSide; the exact solution when it is the only one), then the
 // whole segment warm from there (the other obstacles touch down as the straight
 // line penetrates them). `warm` receives the final warm start.
 wrapping::PathSolution solveOneSidedFirst(const wrapping::PathProblem& prob,
-                                          const std::vector<std::optional<wrapping::GeodesicParams>>& helix,
+                                          const std::vector<std::optional<CylinderWrapSide>>& sides,
                                           wrapping::WarmStart& warm, PathSolverFn solver,
                                           const wrapping::SolverOptions& options) {
   wrapping::PathProblem only = prob;
@@ -77,8 +76,8 @@ wrapping::PathSolution solveOneSidedFirst(const wrapping::PathProblem& prob,
     if (prob.obstacles[j].forced) {
       only.obstacles.push_back(prob.obstacles[j]);
       where.push_back(j);
-      first.valid = first.valid && helix[j].has_value();
-      first.geodesics.push_back(helix[j].value_or(wrapping::GeodesicParams{}));
+      first.valid = first.valid && sides[j].has_value();
+      first.geodesics.push_back(sides[j] ? sides[j]->helix : wrapping::GeodesicParams{});
       first.in_contact.push_back(true);
     }
   if (!first.valid) first = wrapping::WarmStart{};  // cold, from the hints
@@ -327,11 +326,11 @@ void solveMusclePath(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::S
     if (ps.last_used.size() != def.segments.size()) ps.last_used.assign(def.segments.size(), kUnknown);
     std::vector<char>& off_cylinder = ps.off_cylinder;
     off_cylinder.assign(seg.obstacles.size(), 0);
-    std::vector<std::optional<wrapping::GeodesicParams>> helix;  // per prob obstacle: OpenSim's side, closed form
+    std::vector<std::optional<CylinderWrapSide>> sides;  // per prob obstacle: OpenSim's side when one-sided and decided
     wrapping::PathSolution sol;
     for (size_t attempt = 0; attempt <= seg.obstacles.size(); ++attempt) {
       used.clear();
-      helix.assign(seg.obstacles.size(), std::nullopt);
+      sides.assign(seg.obstacles.size(), std::nullopt);
       prob.obstacles.resize(seg.obstacles.size());
       size_t n_used = 0;
       for (size_t i = 0; i < seg.obstacles.size(); ++i) {
@@ -365,7 +364,7 @@ void solveMusclePath(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::S
                                                                 ob.one_sided_sign);
           if (side.decided) {
             o.hint_G = X_GS_e * side.mid;
-            helix[n_used - 1] = side.helix;
+            sides[n_used - 1] = side;
           }
         }
       }
@@ -383,20 +382,20 @@ void solveMusclePath(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::S
       bool any_forced = false, released = false;  // released: a decided one-sided contact let go
       for (size_t j = 0; j < n_used; ++j) {
         any_forced = any_forced || prob.obstacles[j].forced;
-        released = released || (j < sol.obstacles.size() && helix[j] && !sol.obstacles[j].in_contact);
+        released = released || (j < sol.obstacles.size() && sides[j] && !sol.obstacles[j].in_contact);
       }
       if (attempt == 0 && any_forced &&
-          (sol.status != wrapping::SolveStatus::Converged || released || !wrongWay(def, seg, used, prob, sol).empty())) {
+          (sol.status != wrapping::SolveStatus::Converged || released || !wrongWay(def, seg, used, sides, prob, sol).empty())) {
         const int it = sol.iterations;
         const std::string failed = sol.status != wrapping::SolveStatus::Converged
                                        ? std::string(wrapping::toString(sol.status))
                                        : released ? "one-sided contact released" : "";
-        sol = solveOneSidedFirst(prob, helix, ps.warm[k], solver, path_options);
+        sol = solveOneSidedFirst(prob, sides, ps.warm[k], solver, path_options);
         sol.iterations += it;
         if (!failed.empty() && sol.status == wrapping::SolveStatus::Converged)
           ps.message += "segment " + std::to_string(k + 1) + ": " + failed +
                         ", solved again from the one-sided cylinders' closed-form wrap; ";
-        const std::string still = wrongWay(def, seg, used, prob, sol);
+        const std::string still = wrongWay(def, seg, used, sides, prob, sol);
         if (!still.empty()) ps.message += "segment " + std::to_string(k + 1) + ": " + still + "; ";
       }
       bool left_out = false;

@@ -392,17 +392,25 @@ T clearanceResidual(const ChainPose& pose, const AnchorDef& a, const CylinderDef
   return gap > T(0) ? T(weight) * gap : T(0);
 }
 
-/// All clearanceCount(mp) residuals of one configuration, segment by segment,
-/// cylinder by cylinder, anchor_a then anchor_b.
-template <class T>
-void clearanceResiduals(const MusclePath& mp, const ChainPose& pose, const T* p, double clearance_mm, double weight,
-                        T* out) {
+/// The order of the clearance residuals: f(i, anchor, cylinder) for i = 0 ..
+/// clearanceCount(mp) - 1, segment by segment, cylinder by cylinder, anchor_a
+/// then anchor_b.
+template <class F>
+void forEachClearance(const MusclePath& mp, F&& f) {
   int i = 0;
   for (const auto& sd : mp.segments)
     for (int ci : sd.cylinders)
       for (int a : {sd.anchor_a, sd.anchor_b})
-        out[i++] = clearanceResidual<T>(pose, mp.anchors[static_cast<size_t>(a)], mp.cylinders[static_cast<size_t>(ci)],
-                                        p, clearance_mm, weight);
+        f(i++, mp.anchors[static_cast<size_t>(a)], mp.cylinders[static_cast<size_t>(ci)]);
+}
+
+/// All clearanceCount(mp) residuals of one configuration (forEachClearance order).
+template <class T>
+void clearanceResiduals(const MusclePath& mp, const ChainPose& pose, const T* p, double clearance_mm, double weight,
+                        T* out) {
+  forEachClearance(mp, [&](int i, const AnchorDef& a, const CylinderDef& cd) {
+    out[i] = clearanceResidual<T>(pose, a, cd, p, clearance_mm, weight);
+  });
 }
 
 }  // namespace sinew::calibration
