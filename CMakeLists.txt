@@ -60,6 +60,13 @@ add_library(sinew_simbody INTERFACE)
 target_include_directories(sinew_simbody INTERFACE ${Simbody_INCLUDE_DIR})
 target_link_libraries(sinew_simbody INTERFACE ${Simbody_LIBRARIES})
 
+# `mpirun -np K sinew batch` (OpenMPI): on when MPI is found.
+find_package(MPI QUIET COMPONENTS CXX)
+option(SINEW_WITH_MPI "sinew batch across MPI ranks (mpirun -np K)" ${MPI_CXX_FOUND})
+if(SINEW_WITH_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+endif()
+
 include(cmake/SinewHelpers.cmake)
 if(SINEW_FUZZ)  # fuzz/CMakeLists.txt: libFuzzer build, nothing else
   add_subdirectory(fuzz)
@@ -74,12 +81,18 @@ if(SINEW_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
 endif()
 
-add_subdirectory(wrapping)
-add_subdirectory(muscles)
-add_subdirectory(models)
-add_subdirectory(engine)
-add_subdirectory(calibration)
-add_subdirectory(apps)
+# Modules, lowest first (docs/architecture.md draws the map).
+add_subdirectory(core)         # sinew::Error, dataPath (header-only)
+add_subdirectory(wrapping)     # NGV paths                     no Simbody
+add_subdirectory(muscles)      # Hill muscles                  no Simbody
+add_subdirectory(models)       # .osim/.sto files, atomic I/O  no Simbody
+add_subdirectory(engine)       # Simbody: assembly, ID, SO, JR, the id pipeline
+add_subdirectory(forward)      # forward simulation, scene JSON
+add_subdirectory(batch)        # batch records (no Simbody) + runner
+add_subdirectory(report)       # HTML pages and SVG charts     no Simbody
+add_subdirectory(calibration)  # calibration core (no Simbody) + tool/
+add_subdirectory(bench)        # `sinew bench` suites
+add_subdirectory(apps)         # the `sinew` command line
 if(SINEW_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

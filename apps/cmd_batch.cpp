@@ -2,7 +2,7 @@
 // Engine side: sinew/engine/batch.hpp. Documentation: docs/batch.md.
 #include <CLI/CLI.hpp>
 
-#include <sinew/engine/batch.hpp>
+#include <sinew/batch/batch.hpp>
 #include <sinew/engine/errors.hpp>
 
 #include <glob.h>
@@ -19,7 +19,7 @@
 
 #include "cli_common.hpp"
 #ifdef SINEW_WITH_MPI
-#include "mpi/batch_mpi.hpp"
+#include <sinew/batch/batch_mpi.hpp>
 #endif
 #include "command.hpp"
 
@@ -101,11 +101,11 @@ int run(int argc, char** argv) {
     throw std::invalid_argument("give either --manifest M.csv or both --model M and --motions 'glob'");
   if (jobs < 1) throw std::invalid_argument("--jobs: expected >= 1");
 
-  std::vector<sinew::engine::BatchTrial> trials;
+  std::vector<sinew::batch::BatchTrial> trials;
   if (!manifest.empty()) {
-    trials = sinew::engine::readManifest(manifest);
+    trials = sinew::batch::readManifest(manifest);
   } else {
-    sinew::engine::BatchTrial o;
+    sinew::batch::BatchTrial o;
     o.reserves = reserves;
     o.start = start;
     o.end = end;
@@ -113,10 +113,10 @@ int run(int argc, char** argv) {
     o.physiological = criterion == "physiological";
     if (!(exponent >= 1)) throw std::invalid_argument("--exponent: expected p >= 1");
     o.exponent = exponent;
-    trials = sinew::engine::trialsFromMotions(model, expandGlob(motions), o);
+    trials = sinew::batch::trialsFromMotions(model, expandGlob(motions), o);
   }
 
-  sinew::engine::BatchOptions opt;
+  sinew::batch::BatchOptions opt;
   opt.out_dir = out;
   opt.jobs = jobs;
   opt.force = force;
@@ -134,20 +134,20 @@ int run(int argc, char** argv) {
     };
 #ifdef SINEW_WITH_MPI
   int rank = 0, ranks = 1;
-  const bool mpi = sinew::app::launchedByMpirun();
+  const bool mpi = sinew::batch::launchedByMpirun();
   if (!mpi) installStopHandlers();  // under mpirun, mpirun handles signals
-  const auto s = mpi ? sinew::app::runBatchMpi(trials, opt, rank, ranks) : sinew::engine::runBatch(trials, opt);
+  const auto s = mpi ? sinew::batch::runBatchMpi(trials, opt, rank, ranks) : sinew::batch::runBatch(trials, opt);
   if (rank != 0) return s.failed ? 2 : 0;  // rank 0 reports for all
   const std::string workers = mpi ? std::to_string(ranks) + " MPI rank(s)" : std::to_string(jobs) + " job(s)";
 #else
   installStopHandlers();
-  const auto s = sinew::engine::runBatch(trials, opt);
+  const auto s = sinew::batch::runBatch(trials, opt);
   const std::string workers = std::to_string(opt.in_process ? 1 : jobs) + " job(s)";
 #endif
   if (s.interrupted) {
     int finished = 0;
     for (const auto& t : s.trials)
-      finished += t.status != sinew::engine::TrialResult::Status::Failed ? 1 : 0;
+      finished += t.status != sinew::batch::TrialResult::Status::Failed ? 1 : 0;
     std::fprintf(stderr,
                  "\nsinew batch: interrupted by %s: %d of %zu trials complete in %s (kept), running trials "
                  "discarded; summary and report not updated. Rerun the same command to resume.\n",
@@ -164,7 +164,7 @@ int run(int argc, char** argv) {
               workers.c_str(), s.wall_s, out.c_str());
   if (flagged) std::printf("  %d trial-joint(s) with max |reserve| > 10%% of the peak joint moment\n", flagged);
   for (const auto& t : s.trials)
-    if (t.status == sinew::engine::TrialResult::Status::Failed)
+    if (t.status == sinew::batch::TrialResult::Status::Failed)
       std::printf("  FAILED %s: %s\n", t.trial.id.c_str(), t.error.c_str());
   std::printf("  summary: %s/summary.csv, %s/summary.json%s\n", out.c_str(), out.c_str(),
               no_report ? "" : (", report: " + out + "/report.html").c_str());

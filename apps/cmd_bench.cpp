@@ -4,32 +4,16 @@
 #include <cstring>
 #include <string>
 
-#include "bench.hpp"
+#include <sinew/bench/bench.hpp>
+
 #include "command.hpp"
 
-namespace sinew::app {
-
-static std::vector<BenchSuite>& suites() {
-  static std::vector<BenchSuite> s;
-  return s;
-}
-bool registerBench(BenchSuite suite) {
-  suites().push_back(std::move(suite));
-  return true;
-}
-const std::vector<BenchSuite>& benchSuites() {
-  auto& s = suites();
-  std::sort(s.begin(), s.end(), [](const BenchSuite& a, const BenchSuite& b) { return a.name < b.name; });
-  return s;
-}
-
-}  // namespace sinew::app
 
 namespace {
 
 void usage() {
   std::printf("usage: sinew bench <suite> [--json] [suite options]\n\nsuites:\n");
-  for (const auto& s : sinew::app::benchSuites()) std::printf("  %-12s %s\n", s.name.c_str(), s.summary.c_str());
+  for (const auto& s : sinew::bench::benchSuites()) std::printf("  %-12s %s\n", s.name.c_str(), s.summary.c_str());
 }
 
 int run(int argc, char** argv) {
@@ -37,7 +21,7 @@ int run(int argc, char** argv) {
     usage();
     return argc < 2 ? 2 : 0;
   }
-  for (const auto& s : sinew::app::benchSuites()) {
+  for (const auto& s : sinew::bench::benchSuites()) {
     if (s.name != argv[1]) continue;
     std::string prog = std::string("sinew bench ") + argv[1];
     std::vector<char*> args{prog.data()};

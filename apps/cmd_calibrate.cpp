@@ -24,7 +24,7 @@
 #include "calibrate_io.hpp"
 #include "calibrate_ngv.hpp"
 #include "calibrate_moment_arms.hpp"
-#include "calibrate_report.hpp"
+#include <sinew/report/calibration_report.hpp>
 #include "command.hpp"
 
 namespace {
@@ -33,10 +33,10 @@ namespace fs = std::filesystem;
 namespace cal = sinew::calibration;
 using nlohmann::json;
 
-using sinew::app::calib::addValidationSummary;
-using sinew::app::calib::historyJson;
-using sinew::app::calib::split;
-using sinew::app::calib::writeText;
+using sinew::calibration::tool::addValidationSummary;
+using sinew::calibration::tool::historyJson;
+using sinew::calibration::tool::split;
+using sinew::calibration::tool::writeText;
 
 int run(int argc, char** argv) {
   CLI::App app("Muscle-path calibration from moment arms (Chen et al. 2025): smoothed obstacle-set paths, exact "
@@ -112,15 +112,15 @@ int run(int argc, char** argv) {
     const auto nm = split(make_targets, ',');
     const int n = std::stoi(nm.at(0)), m = nm.size() > 1 ? std::stoi(nm[1]) : 25;
     int rej = 0, rej2 = 0;
-    const auto t = sinew::app::calib::makeTargets(model, n, seed, &rej);
-    for (const auto& f : sinew::app::calib::writeTargets(t, out_dir, "calibration")) std::printf("wrote %s\n", f.c_str());
-    const auto v = sinew::app::calib::makeTargets(model, m, seed + 7919, &rej2);
-    for (const auto& f : sinew::app::calib::writeTargets(v, out_dir, "validation")) std::printf("wrote %s\n", f.c_str());
+    const auto t = sinew::calibration::tool::makeTargets(model, n, seed, &rej);
+    for (const auto& f : sinew::calibration::tool::writeTargets(t, out_dir, "calibration")) std::printf("wrote %s\n", f.c_str());
+    const auto v = sinew::calibration::tool::makeTargets(model, m, seed + 7919, &rej2);
+    for (const auto& f : sinew::calibration::tool::writeTargets(v, out_dir, "validation")) std::printf("wrote %s\n", f.c_str());
     std::printf("%d + %d configurations (%d rejected: a path did not converge)\n", n, m, rej + rej2);
     return 0;
   }
   if (method == "ngv")  // apps/calibrate_ngv.cpp (NGV-path calibration)
-    return sinew::app::calib::runNgvCommand({model_file, motion_file, arm_files, validate, muscles_arg, structure, noise,
+    return sinew::calibration::tool::runNgvCommand({model_file, motion_file, arm_files, validate, muscles_arg, structure, noise,
                                              starts, jobs, compare, threshold, algorithm, gradient, seed,
                                              ngv_include_initial, out_dir}, model);
   if (motion_file.empty() || arm_files.empty()) throw std::invalid_argument("--motion and --moment-arms are required");
@@ -132,10 +132,10 @@ int run(int argc, char** argv) {
     noise_abs = std::stod(v[1]);
   }
   const cal::StructureKind kind = cal::parseStructureKind(structure);
-  const auto targets = sinew::app::calib::readTargets(model, motion_file, arm_files);
-  std::unique_ptr<sinew::app::calib::TargetSet> vtargets;
+  const auto targets = sinew::calibration::tool::readTargets(model, motion_file, arm_files);
+  std::unique_ptr<sinew::calibration::tool::TargetSet> vtargets;
   if (!validate.empty()) {
-    vtargets = std::make_unique<sinew::app::calib::TargetSet>(sinew::app::calib::readTargets(
+    vtargets = std::make_unique<sinew::calibration::tool::TargetSet>(sinew::calibration::tool::readTargets(
         model, validate[0], std::vector<std::string>(validate.begin() + 1, validate.end())));
   }
   std::vector<std::string> muscles;
@@ -182,20 +182,20 @@ int run(int argc, char** argv) {
   json jm = json::array();
   const bool original = kind == cal::StructureKind::Original;
   std::map<std::string, std::set<std::string>> idle_of;  // one engine pass for all muscles
-  if (original && idle_obstacles == "drop") idle_of = sinew::app::calib::idleWrapObjects(model, targets);
+  if (original && idle_obstacles == "drop") idle_of = sinew::calibration::tool::idleWrapObjects(model, targets);
   for (size_t mi = 0; mi < muscles.size(); ++mi) {
     const std::string& name = muscles[mi];
     const std::set<std::string> idle = idle_of.count(name) ? idle_of.at(name) : std::set<std::string>{};
     paths.push_back(std::make_unique<cal::MusclePath>(cal::buildMusclePath(
         model, chain, name, kind,
-        original ? sinew::app::calib::engineWrapSegments(model, name) : std::map<std::string, int>{}, idle)));
+        original ? sinew::calibration::tool::engineWrapSegments(model, name) : std::map<std::string, int>{}, idle)));
     const cal::MusclePath& path = *paths.back();
     for (const auto& w : idle)
       std::printf("%-10s wrap object %s: in contact at none of the %zu calibration configurations (engine, initial "
                   "model): not calibrated, left out of the written path (--idle-obstacles keep to calibrate it)\n",
                   name.c_str(), w.c_str(), targets.motion.rows());
     cal::MuscleProblem prob =
-        sinew::app::calib::makeProblem(path, chain, targets, noise_rel, noise_abs, seed * 977 + mi);
+        sinew::calibration::tool::makeProblem(path, chain, targets, noise_rel, noise_abs, seed * 977 + mi);
     prob.smoothing.inside_anchor_unwraps = unwrap;
     if (keep_out) {
       prob.anchor_clearance_mm = clearance_mm;
@@ -226,7 +226,7 @@ int run(int argc, char** argv) {
            << r.cost << "," << r.fevals << "," << r.time_s << "\n";
     std::string vtxt = "-";
     if (vtargets) {
-      cal::MuscleProblem vp = sinew::app::calib::makeProblem(path, chain, *vtargets, 0, 0, 0);
+      cal::MuscleProblem vp = sinew::calibration::tool::makeProblem(path, chain, *vtargets, 0, 0, 0);
       vp.smoothing = prob.smoothing;  // the same inside-anchor rule as the fit's ranking
       const cal::ValidationResult v = cal::validate(vp, ms.best.p);  // Eq. (17)
       json vj = json::object();
@@ -286,14 +286,14 @@ int run(int argc, char** argv) {
     for (int c : p->coordinates) fitted.back().second.push_back(chain.coordinateNames()[c]);
   }
   report["written_quadrants"] =
-      sinew::app::calib::writeCalibratedOsimChoosingSides(model_file, calibrated, body_names, targets, fitted, osim);
+      sinew::calibration::tool::writeCalibratedOsimChoosingSides(model_file, calibrated, body_names, targets, fitted, osim);
   report["calibrated_osim"] = osim.string();
 
   // The written model in the engine (NGV wrapping, OpenSim's one-sided cylinders:
   // the quadrants carry the obstacle set's wrap side) at the held-out configurations.
   if (vtargets) {
     json ej = json::object();
-    engine_errors = sinew::app::calib::engineValidation(osim.string(), *vtargets, fitted, ej, true);
+    engine_errors = sinew::calibration::tool::engineValidation(osim.string(), *vtargets, fitted, ej, true);
     report["engine_validation_mean_abs_mm"] = ej;
   }
   std::ostringstream md;
@@ -307,9 +307,9 @@ int run(int argc, char** argv) {
   writeText(fs::path(out_dir) / "calibration.json", report.dump(1) + "\n");
   writeText(fs::path(out_dir) / "summary.md", md.str());
   writeText(fs::path(out_dir) / "cost_history.csv", hist.str());
-  sinew::app::calib::writeMomentArmsCsv(out_dir, model, chain, calibrated, targets, vtargets.get(), noise_rel, noise_abs,
+  sinew::calibration::tool::writeMomentArmsCsv(out_dir, model, chain, calibrated, targets, vtargets.get(), noise_rel, noise_abs,
                                         seed, osim.string(), unwrap);  // per-configuration values (report charts)
-  std::printf("wrote %s\n", sinew::app::calib::writeCalibrationReport(out_dir).c_str());  // apps/calibrate_report.hpp
+  std::printf("wrote %s\n", sinew::report::writeCalibrationReport(out_dir).c_str());  // apps/calibrate_report.hpp
   return 0;
 }
 

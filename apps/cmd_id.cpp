@@ -15,13 +15,15 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include <sinew/data_path.hpp>
+
 #include "cli_common.hpp"
 #include "command.hpp"
 
 namespace {
 
 using sinew::app::parseLowpass;
-using sinew::app::dataPath;
+using sinew::dataPath;
 
 namespace fs = std::filesystem;
 using nlohmann::json;

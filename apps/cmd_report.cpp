@@ -2,13 +2,13 @@
 // (or of a `sinew calibrate` run when DIR holds calibration.json: apps/calibrate_report.hpp).
 #include <CLI/CLI.hpp>
 
-#include <sinew/engine/batch.hpp>
+#include <sinew/batch/batch.hpp>
 
 #include <cstdio>
 #include <filesystem>
 #include <string>
 
-#include "calibrate_report.hpp"
+#include <sinew/report/calibration_report.hpp>
 #include "command.hpp"
 
 namespace {
@@ -26,8 +26,8 @@ int run(int argc, char** argv) {
     return app.exit(e);
   }
   const std::string path = std::filesystem::exists(std::filesystem::path(dir) / "calibration.json")
-                               ? sinew::app::calib::writeCalibrationReport(dir)
-                               : sinew::engine::writeBatchReport(dir);
+                               ? sinew::report::writeCalibrationReport(dir)
+                               : sinew::report::writeBatchReport(dir);
   std::printf("sinew report: wrote %s\n", path.c_str());
   return 0;
 }

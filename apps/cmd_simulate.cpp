@@ -1,8 +1,8 @@
 // `sinew simulate SCENE.json --out DIR`: forward simulation of a force-driven
 // wrapping scene (issue 7; schema in docs/simulate.md).
 #include <sinew/engine/errors.hpp>
-#include <sinew/engine/simulate.hpp>
-#include <sinew/engine/simulate_muscles.hpp>
+#include <sinew/forward/simulate.hpp>
+#include <sinew/forward/simulate_muscles.hpp>
 #include <sinew/models/model.hpp>
 #include <sinew/models/storage.hpp>
 
@@ -14,19 +14,19 @@
 #include <string>
 
 #include "command.hpp"
-#include "wrap_scene.hpp"
+#include <sinew/forward/wrap_scene.hpp>
 
 namespace {
 
 // SIGINT / SIGTERM ask the integrator loop to stop after its current step; the
 // outputs are then written (atomically) with the frames up to the stop, and the
 // command exits with 128 + signal.
-extern "C" void onStopSignal(int sig) { sinew::engine::requestSimulationStop(sig); }
+extern "C" void onStopSignal(int sig) { sinew::forward::requestSimulationStop(sig); }
 
 struct StopSignals {
   struct sigaction old_int{}, old_term{};
   StopSignals() {
-    sinew::engine::clearSimulationStop();
+    sinew::forward::clearSimulationStop();
     struct sigaction sa {};
     sa.sa_handler = &onStopSignal;
     sigemptyset(&sa.sa_mask);
@@ -39,7 +39,7 @@ struct StopSignals {
   }
   // Exit status and message when the run was interrupted.
   static int report(double t_reached, const std::string& out) {
-    const int sig = sinew::engine::simulationStopRequest();
+    const int sig = sinew::forward::simulationStopRequest();
     std::fprintf(stderr, "sinew simulate: interrupted by %s at t = %.6g s: %s holds the complete frames up to "
                  "the stop (summary.json: \"interrupted\": true)\n",
                  sig == SIGTERM ? "SIGTERM" : "SIGINT", t_reached, out.c_str());
@@ -58,20 +58,20 @@ int runModel(const std::string& model_file, const std::string& controls_file, co
     throw engine::InputError("--tendon: expected rigid or elastic, got '" + tendon + "'");
   const models::Model model = models::readOsim(model_file);
   engine::Engine eng(model);
-  const engine::MuscleSignals controls = engine::MuscleSignals::fromFile(controls_file, eng.muscleNames());
-  engine::MuscleForwardOptions opt;
+  const forward::MuscleSignals controls = forward::MuscleSignals::fromFile(controls_file, eng.muscleNames());
+  forward::MuscleForwardOptions opt;
   opt.start_time = start;
   opt.end_time = end;
   opt.activation_dynamics = !activations;
   opt.so_force_model = so_model;
-  opt.tendon = tendon == "rigid" ? engine::TendonModel::Rigid
-               : tendon == "elastic" ? engine::TendonModel::Elastic : engine::TendonModel::AsModel;
+  opt.tendon = tendon == "rigid" ? forward::TendonModel::Rigid
+               : tendon == "elastic" ? forward::TendonModel::Elastic : forward::TendonModel::AsModel;
   opt.so_passive = so_passive;
   if (accuracy > 0) opt.accuracy = accuracy;
   if (reserve_forces.empty() != reserves_file.empty())
     throw engine::InputError("--reserve-forces and --reserves go together (the forces table and the actuators)");
   if (!reserve_forces.empty())
-    opt.generalized_forces = engine::reserveForcesFromStorage(eng, models::readStorage(reserve_forces),
+    opt.generalized_forces = forward::reserveForcesFromStorage(eng, models::readStorage(reserve_forces),
                                                               models::readActuators(reserves_file, model));
   Eigen::VectorXd q(eng.numCoordinates()), u = Eigen::VectorXd::Zero(eng.numCoordinates());
   Eigen::VectorXd a(eng.numMuscles());
@@ -81,10 +81,10 @@ int runModel(const std::string& model_file, const std::string& controls_file, co
   // start at tendon-fibre equilibrium (OpenSim solve_for_equilibrium_for_auxiliary_states;
   // arm26_InitialStates.sto holds the optimal fibre lengths, far from equilibrium).
   if (!initial_file.empty())
-    engine::initialStateFromStorage(eng, models::readStorage(initial_file), start, q, u, a,
+    forward::initialStateFromStorage(eng, models::readStorage(initial_file), start, q, u, a,
                                     fiber_from_states ? &opt.initial_fiber_lengths : nullptr);
   if (activations) a = controls.at(start);
-  const engine::MuscleForwardResult r = engine::simulateMuscleDriven(eng, controls, q, u, a, opt);
+  const forward::MuscleForwardResult r = forward::simulateMuscleDriven(eng, controls, q, u, a, opt);
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
   if (ec) throw engine::InputError(out + ": cannot create the output directory: " + ec.message());
@@ -148,19 +148,19 @@ int run(int argc, char** argv) {
                     so_model, so_passive, fiber_from_states, reserve_forces, reserves, accuracy,
                     out == "results/simulate" ? "results/simulate-model" : out);
   }
-  if (scene.empty()) throw sinew::engine::SimSceneError("give a scene JSON file or --model/--controls");
-  sinew::engine::SimSceneSpec spec = sinew::engine::readSimSceneFile(scene, &sinew::app::makeWrapShape);
+  if (scene.empty()) throw sinew::forward::SceneError("give a scene JSON file or --model/--controls");
+  sinew::forward::SimSceneSpec spec = sinew::forward::readSimSceneFile(scene, &sinew::forward::makeWrapShape);
   if (end_time > 0) {
-    if (!(end_time > spec.start_time)) throw sinew::engine::SimSceneError("--end must be after the start time");
+    if (!(end_time > spec.start_time)) throw sinew::forward::SceneError("--end must be after the start time");
     spec.end_time = end_time;
   }
   if (accuracy > 0) spec.integrator.accuracy = accuracy;
   if (!integrator.empty()) spec.integrator.type = integrator;
   if (!integrator.empty() && integrator != "rkm" && integrator != "rkf" && integrator != "rk3" && integrator != "verlet")
-    throw sinew::engine::SimSceneError("--integrator: unknown integrator '" + integrator + "' (rkm, rkf, rk3, verlet)");
+    throw sinew::forward::SceneError("--integrator: unknown integrator '" + integrator + "' (rkm, rkf, rk3, verlet)");
 
-  sinew::engine::SceneSystem sys(spec);
-  const sinew::engine::SimRunStats st = sinew::engine::runSceneToFiles(sys, out);
+  sinew::forward::SceneSystem sys(spec);
+  const sinew::forward::SimRunStats st = sinew::forward::runSceneToFiles(sys, out);
   std::printf("scene        %s\n", scene.c_str());
   std::printf("integrator   %s, accuracy %.1e\n", spec.integrator.type.c_str(), spec.integrator.accuracy);
   std::printf("simulated    %.6g s in %.3f s wall: real-time factor %.3g\n", st.sim_time, st.wall_seconds,

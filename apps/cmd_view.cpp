@@ -2,7 +2,8 @@
 // animating a `sinew simulate` scene result (paths.json) in 3D: bodies, surface
 // wireframes and the cable path (straight segments + geodesics), drawn on a 2D
 // canvas with an orthographic projection; drag to rotate, wheel to zoom.
-#include <sinew/engine/simulate.hpp>
+#include <sinew/forward/simulate.hpp>
+#include <sinew/models/io.hpp>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -149,23 +150,23 @@ int run(int argc, char** argv) {
   namespace fs = std::filesystem;
   const fs::path paths = fs::is_directory(dir) ? fs::path(dir) / "paths.json" : fs::path(dir);
   std::ifstream in(paths);
-  if (!in) throw sinew::engine::SimSceneError(paths.string() + ": cannot open (run `sinew simulate SCENE --out DIR`)");
+  if (!in) throw sinew::forward::SceneError(paths.string() + ": cannot open (run `sinew simulate SCENE --out DIR`)");
   nlohmann::json j;
   try {
     in >> j;
   } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e99999
-    throw sinew::engine::SimSceneError(paths.string() + ": invalid JSON: " + e.what());
+    throw sinew::forward::SceneError(paths.string() + ": invalid JSON: " + e.what());
   }
   if (!j.is_object() || j.value("format", "") != "sinew-simulate-paths-1" || !j.contains("frames") ||
       j["frames"].empty())
-    throw sinew::engine::SimSceneError(paths.string() + ": expected a sinew-simulate-paths-1 file with frames");
+    throw sinew::forward::SceneError(paths.string() + ": expected a sinew-simulate-paths-1 file with frames");
   if (out.empty()) out = (paths.parent_path() / "view.html").string();
   std::string page = kPage;
   // Embed the data; "</" is escaped so the JSON cannot end the script element.
   std::string data = j.dump();
   for (std::size_t p = 0; (p = data.find("</", p)) != std::string::npos; p += 3) data.replace(p, 2, "<\\/");
   page.replace(page.find("__DATA__"), 8, data);
-  sinew::engine::writeTextFileAtomic(out, page);
+  sinew::models::writeTextFileAtomically(out, page);
   std::printf("wrote %s (%zu frames)\n", out.c_str(), j["frames"].size());
   return 0;
 }

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "command.hpp"
-#include "wrap_scene.hpp"
+#include <sinew/forward/wrap_scene.hpp>
 
 namespace {
 
@@ -38,11 +38,11 @@ int run(int argc, char** argv) {
     usage();
     return 2;
   }
-  const sinew::wrapping::PathProblem pb = sinew::app::readWrapSceneFile(file);
+  const sinew::wrapping::PathProblem pb = sinew::forward::readWrapSceneFile(file);
   sinew::wrapping::WarmStart warm;
   const sinew::wrapping::PathSolution s = sinew::wrapping::solvePath(pb, warm, {});
   if (json) {
-    std::printf("%s\n", sinew::app::wrapResultToJson(s).dump(2).c_str());
+    std::printf("%s\n", sinew::forward::wrapResultToJson(s).dump(2).c_str());
   } else {
     std::printf("status      %s\niterations  %d\npath_error  %.3e\nlength      %.12g m\nlength_dot  %.12g m/s\n",
                 sinew::wrapping::toString(s.status), s.iterations, s.path_error, s.length, s.length_dot);

@@ -1,8 +1,7 @@
-// libFuzzer target: `sinew batch` manifest CSV (engine::readManifest).
+// libFuzzer target: `sinew batch` manifest CSV (batch::readManifest).
 #include "fuzz_common.hpp"
 
-#include <sinew/engine/batch.hpp>
-#include <sinew/engine/errors.hpp>
+#include <sinew/batch/records.hpp>
 
 #include <set>
 
@@ -10,8 +9,8 @@ using namespace sinew;
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string path = fuzz::writeTemp(data, size, ".csv");
-  std::vector<engine::BatchTrial> trials;
-  if (!fuzz::expectTypedError<engine::InputError>(path, [&] { trials = engine::readManifest(path); })) return 0;
+  std::vector<batch::BatchTrial> trials;
+  if (!fuzz::expectTypedError<batch::BatchError>(path, [&] { trials = batch::readManifest(path); })) return 0;
   std::set<std::string> ids;
   for (const auto& t : trials) {
     fuzz::require(!t.id.empty() && t.id[0] != '.' && t.id.find('/') == std::string::npos, "bad trial id accepted: " + t.id);

@@ -2,7 +2,7 @@
 // through the same steps as readWrapSceneFile, with every registered shape.
 #include "fuzz_common.hpp"
 
-#include "wrap_scene.hpp"
+#include <sinew/forward/wrap_scene.hpp>
 
 #include <cmath>
 
@@ -11,7 +11,7 @@ using namespace sinew;
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string path = fuzz::writeTemp(data, size, ".json");
   wrapping::PathProblem p;
-  if (!fuzz::expectTypedError<app::SceneError>(path, [&] { p = app::readWrapSceneFile(path); })) return 0;
+  if (!fuzz::expectTypedError<forward::SceneError>(path, [&] { p = forward::readWrapSceneFile(path); })) return 0;
   fuzz::require(p.origin_G.allFinite() && p.insertion_G.allFinite(), "non-finite end point accepted");
   for (const auto& o : p.obstacles) {
     fuzz::require(o.surface != nullptr, "obstacle without surface");

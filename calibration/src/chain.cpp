@@ -1,4 +1,5 @@
 // Forward kinematics of a model tree (see chain.hpp).
+#include <sinew/calibration/errors.hpp>
 #include <sinew/calibration/chain.hpp>
 
 #include <stdexcept>
@@ -30,7 +31,7 @@ Chain::Chain(const models::Model& model) {
     r.parent = bodyIndex(j.parent_frame.body);
     r.child = bodyIndex(j.child_frame.body);
     if (r.parent < 0 || r.child <= 0)
-      throw std::invalid_argument(where + ": joint '" + j.name + "': unknown parent '" + j.parent_frame.body +
+      throw CalibrationError(where + ": joint '" + j.name + "': unknown parent '" + j.parent_frame.body +
                                   "' or child '" + j.child_frame.body + "' body");
     r.X_PF = offset(j.parent_frame);
     r.X_CM = offset(j.child_frame);
@@ -52,7 +53,7 @@ Chain::Chain(const models::Model& model) {
   placed[0] = 1;
   for (const auto& r : joints_) {
     if (!placed[r.parent])
-      throw std::invalid_argument(where + ": joint of body '" + body_names_[r.child] +
+      throw CalibrationError(where + ": joint of body '" + body_names_[r.child] +
                                   "': parent body '" + body_names_[r.parent] + "' is not placed before it");
     depends_[r.child] = depends_[r.parent];
     if (r.coord >= 0) depends_[r.child][r.coord] = 1;
@@ -85,7 +86,7 @@ std::vector<int> Chain::coordinatesBetween(int a, int b) const {
 
 ChainPose Chain::calcPose(const Eigen::VectorXd& q) const {
   if (q.size() != numCoordinates())
-    throw std::invalid_argument("Chain::calcPose: expected " + std::to_string(numCoordinates()) +
+    throw CalibrationError("Chain::calcPose: expected " + std::to_string(numCoordinates()) +
                                 " coordinates, got " + std::to_string(q.size()));
   ChainPose pose;
   const int nb = numBodies(), nc = numCoordinates();

@@ -1,4 +1,5 @@
 // Moment arms, residuals and the exact Jacobian (Chen2025 Eqs. 1-4) of one muscle.
+#include <sinew/calibration/errors.hpp>
 #include <sinew/calibration/calibrate.hpp>
 #include <sinew/calibration/obstacle_set.hpp>
 
@@ -36,7 +37,7 @@ void jetPassSized(const MuscleProblem& prob, const MusclePath& mp, const double*
   if (dim <= 36) return detail::jetPass<36>(prob, mp, p, global, stride, res, jac);
   if (dim <= 48) return detail::jetPass<48>(prob, mp, p, global, stride, res, jac);
   if (dim <= 64) return detail::jetPass<64>(prob, mp, p, global, stride, res, jac);
-  throw std::invalid_argument("muscle '" + prob.path->muscle + "': dim(p) = " + std::to_string(dim) +
+  throw CalibrationError("muscle '" + prob.path->muscle + "': dim(p) = " + std::to_string(dim) +
                               " exceeds the exact-Jacobian limit of " + std::to_string(maxExactDim()));
 }
 

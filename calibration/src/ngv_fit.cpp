@@ -1,4 +1,5 @@
 // NGV-path calibration (see ngv_fit.hpp).
+#include <sinew/calibration/errors.hpp>
 #include <sinew/calibration/ngv_fit.hpp>
 
 #include <ceres/ceres.h>
@@ -201,14 +202,14 @@ NgvFitProblem makeNgvFitProblem(const wrapping::MuscleDescription& d, const Eige
                                 const Eigen::MatrixXd& target_m, const NgvBounds& bounds) {
   const std::string who = "muscle '" + d.muscle + "'";
   if (Q.cols() != d.num_coordinates || target_m.rows() != Q.rows() || target_m.cols() != Q.cols() || Q.rows() == 0)
-    throw std::invalid_argument(who + ": configurations " + std::to_string(Q.rows()) + "x" + std::to_string(Q.cols()) +
+    throw CalibrationError(who + ": configurations " + std::to_string(Q.rows()) + "x" + std::to_string(Q.cols()) +
                                 " and targets " + std::to_string(target_m.rows()) + "x" +
                                 std::to_string(target_m.cols()) + ", expected N x " +
                                 std::to_string(d.num_coordinates) + " both, N > 0");
   NgvFitProblem prob;
   prob.description = d;
   prob.params = freeParameters(d, &prob.notes);
-  if (prob.params.empty()) throw std::invalid_argument(who + ": no parameter changes a moment arm");
+  if (prob.params.empty()) throw CalibrationError(who + ": no parameter changes a moment arm");
   prob.coordinates = crossedCoordinates(d);
   const std::vector<Eigen::Index> order = smoothOrder(Q);
   prob.Q.resize(Q.rows(), Q.cols());
@@ -218,7 +219,7 @@ NgvFitProblem makeNgvFitProblem(const wrapping::MuscleDescription& d, const Eige
     for (int j : prob.coordinates) {
       const double t = target_m(order[n], j);
       if (!std::isfinite(t))
-        throw std::invalid_argument(who + ": target moment arm of coordinate " + std::to_string(j) +
+        throw CalibrationError(who + ": target moment arm of coordinate " + std::to_string(j) +
                                     " at configuration " + std::to_string(order[n]) + " is not finite");
       prob.target(Eigen::Index(n), j) = t;
     }

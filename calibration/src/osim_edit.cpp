@@ -1,4 +1,6 @@
 // .osim path editing (see osim_edit.hpp).
+#include <sinew/calibration/errors.hpp>
+#include <sinew/models/io.hpp>
 #include <sinew/calibration/osim_edit.hpp>
 
 #include <unistd.h>
@@ -12,9 +14,9 @@ namespace sinew::calibration {
 
 OsimEditor::OsimEditor(std::string in_osim) : file_(std::move(in_osim)) {
   const pugi::xml_parse_result pr = doc_.load_file(file_.c_str(), pugi::parse_default | pugi::parse_comments);
-  if (!pr) throw std::runtime_error(file_ + ": cannot parse XML: " + pr.description());
+  if (!pr) throw CalibrationError(file_ + ": cannot parse XML: " + pr.description());
   model_ = doc_.child("OpenSimDocument").child("Model");
-  if (!model_) throw std::runtime_error(file_ + ": no <OpenSimDocument><Model>");
+  if (!model_) throw CalibrationError(file_ + ": no <OpenSimDocument><Model>");
 }
 
 OsimEditor::MusclePath OsimEditor::musclePath(const std::string& muscle) const {
@@ -22,26 +24,20 @@ OsimEditor::MusclePath OsimEditor::musclePath(const std::string& muscle) const {
   mp.who = file_ + ": muscle '" + muscle + "'";
   for (pugi::xml_node c : model_.child("ForceSet").child("objects").children())
     if (muscle == c.attribute("name").value()) mp.muscle = c;
-  if (!mp.muscle) throw std::runtime_error(mp.who + ": not found under ForceSet/objects");
+  if (!mp.muscle) throw CalibrationError(mp.who + ": not found under ForceSet/objects");
   mp.geometry_path = mp.muscle.child("GeometryPath");
   mp.points_parent = mp.geometry_path.child("PathPointSet").child("objects");
   if (!mp.points_parent)
-    throw std::runtime_error(mp.who + ": no GeometryPath/PathPointSet/objects (OpenSim 4 layout expected)");
+    throw CalibrationError(mp.who + ": no GeometryPath/PathPointSet/objects (OpenSim 4 layout expected)");
   for (pugi::xml_node c = mp.points_parent.first_child(); c; c = c.next_sibling())
     if (c.type() == pugi::node_element) mp.points.push_back(c);
   return mp;
 }
 
 void OsimEditor::save(const std::string& out_osim) const {
-  const std::string tmp = out_osim + ".tmp-" + std::to_string(::getpid());
-  if (!doc_.save_file(tmp.c_str(), "\t")) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(out_osim + ": write failed");
-  }
-  if (std::rename(tmp.c_str(), out_osim.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(out_osim + ": rename failed");
-  }
+  std::ostringstream text;
+  doc_.save(text, "\t");
+  models::writeTextFileAtomically(out_osim, text.str());
 }
 
 void setXmlChild(pugi::xml_node n, const char* name, const std::string& text) {

@@ -1,4 +1,5 @@
 // Calibrated .osim output (see osim_output.hpp).
+#include <sinew/calibration/errors.hpp>
 #include <sinew/calibration/osim_output.hpp>
 #include <sinew/calibration/osim_edit.hpp>
 
@@ -22,7 +23,7 @@ void writeCalibratedOsim(const std::string& in_osim, const std::vector<Calibrate
     const std::vector<pugi::xml_node>& points = xp.points;
     for (const auto& a : mp.anchors) {
       if (a.model_point < 0 || a.model_point >= static_cast<int>(points.size()))
-        throw std::runtime_error(who + ": path point " + std::to_string(a.model_point + 1) + " not in the file");
+        throw CalibrationError(who + ": path point " + std::to_string(a.model_point + 1) + " not in the file");
       const Eigen::Vector3d u = 1e-3 * cm.p.segment<3>(a.param);
       setXmlChild(points[a.model_point], "location", xmlVec3(u[0], u[1], u[2]));
     }
@@ -49,7 +50,7 @@ void writeCalibratedOsim(const std::string& in_osim, const std::vector<Calibrate
       const std::string& bname = body_names.at(static_cast<size_t>(cd.body));
       pugi::xml_node body = selectNamed(model, "BodySet/objects/Body[@name=$name]", bname);
       if (!body) body = selectNamed(model, "Ground[@name=$name]", bname);
-      if (!body) throw std::runtime_error(in_osim + ": body '" + bname + "' not found (for " + cd.name + ")");
+      if (!body) throw CalibrationError(in_osim + ": body '" + bname + "' not found (for " + cd.name + ")");
       pugi::xml_node wos = body.child("WrapObjectSet");
       if (!wos) {
         wos = body.append_child("WrapObjectSet");

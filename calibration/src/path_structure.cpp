@@ -1,4 +1,5 @@
 // Parameter structures per muscle (see path_structure.hpp).
+#include <sinew/calibration/errors.hpp>
 #include <sinew/calibration/path_structure.hpp>
 
 #include <algorithm>
@@ -58,7 +59,7 @@ StructureKind parseStructureKind(const std::string& s) {
   if (s == "modified") return StructureKind::Modified;
   if (s == "single-cylinder") return StructureKind::SingleCylinder;
   if (s == "double-cylinder") return StructureKind::DoubleCylinder;
-  throw std::invalid_argument("--structure: expected original, modified, single-cylinder or double-cylinder, got '" +
+  throw CalibrationError("--structure: expected original, modified, single-cylinder or double-cylinder, got '" +
                               s + "'");
 }
 
@@ -81,13 +82,13 @@ MusclePath buildMusclePath(const models::Model& model, const Chain& chain, const
                            const std::set<std::string>& idle_wrap_objects) {
   const models::Muscle* m = model.findMuscle(name);
   const std::string who = (model.source_file.empty() ? model.name : model.source_file) + ": muscle '" + name + "'";
-  if (!m) throw std::invalid_argument(who + ": not in the model");
-  if (m->path.size() < 2) throw std::invalid_argument(who + ": a path needs at least 2 points");
+  if (!m) throw CalibrationError(who + ": not in the model");
+  if (m->path.size() < 2) throw CalibrationError(who + ": a path needs at least 2 points");
   const int np = static_cast<int>(m->path.size()), nseg = np - 1;
   std::vector<int> body(np);
   for (int i = 0; i < np; ++i) {
     body[i] = chain.bodyIndex(m->path[i].body);
-    if (body[i] < 0) throw std::invalid_argument(who + ": path point " + std::to_string(i + 1) + ": unknown body '" +
+    if (body[i] < 0) throw CalibrationError(who + ": path point " + std::to_string(i + 1) + ": unknown body '" +
                                                  m->path[i].body + "'");
   }
   const ChainPose pose0 = chain.calcPose(chain.defaultQ());
@@ -107,7 +108,7 @@ MusclePath buildMusclePath(const models::Model& model, const Chain& chain, const
     std::vector<std::vector<const models::WrapObject*>> seg_obst(nseg);
     for (const auto& pw : m->wraps) {
       const models::WrapObject* w = model.findWrapObject(pw.wrap_object);
-      if (!w) throw std::invalid_argument(who + ": PathWrap '" + pw.name + "': unknown wrap object '" + pw.wrap_object + "'");
+      if (!w) throw CalibrationError(who + ": PathWrap '" + pw.name + "': unknown wrap object '" + pw.wrap_object + "'");
       if (!w->active) continue;
       if (idle_wrap_objects.count(w->name)) {
         mp.notes.push_back("wrap object '" + w->name + "' never touches the model's path at the calibration "
@@ -120,7 +121,7 @@ MusclePath buildMusclePath(const models::Model& model, const Chain& chain, const
       else if (pw.range[0] > 0 && pw.range[1] == pw.range[0] + 1) seg = pw.range[0] - 1;
       else {
         const int wb = chain.bodyIndex(w->body);
-        if (wb < 0) throw std::invalid_argument(who + ": wrap object '" + w->name + "': unknown body '" + w->body + "'");
+        if (wb < 0) throw CalibrationError(who + ": wrap object '" + w->name + "': unknown body '" + w->body + "'");
         const Eigen::Vector3d c = pointG(wb, toE(w->translation));
         double best = kInf;
         for (int k = 0; k < nseg; ++k) {
@@ -129,9 +130,9 @@ MusclePath buildMusclePath(const models::Model& model, const Chain& chain, const
           if (d < best) best = d, seg = k;
         }
       }
-      if (seg < 0 || seg >= nseg) throw std::invalid_argument(who + ": PathWrap '" + pw.name + "': bad segment");
+      if (seg < 0 || seg >= nseg) throw CalibrationError(who + ": PathWrap '" + pw.name + "': bad segment");
       if (w->shape == models::WrapShape::Torus)
-        throw std::invalid_argument(who + ": wrap object '" + w->name + "': WrapTorus has no obstacle-set form");
+        throw CalibrationError(who + ": wrap object '" + w->name + "': WrapTorus has no obstacle-set form");
       seg_obst[seg].push_back(w);
     }
     // A segment whose end points and obstacles are rigidly connected has a constant
@@ -147,7 +148,7 @@ MusclePath buildMusclePath(const models::Model& model, const Chain& chain, const
         continue;
       }
       if (seg_obst[k].size() > 2)
-        throw std::invalid_argument(who + ": segment " + std::to_string(k + 1) + "-" + std::to_string(k + 2) + " has " +
+        throw CalibrationError(who + ": segment " + std::to_string(k + 1) + "-" + std::to_string(k + 2) + " has " +
                                     std::to_string(seg_obst[k].size()) + " obstacles (the obstacle-set forms take 1 or 2)");
       SegmentDef sd;
       for (int e : {k, k + 1}) {
@@ -186,7 +187,7 @@ MusclePath buildMusclePath(const models::Model& model, const Chain& chain, const
         }
         const double beta = std::asin(std::clamp(axis[0], -1.0, 1.0));
         const double alpha = std::atan2(-axis[1], axis[2]);
-        if (c.body < 0) throw std::invalid_argument(who + ": wrap object '" + w->name + "': unknown body '" + w->body + "'");
+        if (c.body < 0) throw CalibrationError(who + ": wrap object '" + w->name + "': unknown body '" + w->body + "'");
         addCylinderParams(mp, c, R, toE(w->translation), alpha, beta);
         sd.cylinders.push_back(static_cast<int>(mp.cylinders.size()));
         mp.cylinders.push_back(c);
@@ -221,7 +222,7 @@ MusclePath buildMusclePath(const models::Model& model, const Chain& chain, const
     addAnchorParams(mp, s, toE(m->path[np - 1].location));
     mp.anchors = {o, s};
     const std::vector<int> crossed = chain.coordinatesBetween(body[0], body[np - 1]);
-    if (crossed.empty()) throw std::invalid_argument(who + ": origin and insertion are rigidly connected (no moment arm)");
+    if (crossed.empty()) throw CalibrationError(who + ": origin and insertion are rigidly connected (no moment arm)");
     std::vector<int> cyl_bodies;
     if (kind == StructureKind::Modified)
       for (int c : crossed) cyl_bodies.push_back(chain.parentBodyOf(c));

@@ -2,6 +2,7 @@
 #include <sinew/engine/errors.hpp>
 #include <sinew/engine/pipeline.hpp>
 #include <sinew/models/errors.hpp>
+#include <sinew/models/io.hpp>
 
 #include <unistd.h>
 
@@ -52,7 +53,7 @@ std::vector<std::string> writePipelineOutputs(const PipelineResult& r, const std
     }
     names.push_back("summary.json");
     fs::create_directories(out);
-    for (const auto& n : names) fs::rename(tmp / n, out / n);
+    for (const auto& n : names) models::renameIntoPlace((tmp / n).string(), (out / n).string());
     fs::remove_all(tmp);
   } catch (const fs::filesystem_error& e) {
     std::error_code ec;

@@ -5,7 +5,7 @@
 #include <functional>
 #include <set>
 
-#include "file_io.hpp"
+#include <sinew/models/io.hpp>
 #include "osim_reader.hpp"
 #include "sinew/models/errors.hpp"
 #include "sinew/models/model.hpp"
@@ -208,12 +208,12 @@ Model readOsimString(const std::string& xml, const std::string& source_name) {
   return model;
 }
 
-Model readOsim(const std::string& path) { return readOsimString(detail::readTextFile(path), path); }
+Model readOsim(const std::string& path) { return readOsimString(readTextFile(path), path); }
 
 namespace {
 
 std::vector<CoordinateActuator> readActuatorsImpl(const std::string& path, const Model* model) {
-  const std::string text = detail::readTextFile(path);
+  const std::string text = readTextFile(path);
   const pugi::xml_document doc = parseXml(text, path);
   XmlContext ctx(path, text);
   pugi::xml_node set = doc.document_element();

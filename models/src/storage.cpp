@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include "file_io.hpp"
+#include <sinew/models/io.hpp>
 #include "sinew/models/errors.hpp"
 #include "sinew/models/storage.hpp"
 
@@ -219,7 +219,7 @@ class Reader {
         const double v = parseCell(i, c == 0 ? "time" : labels[c], c, cells[c]);
         if (c == 0) {
           if (!s.time.empty() && !(v > s.time.back())) {
-            fail(i, "time " + cells[c] + " is not greater than the previous time " + detail::formatDouble(s.time.back()) +
+            fail(i, "time " + cells[c] + " is not greater than the previous time " + formatDouble(s.time.back()) +
                         " (expected strictly increasing time, no duplicates)");
           }
           s.time.push_back(v);
@@ -306,11 +306,11 @@ Storage readStorageString(const std::string& text, const std::string& source_nam
   return Reader(text, source_name).read();
 }
 
-Storage readStorage(const std::string& path) { return readStorageString(detail::readTextFile(path), path); }
+Storage readStorage(const std::string& path) { return readStorageString(readTextFile(path), path); }
 
 void writeStorage(const Storage& s, const std::string& path) {
   validateForWrite(s, path);
-  detail::writeFileAtomically(path, [&](std::FILE* f) {
+  writeFileAtomically(path, [&](std::FILE* f) {
     std::fprintf(f, "%s\n", s.name.empty() ? "Storage" : s.name.c_str());
     std::fprintf(f, "version=1\n");
     std::fprintf(f, "nRows=%zu\n", s.time.size());
@@ -324,8 +324,8 @@ void writeStorage(const Storage& s, const std::string& path) {
     for (const auto& l : s.labels) std::fprintf(f, "\t%s", l.c_str());
     std::fprintf(f, "\n");
     for (size_t r = 0; r < s.time.size(); ++r) {
-      std::fputs(detail::formatDouble(s.time[r]).c_str(), f);
-      for (double v : s.data[r]) std::fprintf(f, "\t%s", detail::formatDouble(v).c_str());
+      std::fputs(formatDouble(s.time[r]).c_str(), f);
+      for (double v : s.data[r]) std::fprintf(f, "\t%s", formatDouble(v).c_str());
       std::fputc('\n', f);
     }
   });
@@ -333,13 +333,13 @@ void writeStorage(const Storage& s, const std::string& path) {
 
 void writeCsv(const Storage& s, const std::string& path) {
   validateForWrite(s, path);
-  detail::writeFileAtomically(path, [&](std::FILE* f) {
+  writeFileAtomically(path, [&](std::FILE* f) {
     std::fprintf(f, "time");
     for (const auto& l : s.labels) std::fprintf(f, ",%s", csvField(l).c_str());
     std::fprintf(f, "\n");
     for (size_t r = 0; r < s.time.size(); ++r) {
-      std::fputs(detail::formatDouble(s.time[r]).c_str(), f);
-      for (double v : s.data[r]) std::fprintf(f, ",%s", detail::formatDouble(v).c_str());
+      std::fputs(formatDouble(s.time[r]).c_str(), f);
+      for (double v : s.data[r]) std::fprintf(f, ",%s", formatDouble(v).c_str());
       std::fputc('\n', f);
     }
   });

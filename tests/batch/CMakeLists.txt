@@ -1,6 +1,6 @@
-sinew_add_test(NAME batch_test SOURCES batch_test.cpp LIBS sinew_engine)
-sinew_add_test(NAME batch_workers_test SOURCES batch_workers_test.cpp LIBS sinew_engine)
-target_include_directories(batch_workers_test PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
+sinew_add_test(NAME batch_test SOURCES batch_test.cpp LIBS sinew_batch)
+sinew_add_test(NAME batch_workers_test SOURCES batch_workers_test.cpp LIBS sinew_batch)
+target_include_directories(batch_workers_test PRIVATE ${PROJECT_SOURCE_DIR}/batch/src/run)
 
 # CLI-level checks (Python 3 drives the `sinew` executable; the page check needs Chromium).
 find_package(Python3 COMPONENTS Interpreter)

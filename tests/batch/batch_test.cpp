@@ -2,7 +2,7 @@
 // and evaluating one shared model from two threads.
 #include <gtest/gtest.h>
 
-#include <sinew/engine/batch.hpp>
+#include <sinew/batch/batch.hpp>
 #include <sinew/engine/errors.hpp>
 #include <sinew/engine/pipeline.hpp>
 #include <sinew/models/model.hpp>

@@ -1,7 +1,7 @@
 // The weaving benchmark's oracle: planar tangent-arc-tangent belt lengths and the
 // unrolled length of parallel cylinders, against closed forms and tangency.
-#include "bench_wrapping_belt.hpp"
-#include "bench_wrapping_scenes.hpp"
+#include <sinew/bench/bench_wrapping_belt.hpp>
+#include <sinew/bench/bench_wrapping_scenes.hpp>
 
 #include <gtest/gtest.h>
 
@@ -50,8 +50,8 @@ TEST(PlanarBelt, TwoCirclesCrossedAndOpenBelt) {
 }
 
 TEST(PlanarBelt, RejectsImpossibleTangent) {
-  EXPECT_THROW(sb::solvePlanarBelt({-3, 0}, {{{0, 0}, 1, -1}, {{1.5, 0}, 1, 1}}, {6, 0}), std::invalid_argument);
-  EXPECT_THROW(sb::solvePlanarBelt({-3, 0}, {{{0, 0}, -1, -1}}, {6, 0}), std::invalid_argument);
+  EXPECT_THROW(sb::solvePlanarBelt({-3, 0}, {{{0, 0}, 1, -1}, {{1.5, 0}, 1, 1}}, {6, 0}), sinew::Error);
+  EXPECT_THROW(sb::solvePlanarBelt({-3, 0}, {{{0, 0}, -1, -1}}, {6, 0}), sinew::Error);
 }
 
 TEST(UnrolledCylinders, WeavingSceneLengthAndContacts) {
@@ -82,7 +82,7 @@ TEST(UnrolledCylinders, WeavingSceneLengthAndContacts) {
 TEST(UnrolledCylinders, RejectsTiltedCylinder) {
   sb::SceneState s;
   sb::speedScene(2, 1.3, s);  // tilted by then
-  EXPECT_THROW(sb::exactParallelCylinderLength(s), std::invalid_argument);
+  EXPECT_THROW(sb::exactParallelCylinderLength(s), sinew::Error);
   sb::speedScene(2, 0.0, s);  // nominal placement: parallel
   EXPECT_NO_THROW(sb::exactParallelCylinderLength(s));
 }

@@ -5,8 +5,8 @@
 //   sec_per_obstacle_iter  wall time per obstacle per Newton iteration [s]
 //   newton_iters           Newton iterations per solve
 //   obstacles              N
-#include "bench_wrapping_ngv.hpp"
-#include "bench_wrapping_scenes.hpp"
+#include <sinew/bench/bench_wrapping_ngv.hpp>
+#include <sinew/bench/bench_wrapping_scenes.hpp>
 
 #include <sinew/wrapping/path.hpp>
 

@@ -3,7 +3,7 @@ sinew_add_test(NAME calibration_test
   LIBS sinew_calibration sinew_engine)
 target_include_directories(calibration_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
-# `sinew bench calibrate --quick --json` (apps/bench_calibrate.cpp): exits 0 within
+# `sinew bench calibrate --quick --json` (bench/src/bench_calibrate.cpp): exits 0 within
 # seconds and prints JSON with every documented key.
 add_executable(bench_calibrate_check bench_calibrate_check.cpp)
 target_link_libraries(bench_calibrate_check PRIVATE nlohmann_json::nlohmann_json)

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <sinew/calibration/calibrate.hpp>
+#include <sinew/calibration/errors.hpp>
 #include <sinew/calibration/osim_edit.hpp>
 #include <sinew/calibration/osim_output.hpp>
 #include <sinew/engine/engine.hpp>
@@ -170,10 +171,10 @@ TEST(Calibrate, BadInputNamesTheMuscle) {
   try {
     cal::buildMusclePath(m, chain, "NOPE", cal::StructureKind::Original);
     FAIL() << "no exception";
-  } catch (const std::invalid_argument& e) {
+  } catch (const cal::CalibrationError& e) {
     EXPECT_NE(std::string(e.what()).find("NOPE"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(cal::parseStructureKind("triple"), std::invalid_argument);
+  EXPECT_THROW(cal::parseStructureKind("triple"), cal::CalibrationError);
 }
 
 TEST(Calibrate, MultiStartCombinesSeparableBlocks) {

@@ -4,6 +4,7 @@
 // reloaded in the engine giving the calibrated paths' moment arms back.
 #include "wrapping/fd_check.hpp"
 
+#include <sinew/calibration/errors.hpp>
 #include <sinew/calibration/ngv_fit.hpp>
 #include <sinew/engine/engine.hpp>
 #include <sinew/engine/ngv_muscle.hpp>
@@ -124,7 +125,7 @@ TEST(NgvFit, InvalidParametersFailCleanly) {
   const cal::NgvResiduals r = cal::evalNgvResiduals(ev, prob, p, true);
   EXPECT_FALSE(r.ok);
   EXPECT_FALSE(r.message.empty());
-  EXPECT_THROW(cal::makeNgvFitProblem(prob.description, Q, T.leftCols(1)), std::invalid_argument);
+  EXPECT_THROW(cal::makeNgvFitProblem(prob.description, Q, T.leftCols(1)), cal::CalibrationError);
 }
 
 // Noise-free targets of the model; calibration from random starts (not the model's
@@ -176,7 +177,7 @@ TEST(NgvFit, WrittenOsimGivesTheCalibratedMomentArmsInTheEngine) {
   }
   const std::string file = (std::filesystem::temp_directory_path() /
                             ("sinew_ngv_" + std::to_string(::getpid()) + ".osim")).string();
-  sinew::app::calib::writeNgvCalibratedOsim(kArm26, out, file);
+  sinew::calibration::tool::writeNgvCalibratedOsim(kArm26, out, file);
   const models::Model cm = models::readOsim(file);
   std::filesystem::remove(file);
   ASSERT_NE(cm.findWrapObject("TRI_BRA"), nullptr);

@@ -1,4 +1,4 @@
-# OUT/report.html of `sinew calibrate` (apps/calibrate_report.*): a small real run
+# OUT/report.html of `sinew calibrate` (report/src/calibration_report*): a small real run
 # (BICshort + TRIlat, 8 calibration / 6 validation configurations, 4 starts, noisy
 # targets, --compare-gradients 2), then check_report.py checks the page offline in
 # headless Chromium (scripts/check_page.py), moment_arms.csv against

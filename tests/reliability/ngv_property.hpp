@@ -179,7 +179,7 @@ inline std::string runNgvCase(Bytes& b, NgvStats* stats = nullptr) {
       ++stats->warm_penetrations;
       stats->last_penetration = "perturbed warm start: " + pen;
     }
-  } catch (const std::invalid_argument& e) {
+  } catch (const wrapping::WrappingError& e) {
     if (c.valid) return std::string("invalid_argument for a valid problem: ") + e.what();
   } catch (const std::exception& e) {
     return std::string("exception escaped: ") + e.what();

@@ -1,17 +1,17 @@
 // Inline wrapping-pendulum scenes for the simulate tests.
 #pragma once
 
-#include <sinew/engine/simulate.hpp>
+#include <sinew/forward/simulate.hpp>
 
-#include "wrap_scene.hpp"
+#include <sinew/forward/wrap_scene.hpp>
 
 #include <cstdio>
 #include <string>
 
 namespace sinew::test {
 
-inline engine::SimSceneSpec sceneFrom(const std::string& text) {
-  return engine::parseSimScene(nlohmann::json::parse(text), "inline.json", &app::makeWrapShape);
+inline forward::SimSceneSpec sceneFrom(const std::string& text) {
+  return forward::parseSimScene(nlohmann::json::parse(text), "inline.json", &forward::makeWrapShape);
 }
 
 inline std::string num(double x) {

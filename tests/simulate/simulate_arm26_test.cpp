@@ -6,7 +6,7 @@
 #include <sinew/engine/errors.hpp>
 #include <sinew/engine/kinematics.hpp>
 #include <sinew/engine/pipeline.hpp>
-#include <sinew/engine/simulate_muscles.hpp>
+#include <sinew/forward/simulate_muscles.hpp>
 #include <sinew/models/model.hpp>
 #include <sinew/models/storage.hpp>
 
@@ -23,22 +23,22 @@ const std::string kData = SINEW_DATA_DIR;
 const std::string kSO = kData + "/arm26/reference-opensim-tutorial/StaticOptimization/PhysiologicalResults/";
 
 struct Arm26Run {
-  engine::MuscleForwardResult res;
+  forward::MuscleForwardResult res;
   std::vector<double> elbow_error_deg;  // at each output row
   std::vector<double> t;
 };
 
 Arm26Run runArm26(bool activation_dynamics, double end, bool so_model = false,
-                  engine::TendonModel tendon = engine::TendonModel::Rigid) {
+                  forward::TendonModel tendon = forward::TendonModel::Rigid) {
   const models::Model model = models::readOsim(kData + "/arm26/arm26.osim");
   engine::Engine eng(model);
   const models::Storage mot = models::readStorage(kData + "/arm26/arm26_InverseKinematics.mot");
   const engine::CoordinateTrajectories traj(mot, eng.coordinateNames(), {true, true}, true);
   Eigen::VectorXd q, qd, qdd;
   traj.eval(0.0, q, qd, qdd);
-  const engine::MuscleSignals controls =
-      engine::MuscleSignals::fromControlsXml(kSO + "arm26_StaticOptimization_controls.xml", eng.muscleNames());
-  engine::MuscleForwardOptions opt;
+  const forward::MuscleSignals controls =
+      forward::MuscleSignals::fromControlsXml(kSO + "arm26_StaticOptimization_controls.xml", eng.muscleNames());
+  forward::MuscleForwardOptions opt;
   opt.end_time = end;
   opt.output_interval = 0.01;
   opt.accuracy = 1e-8;
@@ -46,7 +46,7 @@ Arm26Run runArm26(bool activation_dynamics, double end, bool so_model = false,
   opt.so_force_model = so_model;
   opt.tendon = tendon;
   Arm26Run run;
-  run.res = engine::simulateMuscleDriven(eng, controls, q, qd, controls.at(0.0), opt);
+  run.res = forward::simulateMuscleDriven(eng, controls, q, qd, controls.at(0.0), opt);
   const int elbow = run.res.states.columnIndex("/jointset/r_elbow/r_elbow_flex/value");
   EXPECT_GE(elbow, 0);
   for (std::size_t r = 0; r < run.res.states.rows(); ++r) {
@@ -95,17 +95,17 @@ TEST(SimulateArm26, SinewIdActivationsAndReservesFollowMotion) {
   const engine::CoordinateTrajectories traj(mot, eng.coordinateNames(), {true, true}, true);
   Eigen::VectorXd q, qd, qdd;
   traj.eval(0.0, q, qd, qdd);
-  const engine::MuscleSignals act = engine::MuscleSignals::fromStorage(id.so_activation, eng.muscleNames());
-  engine::MuscleForwardOptions opt;
+  const forward::MuscleSignals act = forward::MuscleSignals::fromStorage(id.so_activation, eng.muscleNames());
+  forward::MuscleForwardOptions opt;
   opt.end_time = 0.3;
   opt.output_interval = 0.01;
   opt.accuracy = 1e-9;
   opt.activation_dynamics = false;
   opt.so_force_model = true;
-  opt.tendon = engine::TendonModel::Rigid;  // SO assumes rigid tendons
+  opt.tendon = forward::TendonModel::Rigid;  // SO assumes rigid tendons
   auto runWith = [&](bool reserves) {
-    opt.generalized_forces = reserves ? engine::reserveForcesFromStorage(eng, id.so_force, po.reserves) : nullptr;
-    const engine::MuscleForwardResult r = engine::simulateMuscleDriven(eng, act, q, qd, act.at(0.0), opt);
+    opt.generalized_forces = reserves ? forward::reserveForcesFromStorage(eng, id.so_force, po.reserves) : nullptr;
+    const forward::MuscleForwardResult r = forward::simulateMuscleDriven(eng, act, q, qd, act.at(0.0), opt);
     const int elbow = r.states.columnIndex("/jointset/r_elbow/r_elbow_flex/value");
     std::vector<double> err;
     Eigen::VectorXd qm, qdm, qddm;
@@ -140,8 +140,8 @@ TEST(SimulateArm26, MuscleWorkEqualsEnergyChange) {
 // closes: muscle work on the skeleton = change of mechanical energy, fibre work =
 // that plus the change of the tendons' elastic energy.
 TEST(SimulateArm26, ElasticTendonEnergyBookkeeping) {
-  const Arm26Run run = runArm26(true, 0.3, false, engine::TendonModel::AsModel);
-  const engine::MuscleForwardResult& r = run.res;
+  const Arm26Run run = runArm26(true, 0.3, false, forward::TendonModel::AsModel);
+  const forward::MuscleForwardResult& r = run.res;
   EXPECT_EQ(r.elastic_muscles, 6);
   for (const char* m : {"BIClong", "TRIlong"})
     EXPECT_GE(r.states.columnIndex(std::string("/forceset/") + m + "/fiber_length"), 0) << m;
@@ -168,19 +168,19 @@ TEST(SimulateArm26, InitialStatesFiberLengths) {
   engine::Engine eng(model);
   const models::Storage s = models::readStorage(kData + "/arm26/arm26_InitialStates.sto");
   Eigen::VectorXd q, u, a, lf;
-  engine::initialStateFromStorage(eng, s, s.time.front(), q, u, a, &lf);
+  forward::initialStateFromStorage(eng, s, s.time.front(), q, u, a, &lf);
   ASSERT_EQ(lf.size(), eng.numMuscles());
   for (int i = 0; i < eng.numMuscles(); ++i) {
     const int c = s.columnIndex(eng.muscleNames()[std::size_t(i)] + ".fiber_length");
     ASSERT_GE(c, 0);
     EXPECT_EQ(lf[i], s.data.front()[std::size_t(c)]);
   }
-  const engine::MuscleSignals controls = engine::MuscleSignals::fromControlsXml(
+  const forward::MuscleSignals controls = forward::MuscleSignals::fromControlsXml(
       kSO + "arm26_StaticOptimization_controls.xml", eng.muscleNames());
-  engine::MuscleForwardOptions opt;
+  forward::MuscleForwardOptions opt;
   opt.end_time = s.time.front() + 0.01;
   opt.initial_fiber_lengths = lf;
-  const engine::MuscleForwardResult r = engine::simulateMuscleDriven(eng, controls, q, u, a, opt);
+  const forward::MuscleForwardResult r = forward::simulateMuscleDriven(eng, controls, q, u, a, opt);
   const int c = r.states.columnIndex("/forceset/BIClong/fiber_length");
   ASSERT_GE(c, 0);
   const auto& names = eng.muscleNames();
@@ -193,7 +193,7 @@ TEST(SimulateArm26, ControlsNameMissingMuscle) {
   const models::Model model = models::readOsim(kData + "/arm26/arm26.osim");
   engine::Engine eng(model);
   try {
-    engine::MuscleSignals::fromControlsXml(kSO + "arm26_StaticOptimization_controls.xml", {"NOPE"});
+    forward::MuscleSignals::fromControlsXml(kSO + "arm26_StaticOptimization_controls.xml", {"NOPE"});
     FAIL();
   } catch (const engine::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("NOPE"), std::string::npos);

@@ -20,14 +20,14 @@ const char* kSphere = R"("shape": "sphere", "radius": 0.1)";
 struct Trace {
   std::vector<double> t, E, T;
   std::vector<int> contact;
-  engine::SimRunStats stats;
+  forward::SimRunStats stats;
 };
 
 Trace run(const std::string& text) {
-  engine::SceneSystem sys(test::sceneFrom(text));
+  forward::SceneSystem sys(test::sceneFrom(text));
   Trace tr;
-  tr.stats = engine::runScene(sys, sys.initialState(), [&](const SimTK::State& s) {
-    const engine::CableReading r = sys.readCable(0, s);
+  tr.stats = forward::runScene(sys, sys.initialState(), [&](const SimTK::State& s) {
+    const forward::CableReading r = sys.readCable(0, s);
     tr.t.push_back(s.getTime());
     tr.E.push_back(sys.totalEnergy(s));
     tr.T.push_back(r.tension);
@@ -109,9 +109,9 @@ TEST(SimulatePendulum, LiftOffKeepsTensionContinuous) {
 // evaluated in between.
 TEST(SimulatePendulum, TrialEvaluationsDoNotCorruptWarmStart) {
   const std::string text = test::pendulumScene(kCylinder, 0.0, 1.0, 1e-8);
-  engine::SceneSystem a(test::sceneFrom(text)), b(test::sceneFrom(text));
+  forward::SceneSystem a(test::sceneFrom(text)), b(test::sceneFrom(text));
   SimTK::State sa = a.initialState(), sb = b.initialState();
-  auto moveMass = [](engine::SceneSystem& sys, SimTK::State& s, double dx, double dy) {
+  auto moveMass = [](forward::SceneSystem& sys, SimTK::State& s, double dx, double dy) {
     SimTK::Vector q = s.getQ();
     q[0] += dx;
     q[1] += dy;
@@ -124,7 +124,7 @@ TEST(SimulatePendulum, TrialEvaluationsDoNotCorruptWarmStart) {
   const double L_trial = b.readCable(0, trial).length;
   moveMass(a, sa, 0.01, 0.005);
   moveMass(b, sb, 0.01, 0.005);
-  const engine::CableReading ra = a.readCable(0, sa), rb = b.readCable(0, sb);
+  const forward::CableReading ra = a.readCable(0, sa), rb = b.readCable(0, sb);
   EXPECT_GT(std::abs(L_trial - ra.length), 0.01);  // the trial was really different
   EXPECT_EQ(ra.length, rb.length);
   EXPECT_EQ(ra.tension, rb.tension);
@@ -136,10 +136,10 @@ TEST(SimulatePendulum, TrialEvaluationsDoNotCorruptWarmStart) {
 // Tension = k (L - L0) acts on the mass along the last straight segment: the
 // acceleration of the mass matches the cable force and gravity.
 TEST(SimulatePendulum, CableForceOnMass) {
-  engine::SceneSystem sys(test::sceneFrom(test::pendulumScene(kCylinder, 0.0, 1.0, 1e-8, "[0, 0, 0]")));
+  forward::SceneSystem sys(test::sceneFrom(test::pendulumScene(kCylinder, 0.0, 1.0, 1e-8, "[0, 0, 0]")));
   SimTK::State s = sys.initialState();
   sys.system().realize(s, SimTK::Stage::Acceleration);
-  const engine::CableReading r = sys.readCable(0, s);
+  const forward::CableReading r = sys.readCable(0, s);
   const nlohmann::json g = sys.cableGeometry(0, s);
   const auto& last = g.at("segments").back();
   Eigen::Vector3d A(last[0][0], last[0][1], last[0][2]), B(last[1][0], last[1][1], last[1][2]);

@@ -15,18 +15,18 @@ void expectError(const std::string& text, const std::string& needle) {
   try {
     test::sceneFrom(text);
     FAIL() << "no error for: " << text;
-  } catch (const engine::SimSceneError& e) {
+  } catch (const forward::SceneError& e) {
     EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-  } catch (const app::SceneError& e) {
+  } catch (const forward::SceneError& e) {
     EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
   }
 }
 
 TEST(SimulateScene, ParsesPendulum) {
-  const engine::SimSceneSpec s = test::sceneFrom(test::pendulumScene(R"("shape": "cylinder", "radius": 0.1)", 0.5,
+  const forward::SimSceneSpec s = test::sceneFrom(test::pendulumScene(R"("shape": "cylinder", "radius": 0.1)", 0.5,
                                                                       2.0, 1e-7));
   ASSERT_EQ(s.bodies.size(), 1u);
-  EXPECT_EQ(s.bodies[0].kind, engine::SimBodyKind::PointMass);
+  EXPECT_EQ(s.bodies[0].kind, forward::SimBodyKind::PointMass);
   ASSERT_EQ(s.cables.size(), 1u);
   EXPECT_EQ(s.cables[0].stiffness, 400);
   EXPECT_EQ(s.cables[0].damping, 0.5);
@@ -58,7 +58,7 @@ TEST(SimulateScene, BadInputNamesTheField) {
 
 // A prescribed slider follows p(t) = p0 + d a sin(2 pi f t + phase) exactly.
 TEST(SimulateScene, PrescribedSinusoid) {
-  const engine::SimSceneSpec spec = test::sceneFrom(R"({
+  const forward::SimSceneSpec spec = test::sceneFrom(R"({
     "gravity": [0, 0, -9.81],
     "bodies": [{"name": "carrier", "type": "prescribed", "position": [0.1, 0.2, 0.3],
                 "direction": [0, 0, 2], "amplitude": 0.05, "frequency": 0.4, "phase": 0.3},
@@ -67,10 +67,10 @@ TEST(SimulateScene, PrescribedSinusoid) {
     "cables": [{"origin": {"body": "ground", "point": [-0.5, 0.2, 0.0]}, "insertion": {"body": "mass"},
                 "obstacles": [{"surface": "ball", "hint": [0, 0, 1]}], "stiffness": 100, "rest_length": 0.9}],
     "time": {"end": 1.0, "output_interval": 0.1}})");
-  engine::SceneSystem sys(spec);
+  forward::SceneSystem sys(spec);
   int frames = 0;
   double worst = 0;
-  engine::runScene(sys, sys.initialState(), [&](const SimTK::State& s) {
+  forward::runScene(sys, sys.initialState(), [&](const SimTK::State& s) {
     const nlohmann::json poses = sys.bodyPoses(s);
     const double z = poses["carrier"]["position"][2].get<double>();
     const double z_expected = 0.3 + 0.05 * std::sin(2 * M_PI * 0.4 * s.getTime() + 0.3);
@@ -84,7 +84,7 @@ TEST(SimulateScene, PrescribedSinusoid) {
 TEST(SimulateScene, BundledScenesParse) {
   for (const char* name : {"pendulum_cylinder.json", "pendulum_sphere.json", "ribcage.json"}) {
     const std::string path = std::string(SINEW_DATA_DIR) + "/scenes/" + name;
-    const engine::SimSceneSpec s = engine::readSimSceneFile(path, &app::makeWrapShape);
+    const forward::SimSceneSpec s = forward::readSimSceneFile(path, &forward::makeWrapShape);
     EXPECT_FALSE(s.cables.empty()) << name;
   }
 }

@@ -1,11 +1,8 @@
 # NGV wrapping core tests (Scholz2015). Each file is one GTest executable.
 sinew_add_test(NAME wrapping_ngv_jacobian_test SOURCES ngv_jacobian_test.cpp LIBS sinew_wrapping)
 sinew_add_test(NAME wrapping_ngv_solve_test SOURCES ngv_solve_test.cpp LIBS sinew_wrapping)
-# The scene parser lives in apps/ (wrapping stays JSON-free); compile it in directly.
-sinew_add_test(NAME wrapping_scene_json_test
-  SOURCES wrap_scene_test.cpp ${PROJECT_SOURCE_DIR}/apps/wrap_scene.cpp
-  LIBS sinew_wrapping nlohmann_json::nlohmann_json)
-target_include_directories(wrapping_scene_json_test PRIVATE ${PROJECT_SOURCE_DIR}/apps)
+# The scene parser lives in forward/ (wrapping stays JSON-free).
+sinew_add_test(NAME wrapping_scene_json_test SOURCES wrap_scene_test.cpp LIBS sinew_forward)
 sinew_add_test(NAME wrapping_solver_exception_test SOURCES solver_exception_test.cpp LIBS sinew_wrapping)
 sinew_add_test(NAME wrapping_convex_release_test SOURCES convex_release_test.cpp LIBS sinew_wrapping)
 sinew_add_test(NAME wrapping_opensim_cylinder_test SOURCES opensim_cylinder_test.cpp LIBS sinew_wrapping)

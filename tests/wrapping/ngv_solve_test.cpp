@@ -415,8 +415,8 @@ TEST(NgvSolve, InvalidInputThrowsAndBadWarmStartNeverGivesNaN) {
   WarmStart ws;
   try {
     solvePath(pb, ws, {});
-    ADD_FAILURE() << "expected std::invalid_argument";
-  } catch (const std::invalid_argument& e) {
+    ADD_FAILURE() << "expected wrapping::WrappingError";
+  } catch (const wrapping::WrappingError& e) {
     EXPECT_NE(std::string(e.what()).find("humerus_head"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("origin"), std::string::npos) << e.what();
   }

@@ -1,6 +1,6 @@
 // Scene JSON parsing for `sinew wrap`: good scenes solve, bad scenes give errors
 // that name the obstacle index and field.
-#include "wrap_scene.hpp"
+#include <sinew/forward/wrap_scene.hpp>
 
 #include <sinew/wrapping/path.hpp>
 
@@ -8,7 +8,7 @@
 
 #include <cmath>
 
-namespace sinew::app {
+namespace sinew::forward {
 namespace {
 
 using nlohmann::json;
@@ -115,4 +115,4 @@ TEST(WrapScene, RegistryAcceptsNewShapes) {
 }
 
 }  // namespace
-}  // namespace sinew::app
+}  // namespace sinew::forward

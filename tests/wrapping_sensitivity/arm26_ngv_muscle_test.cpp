@@ -139,7 +139,7 @@ TEST(Arm26NgvMuscle, MomentArmFitBlock) {
   const Eigen::VectorXd predicted = f0.residual + f0.jacobian * dth;
   EXPECT_GT((f1.residual - f0.residual).norm(), 1e-8);
   EXPECT_LT((f1.residual - predicted).norm(), 1e-3 * (f1.residual - f0.residual).norm());
-  EXPECT_THROW(wrapping::calcMomentArmFit(ev, Q, T.leftCols(1), params), std::invalid_argument);
+  EXPECT_THROW(wrapping::calcMomentArmFit(ev, Q, T.leftCols(1), params), wrapping::WrappingError);
 }
 
 TEST(Arm26NgvMuscle, ApplyWritesParametersBack) {

@@ -338,23 +338,23 @@ TEST(WrappingSensitivity, BadInputThrows) {
   std::mt19937 rng(16);
   const SensScene sc = cylinderScene(rng);
   WarmStart warm;
-  EXPECT_THROW(calcPathSensitivity(sc.base, warm, sc.coords, sc.params), std::invalid_argument);  // unsolved
+  EXPECT_THROW(calcPathSensitivity(sc.base, warm, sc.coords, sc.params), wrapping::WrappingError);  // unsolved
   solvePath(sc.base, warm);
   std::vector<CoordinateRates> bad = sc.coords;
   bad[0].obstacles.clear();
-  EXPECT_THROW(calcPathSensitivity(sc.base, warm, bad, sc.params), std::invalid_argument);
-  EXPECT_THROW(calcPathSensitivity(sc.base, warm, sc.coords, {PathParameter::radius(3)}), std::invalid_argument);
+  EXPECT_THROW(calcPathSensitivity(sc.base, warm, bad, sc.params), wrapping::WrappingError);
+  EXPECT_THROW(calcPathSensitivity(sc.base, warm, sc.coords, {PathParameter::radius(3)}), wrapping::WrappingError);
   PathProblem ell = sc.base;
   ell.obstacles[0].surface = std::make_shared<const EllipsoidSurface>(Eigen::Vector3d(0.5, 0.5, 0.6));
   try {
     calcPathSensitivity(ell, warm, sc.coords, {PathParameter::radius(0, "r_ell")});
     ADD_FAILURE() << "no throw";
-  } catch (const std::invalid_argument& e) {
+  } catch (const wrapping::WrappingError& e) {
     EXPECT_NE(std::string(e.what()).find("r_ell"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("ellipsoid"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(calcPathSensitivity(ell, warm, sc.coords, {PathParameter::dimension(0, 3)}), std::invalid_argument);
-  EXPECT_THROW(calcPathSensitivity(sc.base, warm, sc.coords, {PathParameter::dimension(0, 1)}), std::invalid_argument);
+  EXPECT_THROW(calcPathSensitivity(ell, warm, sc.coords, {PathParameter::dimension(0, 3)}), wrapping::WrappingError);
+  EXPECT_THROW(calcPathSensitivity(sc.base, warm, sc.coords, {PathParameter::dimension(0, 1)}), wrapping::WrappingError);
 }
 
 }  // namespace

@@ -4,8 +4,5 @@ sinew_add_test(NAME wrapping_surfaces_shooting_test SOURCES surfaces_shooting_te
 target_include_directories(wrapping_surfaces_shooting_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/wrapping)
 sinew_add_test(NAME wrapping_surfaces_path_test SOURCES surfaces_path_test.cpp LIBS sinew_wrapping)
 target_include_directories(wrapping_surfaces_path_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/wrapping)
-# Scene shapes: the parser (apps/wrap_scene.cpp, core) plus our registrations, compiled in.
-sinew_add_test(NAME wrapping_surfaces_scene_test
-  SOURCES surfaces_scene_test.cpp ${PROJECT_SOURCE_DIR}/apps/wrap_scene.cpp ${PROJECT_SOURCE_DIR}/apps/wrap_shapes_numeric.cpp
-  LIBS sinew_wrapping nlohmann_json::nlohmann_json)
-target_include_directories(wrapping_surfaces_scene_test PRIVATE ${PROJECT_SOURCE_DIR}/apps)
+# Scene shapes of the `sinew wrap` parser (forward/src/wrap_scene*.cpp).
+sinew_add_test(NAME wrapping_surfaces_scene_test SOURCES surfaces_scene_test.cpp LIBS sinew_forward)

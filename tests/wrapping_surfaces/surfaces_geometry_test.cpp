@@ -145,8 +145,8 @@ TEST(SurfaceGeometry, PatchFitRecoversAPolynomialAndReportsResidual) {
   double rms2 = 0;
   PolynomialPatchSurface::fit(dom, 1, pts, &rms2);
   EXPECT_GT(rms2, 1e-5);
-  EXPECT_THROW(PolynomialPatchSurface::fit(dom, 6, pts.topRows(10)), std::invalid_argument);
-  EXPECT_THROW(PolynomialPatchSurface(dom, 2, c), std::invalid_argument);  // wrong count
+  EXPECT_THROW(PolynomialPatchSurface::fit(dom, 6, pts.topRows(10)), wrapping::WrappingError);
+  EXPECT_THROW(PolynomialPatchSurface(dom, 2, c), wrapping::WrappingError);  // wrong count
 }
 
 }  // namespace

@@ -1,11 +1,11 @@
 // `sinew wrap` scene shapes backed by the numeric surfaces (apps/wrap_shapes_numeric.cpp).
-#include "wrap_scene.hpp"
+#include <sinew/forward/wrap_scene.hpp>
 
 #include <sinew/wrapping/surfaces_shapes.hpp>
 
 #include <gtest/gtest.h>
 
-namespace sinew::app {
+namespace sinew::forward {
 namespace {
 
 using nlohmann::json;
@@ -75,4 +75,4 @@ TEST(NumericSceneShapes, BadInputNamesObstacleAndField) {
 }
 
 }  // namespace
-}  // namespace sinew::app
+}  // namespace sinew::forward

@@ -240,9 +240,9 @@ TEST(NumericShooting, DegenerateInputThrowsNamingTheSurface) {
   } catch (const GeodesicShootingError& ex) {
     EXPECT_NE(std::string(ex.what()).find("ellipsoid"), std::string::npos);
   }
-  EXPECT_THROW(EllipsoidSurface(Vector3d(1, -2, 3)), std::invalid_argument);
-  EXPECT_THROW(TorusSurface(0.2, 0.3), std::invalid_argument);
-  EXPECT_THROW(SuperellipsoidSurface(Vector3d(1, 1, 1), 1.5), std::invalid_argument);
+  EXPECT_THROW(EllipsoidSurface(Vector3d(1, -2, 3)), wrapping::WrappingError);
+  EXPECT_THROW(TorusSurface(0.2, 0.3), wrapping::WrappingError);
+  EXPECT_THROW(SuperellipsoidSurface(Vector3d(1, 1, 1), 1.5), wrapping::WrappingError);
 }
 
 }  // namespace

@@ -35,7 +35,7 @@ struct ChainPose {
 
 class Chain {
  public:
-  /// Throws std::invalid_argument naming the model file and joint when a joint's
+  /// Throws CalibrationError naming the model file and joint when a joint's
   /// parent comes after its child or a body is unknown.
   explicit Chain(const models::Model& model);
 

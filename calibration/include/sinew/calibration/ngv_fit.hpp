@@ -65,14 +65,14 @@ std::vector<wrapping::MuscleParameter> freeParameters(const wrapping::MuscleDesc
 
 /// Builds the problem: free parameters, bounds, targets of the crossed coordinates
 /// (other columns of target_m are set to NaN). Q, target_m: N x d.num_coordinates.
-/// Throws std::invalid_argument naming the muscle on size mismatch / no free parameter.
+/// Throws CalibrationError naming the muscle on size mismatch / no free parameter.
 NgvFitProblem makeNgvFitProblem(const wrapping::MuscleDescription& d, const Eigen::MatrixXd& Q,
                                 const Eigen::MatrixXd& target_m, const NgvBounds& bounds = {});
 
 /// SI parameter values (m, rad) of optimizer values p (mm, rad) and back.
 Eigen::VectorXd toSI(const NgvFitProblem& prob, const Eigen::VectorXd& p);
 Eigen::VectorXd fromSI(const NgvFitProblem& prob, const Eigen::VectorXd& theta);
-/// The muscle description at optimizer values p. Throws std::invalid_argument for
+/// The muscle description at optimizer values p. Throws CalibrationError for
 /// a non-positive size.
 wrapping::MuscleDescription describeAt(const NgvFitProblem& prob, const Eigen::VectorXd& p);
 

@@ -12,7 +12,7 @@ namespace sinew::calibration {
 
 class OsimEditor {
  public:
-  /// Parses `in_osim`; throws std::runtime_error naming the file when it is not
+  /// Parses `in_osim`; throws CalibrationError naming the file when it is not
   /// XML or has no <OpenSimDocument><Model>.
   explicit OsimEditor(std::string in_osim);
 

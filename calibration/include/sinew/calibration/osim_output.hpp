@@ -56,7 +56,7 @@ struct MuscleProblem;
 std::vector<WrittenCylinder> writtenCylinders(const MuscleProblem& prob, const Eigen::VectorXd& p);
 
 /// Reads `in_osim`, applies the calibrated paths and writes `out_osim`
-/// atomically (temp file + rename). Throws std::runtime_error naming the file and
+/// atomically (temp file + rename). Throws CalibrationError naming the file and
 /// element when the layout is not the OpenSim 4 one (BodySet/ForceSet objects).
 void writeCalibratedOsim(const std::string& in_osim, const std::vector<CalibratedMuscle>& muscles,
                          const std::vector<std::string>& chain_body_names, const std::string& out_osim);

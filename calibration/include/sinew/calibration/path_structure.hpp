@@ -28,7 +28,7 @@ namespace sinew::calibration {
 /// crossed joint, no via points, Chen2025 §II-C second scenario), or one / two
 /// cylinders for every muscle.
 enum class StructureKind { Original, Modified, SingleCylinder, DoubleCylinder };
-StructureKind parseStructureKind(const std::string& s);  ///< throws std::invalid_argument
+StructureKind parseStructureKind(const std::string& s);  ///< throws CalibrationError
 const char* toString(StructureKind k);
 
 struct AnchorDef {
@@ -76,7 +76,7 @@ struct MusclePath {
 /// Builds the structure of one muscle. `segment_of_wrap` maps a PathWrap name to
 /// the 0-based path segment it sits on (the engine's assignment); missing
 /// entries use the PathWrap range, else the segment nearest to the wrap object
-/// origin at the default pose. Throws std::invalid_argument naming the muscle on
+/// origin at the default pose. Throws CalibrationError naming the muscle on
 /// unsupported input (more than two obstacles on one segment, unknown body).
 /// `idle_wrap_objects` (original structure): wrap objects the model's own path
 /// never touches at the calibration configurations. They are left out of p (no

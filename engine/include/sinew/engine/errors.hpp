@@ -1,24 +1,23 @@
 // Typed errors of the engine module.
 #pragma once
-#include <stdexcept>
-#include <string>
+#include <sinew/error.hpp>
 
 namespace sinew::engine {
 
 /// The model cannot be assembled as described: unknown body or wrap object,
 /// unsupported joint or wrap shape, malformed path. The message names the
 /// model file and the offending joint / body / muscle / wrap object.
-class ModelError : public std::runtime_error {
+class ModelError : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  using Error::Error;
 };
 
 /// Bad analysis input: motion columns that do not match the model, a time
 /// range outside the motion, a reserve naming an unknown coordinate, wrong
 /// vector sizes. The message names the file or item and what was expected.
-class InputError : public std::runtime_error {
+class InputError : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  using Error::Error;
 };
 
 }  // namespace sinew::engine

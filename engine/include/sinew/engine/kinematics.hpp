@@ -29,14 +29,15 @@
 #include <Eigen/Core>
 
 #include "sinew/models/storage.hpp"
+#include "sinew/error.hpp"
 
 namespace sinew::engine {
 
 /// Bad kinematics input (missing column, too few rows, time outside the
 /// motion). The message names the motion file and the column or time.
-class KinematicsError : public std::runtime_error {
+class KinematicsError : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  using Error::Error;
 };
 
 struct KinematicsOptions {

@@ -33,9 +33,9 @@ namespace sinew::engine {
 
 /// Bad static-optimization input (sizes, bounds, NaN). The message names the
 /// frame, muscle, reserve or coordinate and what was expected.
-class SOInputError : public std::invalid_argument {
+class SOInputError : public Error {
  public:
-  using std::invalid_argument::invalid_argument;
+  using Error::Error;
 };
 
 /// One time frame of the problem (rigid tendon: everything is known but a, u).

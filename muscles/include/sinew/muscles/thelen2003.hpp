@@ -21,6 +21,8 @@
 // sinew::models::MuscleParams field for field so the engine can copy it across.
 #pragma once
 
+#include <sinew/error.hpp>
+
 #include <stdexcept>
 #include <string>
 
@@ -89,9 +91,9 @@ ThelenParams thelenParamsFrom(const P& mp) {
 }
 
 /// Bad muscle parameters; the message names the muscle and the property.
-class MuscleParameterError : public std::invalid_argument {
+class MuscleParameterError : public Error {
  public:
-  using std::invalid_argument::invalid_argument;
+  using Error::Error;
 };
 
 /// Throws MuscleParameterError naming `muscle_name` if !p.isValid().

@@ -11,6 +11,7 @@
 // it is skipped for that configuration; moment arm r_j = -dL/dq_j.
 #pragma once
 
+#include <sinew/wrapping/errors.hpp>
 #include <sinew/wrapping/path.hpp>
 #include <sinew/wrapping/sensitivity.hpp>
 
@@ -79,7 +80,7 @@ std::vector<MuscleParameter> allMuscleParameters(const MuscleDescription& d);
 /// frame [m], Euler angles [rad], sizes [m]): the theta that dmoment_arm differentiates.
 Eigen::VectorXd getMuscleParameterValues(const MuscleDescription& d, const std::vector<MuscleParameter>& params);
 /// A copy of d with the parameters set to `values` (sizes rebuild the surface,
-/// keeping numeric shooting options). Throws std::invalid_argument for a bad size.
+/// keeping numeric shooting options). Throws WrappingError for a bad size.
 MuscleDescription withMuscleParameterValues(const MuscleDescription& d, const std::vector<MuscleParameter>& params,
                                             const Eigen::VectorXd& values);
 
@@ -100,7 +101,7 @@ struct MuscleSensitivity {
 class MuscleSensitivityEvaluator {
  public:
   explicit MuscleSensitivityEvaluator(MuscleDescription d, const SolverOptions& options = defaultOptions());
-  /// Throws std::invalid_argument for a malformed description (message names the
+  /// Throws WrappingError for a malformed description (message names the
   /// muscle, body / point / obstacle) or q of the wrong size.
   MuscleSensitivity evaluate(const Eigen::VectorXd& q, const std::vector<MuscleParameter>& params);
   const MuscleDescription& description() const { return d_; }
@@ -132,7 +133,7 @@ struct MomentArmFit {
   Eigen::MatrixXd jacobian;
   double cost = 0;              ///< sum of squared residuals
 };
-/// Q: N x n_q configurations; r_target: N x n_q. Throws std::invalid_argument on size mismatch.
+/// Q: N x n_q configurations; r_target: N x n_q. Throws WrappingError on size mismatch.
 MomentArmFit calcMomentArmFit(MuscleSensitivityEvaluator& evaluator, const Eigen::MatrixXd& Q,
                               const Eigen::MatrixXd& r_target, const std::vector<MuscleParameter>& params);
 

@@ -5,6 +5,7 @@
 // Frames: G = ground, S = an obstacle's surface frame. X_GS maps S coordinates to G.
 #pragma once
 
+#include <sinew/wrapping/errors.hpp>
 #include <sinew/wrapping/surface.hpp>
 
 #include <Eigen/Core>
@@ -137,7 +138,7 @@ struct PathSolution {
 
 /// Solve one path. Never throws on numerical trouble and never returns NaN: on
 /// failure it keeps the last good path of `warm` (or the straight line) and says so
-/// in status/message. Throws std::invalid_argument for an invalid problem (null
+/// in status/message. Throws WrappingError for an invalid problem (null
 /// surface, origin/insertion inside an obstacle).
 PathSolution solvePath(const PathProblem& problem, WarmStart& warm, const SolverOptions& options = {});
 

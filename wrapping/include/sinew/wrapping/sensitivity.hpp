@@ -19,6 +19,7 @@
 // carry the origin, the insertion and each obstacle.
 #pragma once
 
+#include <sinew/wrapping/errors.hpp>
 #include <sinew/wrapping/path.hpp>
 
 #include <Eigen/Core>
@@ -103,7 +104,7 @@ struct PathSensitivity {
 /// sum_n |r_target - r(q_n, theta)|^2 needs: r (residuals) and dr/dtheta (Jacobian).
 /// Contacts are held fixed: at a lift-off / touch-down boundary the derivative is
 /// the one-sided derivative of the current contact set (a jump is expected there).
-/// Throws std::invalid_argument for inconsistent input (sizes, invalid warm start,
+/// Throws WrappingError for inconsistent input (sizes, invalid warm start,
 /// bad obstacle index, Radius / Dimension on an unsupported surface type or index)
 /// with a message naming the parameter / coordinate / obstacle.
 PathSensitivity calcPathSensitivity(const PathProblem& problem, const WarmStart& warm,

@@ -10,6 +10,7 @@
 // (Scholz2015 Eq. 11, chart-free). N is the OUTWARD unit normal, B = t x N.
 #pragma once
 
+#include <sinew/wrapping/errors.hpp>
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -105,7 +106,7 @@ class Surface {
 /// K = 1/R^2, a = cos(s/R), r = R sin(s/R), kn = -1/R, tau = 0.
 class SphereSurface final : public Surface {
  public:
-  explicit SphereSurface(double radius);  // throws std::invalid_argument unless radius > 0
+  explicit SphereSurface(double radius);  // throws WrappingError unless radius > 0
   double radius() const { return radius_; }
   std::string typeName() const override { return "sphere"; }
   bool isConvex() const override { return true; }  // the solid ball
@@ -130,7 +131,7 @@ class SphereSurface final : public Surface {
 /// Geodesics are helices: K = 0, so a = 1, a' = 0, r = s, r' = 1.
 class CylinderSurface final : public Surface {
  public:
-  explicit CylinderSurface(double radius);  // throws std::invalid_argument unless radius > 0
+  explicit CylinderSurface(double radius);  // throws WrappingError unless radius > 0
   double radius() const { return radius_; }
   std::string typeName() const override { return "cylinder"; }
   bool isConvex() const override { return true; }  // the infinite solid cylinder

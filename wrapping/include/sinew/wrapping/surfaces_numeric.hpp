@@ -23,6 +23,8 @@
 
 #include <sinew/wrapping/surface.hpp>
 
+#include <sinew/wrapping/errors.hpp>
+
 #include <Eigen/Core>
 
 #include <stdexcept>
@@ -30,13 +32,6 @@
 #include <vector>
 
 namespace sinew::wrapping {
-
-/// Thrown by numeric shooting when CVODE fails or the input is degenerate; the message
-/// names the surface type and the reason.
-class GeodesicShootingError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 /// Integrator for numeric shooting (chosen by measurement, `sinew bench wrapping-complex`):
 ///  RungeKutta78: adaptive Fehlberg 7(8) using ARKODE's Butcher table, stepped by our own

@@ -1,8 +1,9 @@
 // Concrete numerically shot wrapping surfaces (see surfaces_numeric.hpp).
 // All shapes live in their own frame S; constructors validate their dimensions and
-// throw std::invalid_argument naming the shape and the bad value.
+// throw WrappingError naming the shape and the bad value.
 #pragma once
 
+#include <sinew/wrapping/errors.hpp>
 #include <sinew/wrapping/surfaces_numeric.hpp>
 
 #include <Eigen/Core>
@@ -88,7 +89,7 @@ class PolynomialPatchSurface final : public ParametricSurface {
   PolynomialPatchSurface(const PatchDomain& domain, int degree, const Eigen::VectorXd& coefficients,
                          NumericShootOptions options = {});
   /// Least-squares fit (QR) of a degree-n polynomial to points (rows x, y, z) inside
-  /// the domain. Throws std::invalid_argument if there are too few points or the
+  /// the domain. Throws WrappingError if there are too few points or the
   /// problem is rank deficient. rms_residual (optional) receives the RMS z error [m].
   static PolynomialPatchSurface fit(const PatchDomain& domain, int degree,
                                     const Eigen::MatrixX3d& points, double* rms_residual = nullptr,

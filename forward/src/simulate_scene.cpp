@@ -1,0 +1,309 @@
+// Scene JSON parser for `sinew simulate` (schema: docs/simulate.md).
+#include <sinew/forward/simulate.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace sinew::forward {
+
+namespace {
+
+using nlohmann::json;
+
+void checkKeys(const json& o, const std::string& where, const std::set<std::string>& allowed) {
+  for (auto it = o.begin(); it != o.end(); ++it)
+    if (!allowed.count(it.key())) {
+      std::string known;
+      for (const auto& k : allowed) known += (known.empty() ? "" : ", ") + k;
+      throw SceneError(where + ": unknown field '" + it.key() + "' (expected one of: " + known + ")");
+    }
+}
+
+const json& member(const json& o, const std::string& key, const std::string& where) {
+  if (!o.is_object() || !o.contains(key)) throw SceneError(where + ": missing field '" + key + "'");
+  return o.at(key);
+}
+
+double number(const json& o, const std::string& key, const std::string& where) {
+  const json& v = member(o, key, where);
+  if (!v.is_number()) throw SceneError(where + "." + key + ": expected a number, got " + v.dump());
+  const double x = v.get<double>();
+  if (!std::isfinite(x)) throw SceneError(where + "." + key + ": expected a finite number");
+  return x;
+}
+
+double numberOr(const json& o, const std::string& key, const std::string& where, double fallback) {
+  return o.contains(key) ? number(o, key, where) : fallback;
+}
+
+double nonNegative(const json& o, const std::string& key, const std::string& where, double fallback) {
+  const double x = numberOr(o, key, where, fallback);
+  if (x < 0) throw SceneError(where + "." + key + ": expected a number >= 0, got " + std::to_string(x));
+  return x;
+}
+
+double positive(const json& o, const std::string& key, const std::string& where) {
+  const double x = number(o, key, where);
+  if (!(x > 0)) throw SceneError(where + "." + key + ": expected a positive number, got " + std::to_string(x));
+  return x;
+}
+
+Eigen::Vector3d vector3(const json& o, const std::string& key, const std::string& where) {
+  const json& v = member(o, key, where);
+  if (!v.is_array() || v.size() != 3)
+    throw SceneError(where + "." + key + ": expected an array of 3 numbers, got " + v.dump());
+  Eigen::Vector3d out;
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (!v[i].is_number() || !std::isfinite(v[i].get<double>()))
+      throw SceneError(where + "." + key + "[" + std::to_string(i) + "]: expected a finite number, got " +
+                          v[i].dump());
+    out[Eigen::Index(i)] = v[i].get<double>();
+  }
+  return out;
+}
+
+Eigen::Vector3d vector3Or(const json& o, const std::string& key, const std::string& where,
+                          const Eigen::Vector3d& fallback) {
+  return o.contains(key) ? vector3(o, key, where) : fallback;
+}
+
+std::string str(const json& o, const std::string& key, const std::string& where) {
+  const json& v = member(o, key, where);
+  if (!v.is_string() || v.get<std::string>().empty())
+    throw SceneError(where + "." + key + ": expected a non-empty string, got " + v.dump());
+  return v.get<std::string>();
+}
+
+bool boolean(const json& o, const std::string& key, const std::string& where, bool fallback) {
+  if (!o.contains(key)) return fallback;
+  if (!o.at(key).is_boolean()) throw SceneError(where + "." + key + ": expected true or false");
+  return o.at(key).get<bool>();
+}
+
+// Body-fixed X-Y-Z Euler angles [rad] (as `sinew wrap` scenes and OpenSim).
+Eigen::Matrix3d rotationXYZ(const Eigen::Vector3d& a) {
+  return (Eigen::AngleAxisd(a.x(), Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(a.y(), Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(a.z(), Eigen::Vector3d::UnitZ()))
+      .toRotationMatrix();
+}
+
+SimBodySpec parseBody(const json& b, const std::string& where) {
+  if (!b.is_object()) throw SceneError(where + ": expected an object");
+  SimBodySpec s;
+  s.name = str(b, "name", where);
+  if (s.name == "ground") throw SceneError(where + ".name: 'ground' is reserved");
+  const std::string type = str(b, "type", where);
+  if (type == "fixed") {
+    s.kind = SimBodyKind::Fixed;
+    checkKeys(b, where, {"name", "type", "position", "orientation", "mass"});
+  } else if (type == "point_mass") {
+    s.kind = SimBodyKind::PointMass;
+    checkKeys(b, where, {"name", "type", "position", "velocity", "mass"});
+    s.mass = positive(b, "mass", where);
+    s.velocity = vector3Or(b, "velocity", where, Eigen::Vector3d::Zero());
+  } else if (type == "prescribed") {
+    s.kind = SimBodyKind::Prescribed;
+    checkKeys(b, where, {"name", "type", "position", "orientation", "mass", "direction", "amplitude", "frequency",
+                         "phase"});
+    const Eigen::Vector3d d = vector3(b, "direction", where);
+    if (d.norm() < 1e-12) throw SceneError(where + ".direction: expected a non-zero vector");
+    s.direction = d.normalized();
+    s.amplitude = number(b, "amplitude", where);
+    s.frequency = nonNegative(b, "frequency", where, 0);
+    s.phase = numberOr(b, "phase", where, 0);
+  } else {
+    throw SceneError(where + ".type: unknown body type '" + type + "' (expected fixed, point_mass, prescribed)");
+  }
+  if (b.contains("mass") && s.kind != SimBodyKind::PointMass) s.mass = positive(b, "mass", where);
+  s.position = vector3Or(b, "position", where, Eigen::Vector3d::Zero());
+  if (b.contains("orientation")) s.R_GB = rotationXYZ(vector3(b, "orientation", where));
+  return s;
+}
+
+}  // namespace
+
+SimSceneSpec parseSimScene(const json& scene, const std::string& source, const SimShapeFactory& shapes) {
+  if (!scene.is_object()) throw SceneError(source + ": expected a JSON object at the top level");
+  checkKeys(scene, source, {"description", "gravity", "bodies", "surfaces", "cables", "integrator", "solver", "time"});
+  SimSceneSpec spec;
+  spec.source = source;
+  spec.gravity = vector3Or(scene, "gravity", source, spec.gravity);
+
+  std::set<std::string> body_names{"ground"};
+  if (scene.contains("bodies")) {
+    const json& bodies = scene.at("bodies");
+    if (!bodies.is_array()) throw SceneError(source + ".bodies: expected an array");
+    for (std::size_t i = 0; i < bodies.size(); ++i) {
+      const std::string where = source + ": bodies[" + std::to_string(i) + "]";
+      SimBodySpec b = parseBody(bodies[i], where);
+      if (!body_names.insert(b.name).second) throw SceneError(where + ".name: duplicate body '" + b.name + "'");
+      spec.bodies.push_back(std::move(b));
+    }
+  }
+  auto knownBody = [&](const std::string& name, const std::string& where) {
+    if (!body_names.count(name)) throw SceneError(where + ": unknown body '" + name + "'");
+  };
+
+  std::set<std::string> surface_names;
+  if (scene.contains("surfaces")) {
+    const json& surfs = scene.at("surfaces");
+    if (!surfs.is_array()) throw SceneError(source + ".surfaces: expected an array");
+    for (std::size_t i = 0; i < surfs.size(); ++i) {
+      const std::string where = source + ": surfaces[" + std::to_string(i) + "]";
+      const json& o = surfs[i];
+      if (!o.is_object()) throw SceneError(where + ": expected an object");
+      SimSurfaceSpec s;
+      s.name = str(o, "name", where);
+      if (!surface_names.insert(s.name).second) throw SceneError(where + ".name: duplicate surface '" + s.name + "'");
+      s.body = o.contains("body") ? str(o, "body", where) : "ground";
+      knownBody(s.body, where + ".body");
+      s.shape = str(o, "shape", where);
+      try {
+        s.surface = shapes(o, where);
+      } catch (const SceneError&) {
+        throw;
+      } catch (const std::exception& e) {
+        throw SceneError(e.what());
+      }
+      if (!s.surface) throw SceneError(where + ".shape: unknown shape '" + s.shape + "'");
+      s.X_BS.translation() = vector3Or(o, "position", where, Eigen::Vector3d::Zero());
+      if (o.contains("orientation")) s.X_BS.linear() = rotationXYZ(vector3(o, "orientation", where));
+      s.params = o;
+      spec.surfaces.push_back(std::move(s));
+    }
+  }
+
+  if (scene.contains("cables")) {
+    const json& cables = scene.at("cables");
+    if (!cables.is_array()) throw SceneError(source + ".cables: expected an array");
+    std::set<std::string> cable_names;
+    for (std::size_t i = 0; i < cables.size(); ++i) {
+      const std::string where = source + ": cables[" + std::to_string(i) + "]";
+      const json& c = cables[i];
+      if (!c.is_object()) throw SceneError(where + ": expected an object");
+      checkKeys(c, where, {"name", "origin", "insertion", "obstacles", "stiffness", "rest_length", "damping"});
+      SimCableSpec cs;
+      cs.name = c.contains("name") ? str(c, "name", where) : "cable" + std::to_string(i);
+      if (!cable_names.insert(cs.name).second) throw SceneError(where + ".name: duplicate cable '" + cs.name + "'");
+      for (const char* end : {"origin", "insertion"}) {
+        const std::string w = where + "." + end;
+        const json& e = member(c, end, where);
+        if (!e.is_object()) throw SceneError(w + ": expected {\"body\": ..., \"point\": [x, y, z]}");
+        checkKeys(e, w, {"body", "point"});
+        const std::string body = e.contains("body") ? str(e, "body", w) : "ground";
+        knownBody(body, w + ".body");
+        const Eigen::Vector3d p = vector3Or(e, "point", w, Eigen::Vector3d::Zero());
+        if (std::string(end) == "origin") {
+          cs.origin_body = body;
+          cs.origin_B = p;
+        } else {
+          cs.insertion_body = body;
+          cs.insertion_B = p;
+        }
+      }
+      if (cs.origin_body == cs.insertion_body)
+        throw SceneError(where + ": origin and insertion on the same body '" + cs.origin_body +
+                            "' (the cable would do nothing)");
+      cs.stiffness = positive(c, "stiffness", where);
+      cs.rest_length = nonNegative(c, "rest_length", where, 0);
+      cs.damping = nonNegative(c, "damping", where, 0);
+      if (c.contains("obstacles")) {
+        const json& obs = c.at("obstacles");
+        if (!obs.is_array()) throw SceneError(where + ".obstacles: expected an array");
+        for (std::size_t k = 0; k < obs.size(); ++k) {
+          const std::string w = where + ".obstacles[" + std::to_string(k) + "]";
+          const json& o = obs[k];
+          if (o.is_string()) {
+            SimCableObstacle co;
+            co.surface = o.get<std::string>();
+            if (!surface_names.count(co.surface)) throw SceneError(w + ": unknown surface '" + co.surface + "'");
+            cs.obstacles.push_back(co);
+            continue;
+          }
+          if (!o.is_object()) throw SceneError(w + ": expected a surface name or an object");
+          checkKeys(o, w, {"surface", "hint", "initial"});
+          SimCableObstacle co;
+          co.surface = str(o, "surface", w);
+          if (!surface_names.count(co.surface)) throw SceneError(w + ".surface: unknown surface '" + co.surface + "'");
+          if (o.contains("hint")) co.hint_S = vector3(o, "hint", w);
+          if (o.contains("initial")) {
+            const json& g = o.at("initial");
+            const std::string wg = w + ".initial";
+            checkKeys(g, wg, {"point", "direction", "length"});
+            wrapping::GeodesicParams gp;
+            gp.p_S = vector3(g, "point", wg);
+            gp.t_S = vector3(g, "direction", wg);
+            if (gp.t_S.norm() < 1e-12) throw SceneError(wg + ".direction: expected a non-zero vector");
+            gp.length = positive(g, "length", wg);
+            co.initial = gp;
+          }
+          cs.obstacles.push_back(std::move(co));
+        }
+      }
+      spec.cables.push_back(std::move(cs));
+    }
+  }
+
+  if (scene.contains("integrator")) {
+    const json& g = scene.at("integrator");
+    const std::string w = source + ".integrator";
+    checkKeys(g, w, {"type", "accuracy", "max_step", "min_step"});
+    if (g.contains("type")) spec.integrator.type = str(g, "type", w);
+    const std::set<std::string> types{"rkm", "rkf", "rk3", "verlet"};
+    if (!types.count(spec.integrator.type))
+      throw SceneError(w + ".type: unknown integrator '" + spec.integrator.type +
+                          "' (expected rkm, rkf, rk3, verlet; CPodes is not available)");
+    if (g.contains("accuracy")) spec.integrator.accuracy = positive(g, "accuracy", w);
+    spec.integrator.max_step = nonNegative(g, "max_step", w, 0);
+    spec.integrator.min_step = nonNegative(g, "min_step", w, 0);
+  }
+  if (scene.contains("solver")) {
+    const json& g = scene.at("solver");
+    const std::string w = source + ".solver";
+    checkKeys(g, w, {"tolerance", "max_iterations", "contact_changes", "check_shortest", "line_search"});
+    if (g.contains("tolerance")) spec.solver.tolerance = positive(g, "tolerance", w);
+    if (g.contains("max_iterations")) spec.solver.max_iterations = int(positive(g, "max_iterations", w));
+    spec.solver.contact_changes = boolean(g, "contact_changes", w, spec.solver.contact_changes);
+    spec.solver.check_shortest = boolean(g, "check_shortest", w, spec.solver.check_shortest);
+    spec.solver.line_search = boolean(g, "line_search", w, spec.solver.line_search);
+  }
+  if (scene.contains("time")) {
+    const json& g = scene.at("time");
+    const std::string w = source + ".time";
+    checkKeys(g, w, {"start", "end", "output_interval"});
+    spec.start_time = numberOr(g, "start", w, 0);
+    spec.end_time = number(g, "end", w);
+    if (g.contains("output_interval")) spec.output_interval = positive(g, "output_interval", w);
+    if (!(spec.end_time > spec.start_time))
+      throw SceneError(w + ".end: expected end > start (" + std::to_string(spec.start_time) + "), got " +
+                          std::to_string(spec.end_time));
+  }
+  return spec;
+}
+
+SimSceneSpec readSimSceneFile(const std::string& path, const SimShapeFactory& shapes) {
+  namespace fs = std::filesystem;
+  std::ifstream in(path);
+  if (!in) throw SceneError(path + ": cannot open file");
+  json j;
+  try {
+    in >> j;
+  } catch (const json::exception& e) {  // parse_error, or out_of_range for 1e99999
+    throw SceneError(path + ": invalid JSON: " + e.what());
+  }
+  // Relative data files ("points_file") are looked up next to the scene first.
+  if (j.is_object() && j.contains("surfaces") && j.at("surfaces").is_array()) {
+    const fs::path dir = fs::path(path).parent_path();
+    for (auto& s : j.at("surfaces"))
+      if (s.is_object() && s.contains("points_file") && s.at("points_file").is_string()) {
+        const fs::path p = s.at("points_file").get<std::string>();
+        if (p.is_relative() && fs::exists(dir / p)) s["points_file"] = (dir / p).string();
+      }
+  }
+  return parseSimScene(j, path, shapes);
+}
+
+}  // namespace sinew::forward

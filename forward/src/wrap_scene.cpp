@@ -1,0 +1,199 @@
+// JSON scene parsing for `sinew wrap` and the shape registry.
+#include <sinew/forward/wrap_scene.hpp>
+
+#include "wrap_shapes_numeric.hpp"
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace sinew::forward {
+
+namespace {
+
+std::shared_ptr<const wrapping::Surface> makeSphere(const nlohmann::json& o, const std::string& where) {
+  return std::make_shared<wrapping::SphereSurface>(scenePositive(o, "radius", where));
+}
+std::shared_ptr<const wrapping::Surface> makeCylinder(const nlohmann::json& o, const std::string& where) {
+  return std::make_shared<wrapping::CylinderSurface>(scenePositive(o, "radius", where));
+}
+
+// The registry, filled on first use with the analytic shapes and the numeric
+// ones (wrap_shapes_numeric.cpp); registerWrapShape adds more.
+std::map<std::string, WrapShapeFactory>& shapeRegistry() {
+  static std::map<std::string, WrapShapeFactory> r = [] {
+    std::map<std::string, WrapShapeFactory> m{{"sphere", &makeSphere}, {"cylinder", &makeCylinder}};
+    detail::addNumericWrapShapes(m);
+    return m;
+  }();
+  return r;
+}
+
+std::string typeOf(const nlohmann::json& j) { return j.type_name(); }
+
+Eigen::Vector3d optionalVector3(const nlohmann::json& obj, const std::string& key, const std::string& where) {
+  if (!obj.contains(key) || obj.at(key).is_null()) return Eigen::Vector3d::Zero();
+  return sceneVector3(obj, key, where);
+}
+
+}  // namespace
+
+bool registerWrapShape(const std::string& name, WrapShapeFactory factory) {
+  shapeRegistry()[name] = std::move(factory);
+  return true;
+}
+
+std::vector<std::string> wrapShapeNames() {
+  std::vector<std::string> names;
+  for (const auto& kv : shapeRegistry()) names.push_back(kv.first);
+  return names;
+}
+
+std::shared_ptr<const wrapping::Surface> makeWrapShape(const nlohmann::json& o, const std::string& where) {
+  if (!o.is_object() || !o.contains("shape") || !o.at("shape").is_string())
+    throw SceneError(where + ": missing string field 'shape'");
+  const std::string shape = o.at("shape").get<std::string>();
+  const auto it = shapeRegistry().find(shape);
+  if (it == shapeRegistry().end()) {
+    std::string known;
+    for (const auto& n : wrapShapeNames()) known += (known.empty() ? "" : ", ") + n;
+    throw SceneError(where + ".shape: unknown shape '" + shape + "' (known: " + known + ")");
+  }
+  return it->second(o, where);
+}
+
+double sceneNumber(const nlohmann::json& obj, const std::string& key, const std::string& where) {
+  if (!obj.contains(key)) throw SceneError(where + ": missing field '" + key + "'");
+  const auto& v = obj.at(key);
+  if (!v.is_number())
+    throw SceneError(where + "." + key + ": expected a number, got " + typeOf(v) + " " + v.dump());
+  const double x = v.get<double>();
+  if (!std::isfinite(x)) throw SceneError(where + "." + key + ": expected a finite number");
+  return x;
+}
+
+double scenePositive(const nlohmann::json& obj, const std::string& key, const std::string& where) {
+  const double x = sceneNumber(obj, key, where);
+  if (!(x > 0)) {
+    std::ostringstream s;
+    s << where << "." << key << ": expected a positive number, got " << x;
+    throw SceneError(s.str());
+  }
+  return x;
+}
+
+Eigen::Vector3d sceneVector3(const nlohmann::json& obj, const std::string& key, const std::string& where) {
+  if (!obj.contains(key)) throw SceneError(where + ": missing field '" + key + "'");
+  const auto& v = obj.at(key);
+  if (!v.is_array() || v.size() != 3)
+    throw SceneError(where + "." + key + ": expected an array of 3 numbers, got " + v.dump());
+  Eigen::Vector3d out;
+  for (int i = 0; i < 3; ++i) {
+    if (!v[std::size_t(i)].is_number())
+      throw SceneError(where + "." + key + "[" + std::to_string(i) + "]: expected a number, got " +
+                       v[std::size_t(i)].dump());
+    out[i] = v[std::size_t(i)].get<double>();
+    if (!std::isfinite(out[i]))
+      throw SceneError(where + "." + key + "[" + std::to_string(i) + "]: expected a finite number");
+  }
+  return out;
+}
+
+Eigen::Matrix3d bodyFixedXYZ(const Eigen::Vector3d& a) {
+  return (Eigen::AngleAxisd(a.x(), Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(a.y(), Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(a.z(), Eigen::Vector3d::UnitZ()))
+      .toRotationMatrix();
+}
+
+wrapping::PathProblem parseWrapScene(const nlohmann::json& scene, const std::string& source) {
+  if (!scene.is_object()) throw SceneError(source + ": expected a JSON object at the top level");
+  wrapping::PathProblem pb;
+  pb.origin_G = sceneVector3(scene, "origin", source);
+  pb.insertion_G = sceneVector3(scene, "insertion", source);
+  pb.v_origin_G = optionalVector3(scene, "origin_velocity", source);
+  pb.v_insertion_G = optionalVector3(scene, "insertion_velocity", source);
+  if (scene.contains("obstacles")) {
+    const auto& obs = scene.at("obstacles");
+    if (!obs.is_array()) throw SceneError(source + ".obstacles: expected an array, got " + typeOf(obs));
+    for (std::size_t i = 0; i < obs.size(); ++i) {
+      const auto& o = obs[i];
+      const std::string where = source + ": obstacles[" + std::to_string(i) + "]";
+      if (!o.is_object()) throw SceneError(where + ": expected an object, got " + typeOf(o));
+      if (!o.contains("shape")) throw SceneError(where + ": missing field 'shape'");
+      if (!o.at("shape").is_string())
+        throw SceneError(where + ".shape: expected a string, got " + o.at("shape").dump());
+      const std::string shape = o.at("shape").get<std::string>();
+      const auto it = shapeRegistry().find(shape);
+      if (it == shapeRegistry().end()) {
+        std::string known;
+        for (const auto& n : wrapShapeNames()) known += (known.empty() ? "" : ", ") + n;
+        throw SceneError(where + ".shape: unknown shape '" + shape + "' (known: " + known + ")");
+      }
+      wrapping::Obstacle ob;
+      try {
+        ob.surface = it->second(o, where);
+      } catch (const SceneError&) {
+        throw;
+      } catch (const std::exception& e) {
+        throw SceneError(where + ": " + e.what());
+      }
+      ob.X_GS.translation() = sceneVector3(o, "position", where);
+      if (o.contains("orientation")) ob.X_GS.linear() = bodyFixedXYZ(sceneVector3(o, "orientation", where));
+      if (o.contains("hint")) ob.hint_G = sceneVector3(o, "hint", where);
+      ob.v_GS = optionalVector3(o, "linear_velocity", where);
+      ob.w_GS = optionalVector3(o, "angular_velocity", where);
+      if (o.contains("name")) {
+        if (!o.at("name").is_string()) throw SceneError(where + ".name: expected a string");
+        ob.name = o.at("name").get<std::string>();
+      } else {
+        ob.name = shape + std::to_string(i);
+      }
+      // Ends must lie outside every obstacle.
+      const Eigen::Isometry3d X_SG = ob.X_GS.inverse();
+      if (ob.surface->signedDistance(X_SG * pb.origin_G) <= 0)
+        throw SceneError(where + ": the origin lies inside this " + shape);
+      if (ob.surface->signedDistance(X_SG * pb.insertion_G) <= 0)
+        throw SceneError(where + ": the insertion lies inside this " + shape);
+      pb.obstacles.push_back(std::move(ob));
+    }
+  }
+  return pb;
+}
+
+wrapping::PathProblem readWrapSceneFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw SceneError(path + ": cannot open file");
+  nlohmann::json j;
+  try {
+    in >> j;
+  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e99999
+    throw SceneError(path + ": invalid JSON: " + e.what());
+  }
+  return parseWrapScene(j, path);
+}
+
+nlohmann::json wrapResultToJson(const wrapping::PathSolution& s) {
+  auto vec = [](const Eigen::Vector3d& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); };
+  nlohmann::json j;
+  j["status"] = wrapping::toString(s.status);
+  j["iterations"] = s.iterations;
+  j["path_error"] = s.path_error;
+  j["length"] = s.length;
+  j["length_dot"] = s.length_dot;
+  j["message"] = s.message;
+  j["obstacles"] = nlohmann::json::array();
+  for (const auto& o : s.obstacles) {
+    nlohmann::json jo;
+    jo["in_contact"] = o.in_contact;
+    jo["geodesic_length"] = o.geodesic_length;
+    jo["P"] = o.in_contact ? vec(o.P_G) : nlohmann::json(nullptr);
+    jo["Q"] = o.in_contact ? vec(o.Q_G) : nlohmann::json(nullptr);
+    j["obstacles"].push_back(jo);
+  }
+  return j;
+}
+
+}  // namespace sinew::forward

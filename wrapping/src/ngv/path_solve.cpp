@@ -1,0 +1,618 @@
+// solvePath: NGV Newton (Scholz2015) on a changing contact set, with automatic
+// initialisation, lift-off / touch-down and a shortest-path check; outputs the
+// length (Eq. 74) and its exact rate of change (Eq. 81).
+#include <sinew/wrapping/errors.hpp>
+#include "workspace.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+
+namespace sinew::wrapping {
+
+const char* toString(SolveStatus s) {
+  switch (s) {
+    case SolveStatus::Converged: return "converged";
+    case SolveStatus::MaxIterations: return "max_iterations";
+    case SolveStatus::Failed: return "failed";
+  }
+  return "failed";
+}
+
+namespace {
+
+using detail::Workspace;
+
+std::string obstacleLabel(const PathProblem& pb, std::size_t i) {
+  const Obstacle& o = pb.obstacles[i];
+  std::string s = "obstacle " + std::to_string(i);
+  if (!o.name.empty()) s += " ('" + o.name + "')";
+  if (o.surface) s += " [" + o.surface->typeName() + "]";
+  return s;
+}
+
+void validate(const PathProblem& pb) {
+  if (!pb.origin_G.allFinite() || !pb.insertion_G.allFinite())
+    throw WrappingError("solvePath: origin and insertion must be finite");
+  for (std::size_t i = 0; i < pb.obstacles.size(); ++i) {
+    const Obstacle& o = pb.obstacles[i];
+    if (!o.surface) throw WrappingError("solvePath: " + obstacleLabel(pb, i) + " has no surface");
+    if (!o.X_GS.matrix().allFinite())
+      throw WrappingError("solvePath: " + obstacleLabel(pb, i) + " has a non-finite pose");
+    const Eigen::Isometry3d X_SG = o.X_GS.inverse();
+    if (o.surface->signedDistance(X_SG * pb.origin_G) <= 0)
+      throw WrappingError("solvePath: the origin lies inside " + obstacleLabel(pb, i));
+    if (o.surface->signedDistance(X_SG * pb.insertion_G) <= 0)
+      throw WrappingError("solvePath: the insertion lies inside " + obstacleLabel(pb, i));
+  }
+}
+
+void loadActive(const WarmStart& warm, Workspace& ws) {
+  ws.active.clear();
+  for (std::size_t i = 0; i < warm.in_contact.size(); ++i)
+    if (warm.in_contact[i]) {
+      ws.params[ws.active.size()] = warm.geodesics[i];
+      ws.active.push_back(int(i));
+    }
+}
+
+// A warm start kept from another surface (the caller resized or reshaped an obstacle
+// between solves, e.g. during calibration) may hold start points off the surface: put
+// them back on it, with the start direction made tangent, so Newton starts from a
+// geodesic of the current surface instead of failing its first line search.
+void reprojectWarmStart(const PathProblem& pb, WarmStart& warm, double tol) {
+  for (std::size_t i = 0; i < warm.in_contact.size(); ++i) {
+    if (!warm.in_contact[i]) continue;
+    const Surface& s = *pb.obstacles[i].surface;
+    GeodesicParams& g = warm.geodesics[i];
+    if (!(std::abs(s.signedDistance(g.p_S)) > tol)) continue;
+    const Eigen::Vector3d p = s.projectToSurface(g.p_S);
+    const Eigen::Vector3d N = s.normal(p);
+    const Eigen::Vector3d t = g.t_S - g.t_S.dot(N) * N;
+    if (!p.allFinite() || !(t.norm() > 1e-12)) continue;  // leave it to the repair rounds
+    g.p_S = p;
+    g.t_S = t.normalized();
+  }
+}
+
+void storeActive(WarmStart& warm, const Workspace& ws) {
+  for (std::size_t k = 0; k < ws.active.size(); ++k)
+    warm.geodesics[std::size_t(ws.active[k])] = ws.params[k];
+}
+
+// Where a contact on a forced obstacle (Obstacle::forced) starts: at its hint (the
+// caller's point on the wanted side, e.g. the middle of OpenSim's wrap; projected
+// onto the surface by makeContactGeodesic); without a hint, at c, the point of the
+// segment between its neighbours nearest the obstacle.
+Eigen::Vector3d forcedAnchor(const Obstacle& o, const Eigen::Vector3d& c) { return o.hint_G ? *o.hint_G : c; }
+
+// Cold start from the straight line O -> I: every obstacle the line penetrates is
+// in contact, centred at its hint (fixes the wrap side) or else at the point of the
+// line deepest inside it (the side the straight line passes). A forced obstacle the
+// line misses starts in contact at forcedAnchor.
+void coldStart(const PathProblem& pb, WarmStart& warm, double tol, bool use_hints = true) {
+  const std::size_t n = pb.obstacles.size();
+  warm.geodesics.assign(n, GeodesicParams{});
+  warm.in_contact.assign(n, false);
+  std::vector<Eigen::Vector3d> anchor(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    double d = 0;
+    const Eigen::Vector3d c = detail::deepestPoint(pb.obstacles[i], pb.origin_G, pb.insertion_G, d);
+    if (pb.obstacles[i].forced && (use_hints || !(d < -tol))) {
+      warm.in_contact[i] = true;
+      anchor[i] = use_hints ? forcedAnchor(pb.obstacles[i], c) : c;
+    } else if (d < -tol) {
+      warm.in_contact[i] = true;
+      anchor[i] = c;
+      if (use_hints && pb.obstacles[i].hint_G) {
+        // The hint only chooses the side: from the deepest point c, step by the
+        // penetration depth along the surface normal at the hint's projection
+        // (less its component along the line). This keeps c's position along the
+        // surface, e.g. its height on a cylinder, whatever the hint's height.
+        const Obstacle& o = pb.obstacles[i];
+        const Eigen::Vector3d u = (pb.insertion_G - pb.origin_G).normalized();
+        const Eigen::Vector3d h_S = o.X_GS.inverse() * *o.hint_G;
+        Eigen::Vector3d v = o.X_GS.linear() * o.surface->normal(o.surface->projectToSurface(h_S));
+        v -= v.dot(u) * u;
+        if (v.norm() > 1e-9) anchor[i] = c + (-d) * v.normalized();
+      }
+    }
+  }
+  Eigen::Vector3d A = pb.origin_G;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!warm.in_contact[i]) continue;
+    Eigen::Vector3d B = pb.insertion_G;
+    for (std::size_t j = i + 1; j < n; ++j)
+      if (warm.in_contact[j]) {
+        B = anchor[j];
+        break;
+      }
+    warm.geodesics[i] = detail::makeContactGeodesic(pb.obstacles[i], A, B, anchor[i]);
+    A = anchor[i];
+  }
+  warm.valid = true;
+}
+
+Eigen::Vector3d pointVelocity(const Obstacle& o, const Eigen::Vector3d& p_G) {
+  return o.v_GS + o.w_GS.cross(p_G - o.X_GS.translation());
+}
+
+// Fill the geometric outputs from ws (evaluated for the active set of warm).
+void writeOutputs(const PathProblem& pb, const Workspace& ws, PathSolution& sol) {
+  const std::size_t n = pb.obstacles.size();
+  sol.obstacles.assign(n, ObstacleSolution{});
+  const std::size_t npts = 2 * ws.active.size() + 2;
+  sol.points_G.clear();
+  sol.point_owner.clear();
+  sol.points_G.reserve(npts);
+  sol.point_owner.reserve(npts);
+  sol.segment_lengths.reserve(npts / 2);
+  sol.points_G.push_back(pb.origin_G);
+  sol.point_owner.push_back(-1);
+  std::vector<Eigen::Vector3d> vel;
+  vel.reserve(npts);
+  vel.push_back(pb.v_origin_G);
+  double geodesic_total = 0;
+  for (std::size_t k = 0; k < ws.active.size(); ++k) {
+    const std::size_t i = std::size_t(ws.active[k]);
+    const ngv::GeodesicState& g = ws.geos[k];
+    ObstacleSolution& os = sol.obstacles[i];
+    os.in_contact = true;
+    os.geodesic_length = g.ends.length;
+    os.P_G = g.P.x;
+    os.Q_G = g.Q.x;
+    os.t_P_G = g.P.t;
+    os.t_Q_G = g.Q.t;
+    geodesic_total += g.ends.length;
+    sol.points_G.push_back(g.P.x);
+    sol.point_owner.push_back(int(i));
+    vel.push_back(pointVelocity(pb.obstacles[i], g.P.x));
+    sol.points_G.push_back(g.Q.x);
+    sol.point_owner.push_back(int(i));
+    vel.push_back(pointVelocity(pb.obstacles[i], g.Q.x));
+  }
+  for (std::size_t i = 0; i < n; ++i) sol.obstacles[i].event = ws.events[i];
+  sol.points_G.push_back(pb.insertion_G);
+  sol.point_owner.push_back(-2);
+  vel.push_back(pb.v_insertion_G);
+  // Eq. (74) and Eq. (81): L = sum l_seg + sum l_geo; Ldot = sum_seg e . (v_B - v_A),
+  // v the velocity of the body-fixed point under each segment end.
+  sol.segment_lengths.clear();
+  double L = geodesic_total, Ldot = 0;
+  for (std::size_t s = 0; s + 1 < sol.points_G.size(); s += 2) {
+    const Eigen::Vector3d d = sol.points_G[s + 1] - sol.points_G[s];
+    const double l = d.norm();
+    sol.segment_lengths.push_back(l);
+    L += l;
+    if (l > 0) Ldot += d.dot(vel[s + 1] - vel[s]) / l;
+  }
+  sol.length = L;
+  sol.length_dot = Ldot;
+  const int m4 = 4 * ws.m();
+  sol.path_error = m4 == 0 ? 0.0 : ws.eps.head(m4).lpNorm<Eigen::Infinity>();
+}
+
+// Jacobi's criterion, contact by contact: with the neighbouring segment ends A
+// (previous Q or O) and B (next P or I) held fixed, the path A -> P_k -> Q_k -> B
+// is a single-obstacle problem whose transverse Jacobi field in the binormal
+// direction is scalar: J(A) = 0, J'(A) = 1, linear on the straight segments
+// (K = 0), and mapped by the geodesic as (J, J') -> (J a + J' r, J a' + J' r')
+// with its Jacobi scalars (Scholz2015 Eqs. 33, 46). If J vanishes before B there
+// is a conjugate point: a shorter neighbouring path exists even with A and B
+// fixed, so the whole path is not a local minimum (this is exact for one
+// obstacle, e.g. it rejects the long way round a sphere, and never rejects a
+// true minimum of several; it may miss instabilities that need A or B to move).
+bool jacobiPositive(const PathProblem& pb, const Workspace& ws, int& bad) {
+  const std::size_t m = ws.active.size();
+  for (std::size_t k = 0; k < m; ++k) {
+    const ngv::GeodesicState& g = ws.geos[k];
+    const Eigen::Vector3d A = k == 0 ? pb.origin_G : ws.geos[k - 1].Q.x;
+    const Eigen::Vector3d B = k + 1 < m ? ws.geos[k + 1].P.x : pb.insertion_G;
+    double J = (g.P.x - A).norm(), dJ = 1;
+    const double Jq = J * g.ends.a + dJ * g.ends.r;
+    dJ = J * g.ends.da + dJ * g.ends.dr;
+    J = Jq;
+    const double Jb = J + dJ * (B - g.Q.x).norm();
+    if (!(J > 0) || !(Jb > 0)) {
+      bad = int(k);
+      return false;
+    }
+  }
+  return true;
+}
+
+void appendMessage(std::string& msg, const std::string& s) {
+  if (!msg.empty()) msg += "; ";
+  msg += s;
+}
+
+}  // namespace
+
+namespace {
+
+PathSolution solvePathUnguarded(const PathProblem& pb, WarmStart& warm, const SolverOptions& opt) {
+  const std::size_t n = pb.obstacles.size();
+  if (!warm.workspace) warm.workspace.reset(new Workspace());
+  Workspace& ws = *warm.workspace;
+  ws.reserve(int(n));
+  ws.events.assign(n, ContactEvent::None);
+
+  // Scales for the contact tolerances [m] and [1/m].
+  const double scale = (pb.insertion_G - pb.origin_G).norm() + 1e-9;
+  const double tol_len = 1e-12 * scale;
+  const double tol_kn = 1e-9 / scale;
+
+  bool cold = !(warm.valid && warm.geodesics.size() == n && warm.in_contact.size() == n);
+  const bool had_previous = !cold;
+  static const bool kDebug = std::getenv("SINEW_WRAP_DEBUG") != nullptr;
+  if (had_previous) {
+    ws.saved_geodesics = warm.geodesics;
+    ws.saved_in_contact = warm.in_contact;
+    reprojectWarmStart(pb, warm, 1e3 * tol_len);
+  } else {
+    coldStart(pb, warm, tol_len);
+  }
+
+  PathSolution sol;
+  std::string& msg = sol.message;
+  int restarts = 0, local_fixes = 0;
+  std::vector<char> unforced(n, 0);  // forced obstacles released in this solve: not forced again
+  bool recovering = false;  // after a repair: allow the full iteration count
+  const int max_rounds = 8 + 2 * int(n);
+  detail::NewtonOutcome nout;
+  for (int round = 0;; ++round) {
+    loadActive(warm, ws);
+    const int cap =
+        (!cold && !recovering && opt.max_warm_iterations > 0) ? opt.max_warm_iterations : opt.max_iterations;
+    nout = detail::runNewton(pb, ws, cap, opt);
+    sol.iterations += nout.iterations;
+    storeActive(warm, ws);
+    if (kDebug) {  // SINEW_WRAP_DEBUG=1: trace the contact rounds on stderr
+      std::fprintf(stderr, "round %d: m=%d it=%d err=%.3e conv=%d stalled=%d\n", round, ws.m(), nout.iterations,
+                   nout.error, nout.converged, nout.stalled);
+      for (int k = 0; k < ws.m(); ++k)
+        std::fprintf(stderr, "   obst %d l=%.6g P=%.3f %.3f %.3f\n", ws.active[std::size_t(k)], ws.geos[std::size_t(k)].ends.length,
+                     ws.geos[std::size_t(k)].P.x.x(), ws.geos[std::size_t(k)].P.x.y(), ws.geos[std::size_t(k)].P.x.z());
+    }
+    if (cold && !nout.converged && restarts <= 1 && round < max_rounds) {
+      // A cold start that did not converge: retry once from the straight line
+      // without hints (the side the line passes), then give up.
+      const bool used_hints = restarts == 0;
+      bool any_hint = false;
+      for (const auto& o : pb.obstacles) any_hint = any_hint || o.hint_G.has_value();
+      if (used_hints && any_hint) {
+        appendMessage(msg, "no convergence from the hinted start: restarted without hints");
+        coldStart(pb, warm, tol_len, false);
+        restarts = 2;
+        continue;
+      }
+    }
+    if (!cold && !nout.converged && !nout.stalled && cap == opt.max_iterations && restarts == 0 &&
+        round < max_rounds) {
+      // A warm start that the full iteration budget did not converge (e.g. the
+      // configuration jumped far since the last solve and Newton runs off along a
+      // cylinder) would be returned and then poison every later warm start:
+      // start again from the straight line and the hints instead.
+      appendMessage(msg, "warm start did not converge in " + std::to_string(cap) +
+                             " iterations: restarted from the straight line with hints");
+      coldStart(pb, warm, tol_len, true);
+      restarts = 1;
+      cold = recovering = true;
+      continue;
+    }
+    if (nout.stalled && !nout.converged) break;
+    if (cold && !nout.converged) break;
+    if (round >= max_rounds) {
+      appendMessage(msg, "contact set did not settle in " + std::to_string(max_rounds) + " rounds");
+      break;
+    }
+    bool changed = false;
+    if (opt.contact_changes) {
+      // Lift-off: a geodesic whose length went negative is released (its straight
+      // replacement is then tangent to the surface: length stays continuous).
+      for (std::size_t k = 0; k < ws.active.size(); ++k)
+        if (ws.geos[k].ends.length < -tol_len) {
+          const std::size_t i = std::size_t(ws.active[k]);
+          warm.in_contact[i] = false;
+          unforced[i] = 1;
+          ws.events[i] = ContactEvent::LiftOff;
+          changed = true;
+        }
+      // Touch-down: an inactive obstacle penetrated by its straight segment starts
+      // a contact at the deepest point of that segment.
+      if (!changed)
+        for (std::size_t i = 0; i < n; ++i) {
+          if (warm.in_contact[i]) continue;
+          Eigen::Vector3d A, B;
+          detail::neighbourPoints(pb, ws, int(i), A, B);
+          double d = 0;
+          const Eigen::Vector3d c = detail::deepestPoint(pb.obstacles[i], A, B, d);
+          const bool force = pb.obstacles[i].forced && !unforced[i];
+          if (d < -tol_len || force) {
+            const Eigen::Vector3d anchor = force                                  ? forcedAnchor(pb.obstacles[i], c)
+                                           : (cold && pb.obstacles[i].hint_G) ? *pb.obstacles[i].hint_G
+                                                                              : c;
+            warm.geodesics[i] = detail::makeContactGeodesic(pb.obstacles[i], A, B, anchor);
+            warm.in_contact[i] = true;
+            ws.events[i] = ContactEvent::TouchDown;
+            changed = true;
+          }
+        }
+    }
+    if (!changed && opt.check_shortest && nout.converged) {
+      // Shortest, not merely stationary: each contact must press on its surface
+      // (the path curves into it: kn <= 0 at both ends, outward normal) ...
+      for (std::size_t k = 0; k < ws.active.size(); ++k) {
+        const GeodesicEnds& e = ws.geos[k].ends;
+        if (e.kn_P > tol_kn || e.kn_Q > tol_kn) {
+          const std::size_t i = std::size_t(ws.active[k]);
+          warm.in_contact[i] = false;
+          unforced[i] = 1;
+          ws.events[i] = ContactEvent::Released;
+          appendMessage(msg, "released " + obstacleLabel(pb, i) + ": contact does not press on the surface");
+          changed = true;
+        }
+      }
+      // ... each contact on a convex obstacle must be pushed by it: the straight
+      // segment between its neighbouring path points A (previous Q or O) and B
+      // (next P or I) must pass through the obstacle. This rule is not in
+      // Scholz2015; it is needed because on a flat surface (a cylinder, K = 0) a
+      // path wrapped the other way round (around the far side, e.g. left over by
+      // a warm start after the straight line moved off the obstacle) is a true
+      // local minimum with no conjugate point, so neither kn nor Jacobi rejects
+      // it. If segment AB clears a convex obstacle, AB itself is the shortest
+      // path from A to B around it; the wrap lies in another winding class, wrong
+      // for a muscle (OpenSim does not wrap an unconstrained cylinder the line
+      // misses either). With several contacts AB may cut into a neighbouring
+      // obstacle (a path draped over two pegs whose ends moved below both): the
+      // contact is still released, as OpenSim, which wraps each object against
+      // the line between its neighbours, would not wrap it; a contact whose
+      // straight replacement then penetrates it touches down again on the side
+      // that line passes (the winding of the straight line). In 20466 random
+      // cold-solved paths over two parallel cylinders or two spheres, both in
+      // contact and both penetrated by the line O-I, no contact had AB clearing
+      // its obstacle (measured while adding this rule). An obstacle with a
+      // hint is exempt: the hint is the user's wrap side (e.g. an OpenSim
+      // quadrant) and may force the wrap. So is a contact winding at least one
+      // full turn (the normal turns by l |dN/ds| >= 2 pi, |dN/ds| = sqrt(kn^2 +
+      // tau^2) from Scholz2015 Eq. 23, averaged over P and Q: exact on a cylinder,
+      // where it is constant): a wrong-way wrap from outside points winds less
+      // than one turn, and a multi-turn helix (Scholz2015 Sec. 6.2, Fig. 8) is
+      // set up on purpose by its warm start. The margin 1e3 tol_len keeps a tangent
+      // contact (AB touching, distance ~ 0) and a genuine wrap (AB penetrating,
+      // distance < 0) in place; touch-down only fires for distance < -tol_len,
+      // so the two rules cannot alternate on one segment.
+      if (!changed)
+        for (std::size_t k = 0; k < ws.active.size(); ++k) {
+          const std::size_t i = std::size_t(ws.active[k]);
+          const Obstacle& o = pb.obstacles[i];
+          if (o.hint_G || o.forced || !o.surface->isConvex()) continue;
+          const GeodesicEnds& e = ws.geos[k].ends;
+          const double normal_turn =
+              e.length * 0.5 * (std::hypot(e.kn_P, e.tau_P) + std::hypot(e.kn_Q, e.tau_Q));
+          if (normal_turn >= 6.283185307179586) continue;  // 2 pi
+          Eigen::Vector3d A, B;
+          detail::neighbourPoints(pb, ws, int(i), A, B);
+          double d = 0;
+          detail::deepestPoint(o, A, B, d);
+          if (d > 1e3 * tol_len) {
+            warm.in_contact[i] = false;
+            ws.events[i] = ContactEvent::Released;
+            char clear[32];
+            std::snprintf(clear, sizeof clear, "%.3g", d);
+            appendMessage(msg, "released " + obstacleLabel(pb, i) +
+                                   ": the straight segment between its neighbours clears it by " + clear +
+                                   " m (wrapped the wrong way round)");
+            changed = true;
+            recovering = true;  // the neighbours may move far: allow the full iteration count
+          }
+        }
+      // ... each contact must be traversed forwards (eps = 0 also holds with the
+      // segment antiparallel to the geodesic tangent) ...
+      int bad = -1;
+      std::string why;
+      if (!changed)
+        for (std::size_t k = 0; k < ws.active.size() && bad < 0; ++k) {
+          Eigen::Vector3d A, B;
+          A = k == 0 ? pb.origin_G : ws.geos[k - 1].Q.x;
+          B = k + 1 < ws.active.size() ? ws.geos[k + 1].P.x : pb.insertion_G;
+          if ((ws.geos[k].P.x - A).dot(ws.geos[k].P.t) < 0 || (B - ws.geos[k].Q.x).dot(ws.geos[k].Q.t) < 0) {
+            bad = int(k);
+            why = "path reverses direction";
+          }
+        }
+      // ... and the path must be a local length minimum (no conjugate point).
+      if (!changed && bad < 0 && !jacobiPositive(pb, ws, bad)) why = "conjugate point (stationary, not shortest)";
+      if (bad >= 0) {
+        const std::size_t bi = std::size_t(ws.active[std::size_t(bad)]);
+        const std::string who = obstacleLabel(pb, bi);
+        if (local_fixes < 2) {
+          // First remedy: restart this contact alone from the straight segment
+          // between its neighbours (the side that segment passes), or release it
+          // if that segment clears the obstacle.
+          Eigen::Vector3d A = bad == 0 ? pb.origin_G : ws.geos[std::size_t(bad) - 1].Q.x;
+          Eigen::Vector3d B = std::size_t(bad) + 1 < ws.active.size() ? ws.geos[std::size_t(bad) + 1].P.x
+                                                                      : pb.insertion_G;
+          double d = 0;
+          const Eigen::Vector3d c = detail::deepestPoint(pb.obstacles[bi], A, B, d);
+          if (pb.obstacles[bi].forced && !unforced[bi]) {
+            warm.geodesics[bi] = detail::makeContactGeodesic(pb.obstacles[bi], A, B, forcedAnchor(pb.obstacles[bi], c));
+            appendMessage(msg, why + " at " + who + ": forced contact re-initialised on its hint's side");
+          } else if (d < -tol_len) {
+            warm.geodesics[bi] = detail::makeContactGeodesic(pb.obstacles[bi], A, B, c);
+            appendMessage(msg, why + " at " + who + ": contact re-initialised from its neighbours");
+          } else {
+            warm.in_contact[bi] = false;
+            ws.events[bi] = ContactEvent::Released;
+            appendMessage(msg, why + " at " + who + ": contact released");
+          }
+          ++local_fixes;
+          changed = true;
+        } else if (restarts == 0 && !cold) {
+          appendMessage(msg, why + " at " + who + ": restarted from the straight line with hints");
+          coldStart(pb, warm, tol_len, true);
+          restarts = 1;
+          cold = changed = true;
+        } else if (restarts <= 1) {
+          appendMessage(msg, why + " at " + who + ": restarted from the straight line without hints");
+          coldStart(pb, warm, tol_len, false);
+          restarts = 2;
+          cold = changed = true;
+        } else {
+          appendMessage(msg, why + " at " + who + ": no shortest path found");
+        }
+        recovering = true;
+      }
+    }
+    if (!changed) break;
+  }
+
+  if (nout.converged) {
+    sol.status = SolveStatus::Converged;
+  } else if (nout.stalled) {
+    sol.status = SolveStatus::Failed;
+  } else {
+    sol.status = SolveStatus::MaxIterations;
+  }
+
+  if (sol.status == SolveStatus::Failed) {
+    if (had_previous) {
+      warm.geodesics = ws.saved_geodesics;
+      warm.in_contact = ws.saved_in_contact;
+      for (auto& ev : ws.events) ev = ContactEvent::None;
+      appendMessage(msg, "Newton failed (singular Jacobian or no descent); kept the previous path");
+    } else {
+      appendMessage(msg, "Newton failed from the straight-line start; returned the best iterate");
+    }
+    loadActive(warm, ws);
+    detail::evaluate(pb, ws, false, false);
+  }
+  writeOutputs(pb, ws, sol);
+  if (!std::isfinite(sol.length) || !std::isfinite(sol.length_dot) || !std::isfinite(sol.path_error)) {
+    // Never NaN: fall back to the straight line.
+    warm.in_contact.assign(n, false);
+    loadActive(warm, ws);
+    writeOutputs(pb, ws, sol);
+    sol.status = SolveStatus::Failed;
+    appendMessage(msg, "non-finite path; returned the straight line");
+    warm.valid = false;
+    return sol;
+  }
+  warm.valid = true;
+  return sol;
+}
+
+}  // namespace
+
+namespace {
+
+// Post-check of a converged path (docs/reliability.md, NGV findings 2 and 6): Newton
+// can converge, from a bad warm start, to a stationary path that is not a wrapping
+// path at all: a straight segment through an obstacle it passes in order, or a
+// negative geodesic making the path shorter than the straight line. Segment k (O or
+// Q_a to P_b or I) is checked against the obstacles a..b it spans in path order
+// other than a and b (O(n) in all) and, for up to kAllPairs obstacles, against every
+// other obstacle (a segment
+// through an obstacle out of path order cannot be repaired by the ordered method, but
+// it is reported). A segment end point inside an obstacle (overlapping obstacles,
+// outside the method's scope) is not checked against that obstacle.
+constexpr int kAllPairs = 32;
+std::string invalidConvergedPath(const PathProblem& pb, const PathSolution& sol, bool check_crossing) {
+  const double scale = (pb.insertion_G - pb.origin_G).norm() + 1e-9;
+  if (!(sol.length >= scale * (1 - 1e-12) - 1e-9))
+    return "the converged path (" + std::to_string(sol.length) + " m) is shorter than the straight line (" +
+           std::to_string(scale) + " m)";
+  for (std::size_t i = 0; i < sol.obstacles.size(); ++i)
+    if (sol.obstacles[i].in_contact && sol.obstacles[i].geodesic_length < -1e-9 * scale)
+      return obstacleLabel(pb, i) + " has a negative geodesic length";
+  const int n = check_crossing ? int(pb.obstacles.size()) : 0;
+  for (std::size_t k = 0; n > 0 && k + 1 < sol.points_G.size(); k += 2) {
+    const int a = sol.point_owner[k], b = sol.point_owner[k + 1];
+    const bool all = n <= kAllPairs;
+    const int first = all || a < 0 ? 0 : a, last = all || b < 0 ? n - 1 : b;
+    const double tol = 1e-6 * (1 + (sol.points_G[k + 1] - sol.points_G[k]).norm());
+    for (int j = first; j <= last; ++j) {
+      // A segment leaves its own contacts tangentially; re-entering its own obstacle
+      // (possible on a non-convex torus) is not checked.
+      if (j == a || j == b) continue;
+      const Obstacle& o = pb.obstacles[std::size_t(j)];
+      const Eigen::Isometry3d X_SG = o.X_GS.inverse();
+      const Eigen::Vector3d a_S = X_SG * sol.points_G[k], b_S = X_SG * sol.points_G[k + 1];
+      if (o.surface->signedDistance(a_S) < -tol || o.surface->signedDistance(b_S) < -tol) continue;
+      double lambda = 0;
+      const double d = o.surface->minDistanceOnSegment(a_S, b_S, lambda);
+      if (d < -tol)
+        return "a straight segment passes " + std::to_string(-d) + " m deep through " + obstacleLabel(pb, std::size_t(j));
+    }
+  }
+  return "";
+}
+
+}  // namespace
+
+PathSolution solvePath(const PathProblem& pb, WarmStart& warm, const SolverOptions& opt) {
+  validate(pb);  // bad problems (e.g. an end point inside an obstacle) throw WrappingError
+  try {
+    const bool was_warm = warm.valid;
+    PathSolution sol = solvePathUnguarded(pb, warm, opt);
+    if (sol.status != SolveStatus::Converged) return sol;
+    std::string why = invalidConvergedPath(pb, sol, opt.check_crossing);
+    if (why.empty()) return sol;
+    if (was_warm) {  // recover: solve again from the straight line and the hints
+      warm.valid = false;
+      const int iterations = sol.iterations;
+      sol = solvePathUnguarded(pb, warm, opt);
+      sol.iterations += iterations;
+      const std::string again = sol.status == SolveStatus::Converged ? invalidConvergedPath(pb, sol, opt.check_crossing) : "";
+      const std::string note = "warm start rejected (" + why + "); solved again from a cold start";
+      sol.message = sol.message.empty() ? note : note + "; " + sol.message;
+      if (again.empty()) return sol;
+      why = again;
+    }
+    sol.status = SolveStatus::Failed;
+    sol.message = "converged to an invalid path: " + why + (sol.message.empty() ? "" : "; " + sol.message);
+    warm.valid = false;
+    return sol;
+  } catch (const std::exception& e) {
+    // A solver never throws past here (e.g. a numeric surface's GeodesicShootingError):
+    // report a failure and return the straight line, never a NaN.
+    const std::size_t n = pb.obstacles.size();
+    if (!warm.workspace) warm.workspace.reset(new Workspace());
+    Workspace& ws = *warm.workspace;
+    ws.reserve(int(n));
+    ws.events.assign(n, ContactEvent::None);
+    warm.geodesics.resize(n);
+    warm.in_contact.assign(n, false);
+    PathSolution sol;
+    loadActive(warm, ws);
+    writeOutputs(pb, ws, sol);
+    sol.status = SolveStatus::Failed;
+    sol.message = std::string("solver exception: ") + e.what() + "; returned the straight line";
+    warm.valid = false;
+    return sol;
+  }
+}
+
+std::vector<Eigen::Vector3d> samplePath(const PathProblem& pb, const WarmStart& warm, int per_geodesic) {
+  std::vector<Eigen::Vector3d> pts{pb.origin_G};
+  if (warm.valid && warm.in_contact.size() == pb.obstacles.size()) {
+    for (std::size_t i = 0; i < pb.obstacles.size(); ++i) {
+      if (!warm.in_contact[i]) continue;
+      const Obstacle& o = pb.obstacles[i];
+      std::vector<Eigen::Vector3d> s;
+      GeodesicEnds e;
+      o.surface->shoot(warm.geodesics[i], e, &s);
+      const int m = int(s.size());
+      const int stride = std::max(1, m / std::max(1, per_geodesic));
+      for (int k = 0; k < m; k += stride) pts.push_back(o.X_GS * s[std::size_t(k)]);
+      pts.push_back(o.X_GS * e.Q.x);
+    }
+  }
+  pts.push_back(pb.insertion_G);
+  return pts;
+}
+
+}  // namespace sinew::wrapping
