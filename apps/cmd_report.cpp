@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include <sinew/batch/batch.hpp>
+#include <sinew/report/batch_report.hpp>
 
 #include <cstdio>
 #include <filesystem>

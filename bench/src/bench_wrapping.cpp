@@ -367,11 +367,11 @@ void printTables(const json& j) {
 }
 
 int run(int argc, char** argv) {
-  // `sinew bench wrapping --complex ...` is the spelling of the
+  // `sinew bench wrapping --complex ...` is another spelling of the
   // `wrapping-complex` suite (Scholz2015 Sec. 6.2): forward the other arguments.
   for (int i = 1; i < argc; ++i) {
     if (std::string(argv[i]) != "--complex") continue;
-    for (const auto& suite : sinew::app::benchSuites()) {
+    for (const auto& suite : sinew::bench::benchSuites()) {
       if (suite.name != "wrapping-complex") continue;
       std::string prog = "sinew bench wrapping-complex";
       std::vector<char*> args{prog.data()};

@@ -15,6 +15,8 @@
 
 namespace sinew::forward {
 
+using namespace engine;  // forward/ builds on the engine's muscle paths and errors
+
 namespace {
 
 double interp(const std::vector<double>& t, const std::vector<double>& v, double x) {

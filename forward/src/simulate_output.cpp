@@ -10,6 +10,8 @@
 
 namespace sinew::forward {
 
+using namespace engine;  // forward/ builds on the engine's muscle paths and errors
+
 namespace {
 
 // Wireframe polylines (in S) of surfaces a viewer cannot draw from their

@@ -9,6 +9,8 @@
 
 namespace sinew::forward {
 
+using namespace engine;  // forward/ builds on the engine's muscle paths and errors
+
 namespace {
 
 using nlohmann::json;

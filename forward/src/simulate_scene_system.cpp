@@ -8,6 +8,8 @@
 
 namespace sinew::forward {
 
+using namespace engine;  // forward/ builds on the engine's muscle paths and errors
+
 namespace {
 std::atomic<int> g_stop_request{0};
 static_assert(std::atomic<int>::is_always_lock_free, "the stop flag is set from signal handlers");

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <sinew/batch/batch.hpp>
+#include <sinew/report/batch_report.hpp>
 #include <sinew/engine/errors.hpp>
 #include <sinew/engine/pipeline.hpp>
 #include <sinew/models/model.hpp>
@@ -19,6 +20,7 @@
 
 namespace fs = std::filesystem;
 using namespace sinew::engine;
+using namespace sinew::batch;
 
 namespace {
 
@@ -132,7 +134,7 @@ TEST_F(BatchTest, InProcessAndTwoWorkersGiveByteIdenticalTrialFiles) {
   EXPECT_EQ(html.find("http://"), html.find("http://www.w3.org/2000/svg"));  // only the SVG namespace
   EXPECT_EQ(html.find("https://"), std::string::npos);
   // `sinew report` regenerates the same bytes from the files.
-  const std::string again = (fs::remove(root_ / "j2" / "report.html"), writeBatchReport((root_ / "j2").string()));
+  const std::string again = (fs::remove(root_ / "j2" / "report.html"), sinew::report::writeBatchReport((root_ / "j2").string()));
   EXPECT_EQ(slurp(again), html);
 }
 
@@ -189,8 +191,8 @@ TEST_F(BatchTest, ManifestRelativePathsAndErrors) {
   }
   try {
     readManifest((root_ / "m.csv").string());
-    FAIL() << "expected InputError";
-  } catch (const InputError& e) {
+    FAIL() << "expected BatchError";
+  } catch (const BatchError& e) {
     EXPECT_NE(std::string(e.what()).find("m.csv:3"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("exponent"), std::string::npos) << e.what();
   }

@@ -15,8 +15,8 @@
 #include <stdexcept>
 #include <thread>
 
-using sinew::engine::batch_detail::WorkerPool;
-using sinew::engine::batch_detail::WorkerReport;
+using sinew::batch::detail::WorkerPool;
+using sinew::batch::detail::WorkerReport;
 
 namespace {
 

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sinew/error.hpp>
+
 #include <cmath>
 #include <stdexcept>
 

@@ -17,8 +17,6 @@ void expectError(const std::string& text, const std::string& needle) {
     FAIL() << "no error for: " << text;
   } catch (const forward::SceneError& e) {
     EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-  } catch (const forward::SceneError& e) {
-    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
   }
 }
 

@@ -1,6 +1,8 @@
 // `sinew batch` runner: input hashes, atomic per-trial output, worker processes, resume.
 #include <sinew/batch/batch.hpp>
+#include <sinew/report/batch_report.hpp>
 #include <sinew/engine/pipeline.hpp>
+#include <sinew/models/io.hpp>
 #include <sinew/models/model.hpp>
 #include <sinew/models/storage.hpp>
 
@@ -290,7 +292,7 @@ BatchSummary runBatch(const std::vector<BatchTrial>& trials, const BatchOptions&
   }
   if (options.write_summary) {
     writeBatchSummary(summary, out.string());
-    if (options.report) writeBatchReport(out.string());
+    if (options.report) report::writeBatchReport(out.string());
   }
   return summary;
 }

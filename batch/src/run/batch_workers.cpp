@@ -1,6 +1,8 @@
 // Persistent worker processes for `sinew batch` (see batch_workers.hpp).
 #include "batch_workers.hpp"
 
+#include <sinew/batch/records.hpp>
+
 
 #include <fcntl.h>
 #include <poll.h>

@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
@@ -231,277 +230,390 @@ void appendMessage(std::string& msg, const std::string& s) {
 
 }  // namespace
 
+// ---------------------------------------------------------------------------
+// solvePathUnguarded, phase by phase. One solve runs NGV Newton (Scholz2015 Eq.
+// 63) on a contact set, then checks the converged path and changes the set
+// (lift-off, touch-down, release, repair, restart) until it settles:
+//   1. set up the workspace and the contact tolerances;
+//   2. initial guess: the warm start (saved, reprojected) or a cold start;
+//   3. contact rounds: Newton, restart decisions, contact changes, shortest-path
+//      checks and repairs;
+//   4. status, fallback to the previous path on failure, outputs (Eqs. 74, 81).
+// ---------------------------------------------------------------------------
 namespace {
 
-PathSolution solvePathUnguarded(const PathProblem& pb, WarmStart& warm, const SolverOptions& opt) {
-  const std::size_t n = pb.obstacles.size();
+// Contact tolerances, scaled by the straight-line distance |I - O|.
+struct Tolerances {
+  double len;  // [m]
+  double kn;   // [1/m]
+};
+
+Tolerances contactTolerances(const PathProblem& pb) {
+  const double scale = (pb.insertion_G - pb.origin_G).norm() + 1e-9;
+  const double tol_len = 1e-12 * scale;
+  const double tol_kn = 1e-9 / scale;
+  return {tol_len, tol_kn};
+}
+
+// Everything the contact rounds of one solve read and change.
+struct SolveState {
+  const PathProblem& pb;
+  const SolverOptions& opt;
+  WarmStart& warm;
+  Workspace& ws;
+  std::string& msg;
+  Tolerances tol;
+  bool cold;                   // the current contact set comes from a cold start
+  int restarts = 0;            // 0: none, 1: cold start with hints, 2: cold start without hints
+  int local_fixes = 0;         // contacts repaired one at a time
+  std::vector<char> unforced;  // forced obstacles released in this solve: not forced again
+  bool recovering = false;     // after a repair: allow the full iteration count
+};
+
+// What to do after a round's Newton run.
+enum class RoundVerdict { Rerun, Stop, CheckContacts };
+
+// ---- Phase 1: workspace ----------------------------------------------------
+Workspace& prepareWorkspace(WarmStart& warm, std::size_t n) {
   if (!warm.workspace) warm.workspace.reset(new Workspace());
   Workspace& ws = *warm.workspace;
   ws.reserve(int(n));
   ws.events.assign(n, ContactEvent::None);
+  return ws;
+}
 
-  // Scales for the contact tolerances [m] and [1/m].
-  const double scale = (pb.insertion_G - pb.origin_G).norm() + 1e-9;
-  const double tol_len = 1e-12 * scale;
-  const double tol_kn = 1e-9 / scale;
-
-  bool cold = !(warm.valid && warm.geodesics.size() == n && warm.in_contact.size() == n);
+// ---- Phase 2: initial guess ------------------------------------------------
+// Returns whether warm held a previous path of this problem (kept in ws as the
+// fallback on failure and reprojected onto the current surfaces); otherwise warm
+// is replaced by a cold start.
+bool initialGuess(const PathProblem& pb, WarmStart& warm, Workspace& ws, const Tolerances& tol) {
+  const std::size_t n = pb.obstacles.size();
+  const bool cold = !(warm.valid && warm.geodesics.size() == n && warm.in_contact.size() == n);
   const bool had_previous = !cold;
-  static const bool kDebug = std::getenv("SINEW_WRAP_DEBUG") != nullptr;
   if (had_previous) {
     ws.saved_geodesics = warm.geodesics;
     ws.saved_in_contact = warm.in_contact;
-    reprojectWarmStart(pb, warm, 1e3 * tol_len);
+    reprojectWarmStart(pb, warm, 1e3 * tol.len);
   } else {
-    coldStart(pb, warm, tol_len);
+    coldStart(pb, warm, tol.len);
   }
+  return had_previous;
+}
 
-  PathSolution sol;
-  std::string& msg = sol.message;
-  int restarts = 0, local_fixes = 0;
-  std::vector<char> unforced(n, 0);  // forced obstacles released in this solve: not forced again
-  bool recovering = false;  // after a repair: allow the full iteration count
-  const int max_rounds = 8 + 2 * int(n);
+// ---- Phase 3a: Newton on the current contact set ----------------------------
+// Returns the iteration cap used: a warm start gets opt.max_warm_iterations (if
+// set), a cold start or a repair the full opt.max_iterations.
+int runNewtonRound(SolveState& st, detail::NewtonOutcome& nout, int& iterations) {
+  loadActive(st.warm, st.ws);
+  const int cap = (!st.cold && !st.recovering && st.opt.max_warm_iterations > 0) ? st.opt.max_warm_iterations
+                                                                                  : st.opt.max_iterations;
+  nout = detail::runNewton(st.pb, st.ws, cap, st.opt);
+  iterations += nout.iterations;
+  storeActive(st.warm, st.ws);
+  return cap;
+}
+
+// ---- Phase 3b: after Newton: restart from a cold start, stop, or go on ------
+RoundVerdict judgeNewtonRound(SolveState& st, const detail::NewtonOutcome& nout, int cap, int round,
+                              int max_rounds) {
+  const PathProblem& pb = st.pb;
+  if (st.cold && !nout.converged && st.restarts <= 1 && round < max_rounds) {
+    // A cold start that did not converge: retry once from the straight line
+    // without hints (the side the line passes), then give up.
+    const bool used_hints = st.restarts == 0;
+    bool any_hint = false;
+    for (const auto& o : pb.obstacles) any_hint = any_hint || o.hint_G.has_value();
+    if (used_hints && any_hint) {
+      appendMessage(st.msg, "no convergence from the hinted start: restarted without hints");
+      coldStart(pb, st.warm, st.tol.len, false);
+      st.restarts = 2;
+      return RoundVerdict::Rerun;
+    }
+  }
+  if (!st.cold && !nout.converged && !nout.stalled && cap == st.opt.max_iterations && st.restarts == 0 &&
+      round < max_rounds) {
+    // A warm start that the full iteration budget did not converge (e.g. the
+    // configuration jumped far since the last solve and Newton runs off along a
+    // cylinder) would be returned and then poison every later warm start:
+    // start again from the straight line and the hints instead.
+    appendMessage(st.msg, "warm start did not converge in " + std::to_string(cap) +
+                              " iterations: restarted from the straight line with hints");
+    coldStart(pb, st.warm, st.tol.len, true);
+    st.restarts = 1;
+    st.cold = st.recovering = true;
+    return RoundVerdict::Rerun;
+  }
+  if (nout.stalled && !nout.converged) return RoundVerdict::Stop;
+  if (st.cold && !nout.converged) return RoundVerdict::Stop;
+  if (round >= max_rounds) {
+    appendMessage(st.msg, "contact set did not settle in " + std::to_string(max_rounds) + " rounds");
+    return RoundVerdict::Stop;
+  }
+  return RoundVerdict::CheckContacts;
+}
+
+// ---- Phase 3c: lift-off and touch-down (SolverOptions::contact_changes) ------
+// Lift-off: a geodesic whose length went negative is released (its straight
+// replacement is then tangent to the surface: length stays continuous).
+bool liftOff(SolveState& st) {
+  Workspace& ws = st.ws;
+  bool changed = false;
+  for (std::size_t k = 0; k < ws.active.size(); ++k)
+    if (ws.geos[k].ends.length < -st.tol.len) {
+      const std::size_t i = std::size_t(ws.active[k]);
+      st.warm.in_contact[i] = false;
+      st.unforced[i] = 1;
+      ws.events[i] = ContactEvent::LiftOff;
+      changed = true;
+    }
+  return changed;
+}
+
+// Touch-down: an inactive obstacle penetrated by its straight segment starts a
+// contact at the deepest point of that segment (a forced obstacle not released in
+// this solve always does, at forcedAnchor).
+bool touchDown(SolveState& st) {
+  const PathProblem& pb = st.pb;
+  Workspace& ws = st.ws;
+  WarmStart& warm = st.warm;
+  bool changed = false;
+  for (std::size_t i = 0; i < pb.obstacles.size(); ++i) {
+    if (warm.in_contact[i]) continue;
+    Eigen::Vector3d A, B;
+    detail::neighbourPoints(pb, ws, int(i), A, B);
+    double d = 0;
+    const Eigen::Vector3d c = detail::deepestPoint(pb.obstacles[i], A, B, d);
+    const bool force = pb.obstacles[i].forced && !st.unforced[i];
+    if (d < -st.tol.len || force) {
+      const Eigen::Vector3d anchor = force                                 ? forcedAnchor(pb.obstacles[i], c)
+                                     : (st.cold && pb.obstacles[i].hint_G) ? *pb.obstacles[i].hint_G
+                                                                           : c;
+      warm.geodesics[i] = detail::makeContactGeodesic(pb.obstacles[i], A, B, anchor);
+      warm.in_contact[i] = true;
+      ws.events[i] = ContactEvent::TouchDown;
+      changed = true;
+    }
+  }
+  return changed;
+}
+
+// ---- Phase 3d: shortest, not merely stationary (SolverOptions::check_shortest)
+// Each contact must press on its surface: the path curves into it, kn <= 0 at
+// both ends (outward normal).
+bool releaseNotPressing(SolveState& st) {
+  Workspace& ws = st.ws;
+  bool changed = false;
+  for (std::size_t k = 0; k < ws.active.size(); ++k) {
+    const GeodesicEnds& e = ws.geos[k].ends;
+    if (e.kn_P > st.tol.kn || e.kn_Q > st.tol.kn) {
+      const std::size_t i = std::size_t(ws.active[k]);
+      st.warm.in_contact[i] = false;
+      st.unforced[i] = 1;
+      ws.events[i] = ContactEvent::Released;
+      appendMessage(st.msg, "released " + obstacleLabel(st.pb, i) + ": contact does not press on the surface");
+      changed = true;
+    }
+  }
+  return changed;
+}
+
+// Each contact on a convex obstacle must be pushed by it: the straight segment AB
+// between its neighbouring path points (previous Q or O, next P or I) must pass
+// through the obstacle. Not in Scholz2015: on a flat surface (a cylinder, K = 0)
+// a wrap the wrong way round is a true local minimum with no conjugate point, so
+// neither kn nor Jacobi rejects it; if AB clears a convex obstacle, AB itself is
+// the shortest path around it (OpenSim does not wrap an unconstrained cylinder
+// the line misses either). It released no correct wrap in 20466 random cold-solved
+// paths over two cylinders or two spheres (docs/measurements/wrapping_solver.md,
+// 2026-12-13).
+// Exempt: a hinted or forced obstacle (the user's wrap side), a non-convex one,
+// and a contact winding at least one full turn (normal turn l |dN/ds| >= 2 pi,
+// |dN/ds| = sqrt(kn^2 + tau^2), Scholz2015 Eq. 23, averaged over P and Q; e.g. a
+// multi-turn helix, Scholz2015 Sec. 6.2, Fig. 8). The margin 1e3 tol_len keeps a
+// tangent contact in place; touch-down only fires for distance < -tol_len, so the
+// two rules cannot alternate on one segment.
+bool releaseWrongWayWraps(SolveState& st) {
+  const PathProblem& pb = st.pb;
+  Workspace& ws = st.ws;
+  bool changed = false;
+  for (std::size_t k = 0; k < ws.active.size(); ++k) {
+    const std::size_t i = std::size_t(ws.active[k]);
+    const Obstacle& o = pb.obstacles[i];
+    if (o.hint_G || o.forced || !o.surface->isConvex()) continue;
+    const GeodesicEnds& e = ws.geos[k].ends;
+    const double normal_turn = e.length * 0.5 * (std::hypot(e.kn_P, e.tau_P) + std::hypot(e.kn_Q, e.tau_Q));
+    if (normal_turn >= 6.283185307179586) continue;  // 2 pi
+    Eigen::Vector3d A, B;
+    detail::neighbourPoints(pb, ws, int(i), A, B);
+    double d = 0;
+    detail::deepestPoint(o, A, B, d);
+    if (d > 1e3 * st.tol.len) {
+      st.warm.in_contact[i] = false;
+      ws.events[i] = ContactEvent::Released;
+      char clear[32];
+      std::snprintf(clear, sizeof clear, "%.3g", d);
+      appendMessage(st.msg, "released " + obstacleLabel(pb, i) +
+                                ": the straight segment between its neighbours clears it by " + clear +
+                                " m (wrapped the wrong way round)");
+      changed = true;
+      st.recovering = true;  // the neighbours may move far: allow the full iteration count
+    }
+  }
+  return changed;
+}
+
+// Each contact must be traversed forwards (eps = 0 also holds with the segment
+// antiparallel to the geodesic tangent). Returns the first active index k that
+// is not, or -1.
+int firstReversedContact(const PathProblem& pb, const Workspace& ws) {
+  int bad = -1;
+  for (std::size_t k = 0; k < ws.active.size() && bad < 0; ++k) {
+    Eigen::Vector3d A, B;
+    A = k == 0 ? pb.origin_G : ws.geos[k - 1].Q.x;
+    B = k + 1 < ws.active.size() ? ws.geos[k + 1].P.x : pb.insertion_G;
+    if ((ws.geos[k].P.x - A).dot(ws.geos[k].P.t) < 0 || (B - ws.geos[k].Q.x).dot(ws.geos[k].Q.t) < 0)
+      bad = int(k);
+  }
+  return bad;
+}
+
+// Remedies for a contact (active index bad) that fails the forward or the Jacobi
+// check, mildest first: re-initialise or release it alone (twice per solve), then
+// a cold start with hints (a warm solve only), then one without hints. Returns
+// whether the contact set changed.
+bool repairContact(SolveState& st, int bad, const std::string& why) {
+  const PathProblem& pb = st.pb;
+  Workspace& ws = st.ws;
+  WarmStart& warm = st.warm;
+  bool changed = false;
+  const std::size_t bi = std::size_t(ws.active[std::size_t(bad)]);
+  const std::string who = obstacleLabel(pb, bi);
+  if (st.local_fixes < 2) {
+    // First remedy: restart this contact alone from the straight segment
+    // between its neighbours (the side that segment passes), or release it
+    // if that segment clears the obstacle.
+    Eigen::Vector3d A = bad == 0 ? pb.origin_G : ws.geos[std::size_t(bad) - 1].Q.x;
+    Eigen::Vector3d B =
+        std::size_t(bad) + 1 < ws.active.size() ? ws.geos[std::size_t(bad) + 1].P.x : pb.insertion_G;
+    double d = 0;
+    const Eigen::Vector3d c = detail::deepestPoint(pb.obstacles[bi], A, B, d);
+    if (pb.obstacles[bi].forced && !st.unforced[bi]) {
+      warm.geodesics[bi] = detail::makeContactGeodesic(pb.obstacles[bi], A, B, forcedAnchor(pb.obstacles[bi], c));
+      appendMessage(st.msg, why + " at " + who + ": forced contact re-initialised on its hint's side");
+    } else if (d < -st.tol.len) {
+      warm.geodesics[bi] = detail::makeContactGeodesic(pb.obstacles[bi], A, B, c);
+      appendMessage(st.msg, why + " at " + who + ": contact re-initialised from its neighbours");
+    } else {
+      warm.in_contact[bi] = false;
+      ws.events[bi] = ContactEvent::Released;
+      appendMessage(st.msg, why + " at " + who + ": contact released");
+    }
+    ++st.local_fixes;
+    changed = true;
+  } else if (st.restarts == 0 && !st.cold) {
+    appendMessage(st.msg, why + " at " + who + ": restarted from the straight line with hints");
+    coldStart(pb, warm, st.tol.len, true);
+    st.restarts = 1;
+    st.cold = changed = true;
+  } else if (st.restarts <= 1) {
+    appendMessage(st.msg, why + " at " + who + ": restarted from the straight line without hints");
+    coldStart(pb, warm, st.tol.len, false);
+    st.restarts = 2;
+    st.cold = changed = true;
+  } else {
+    appendMessage(st.msg, why + " at " + who + ": no shortest path found");
+  }
+  st.recovering = true;
+  return changed;
+}
+
+// The shortest-path checks in order (press, convex clearance, forwards, no
+// conjugate point by jacobiPositive); the first that changes the contact set
+// ends the round.
+bool enforceShortest(SolveState& st) {
+  bool changed = releaseNotPressing(st);
+  if (!changed) changed = releaseWrongWayWraps(st);
+  if (changed) return true;
+  std::string why;
+  int bad = firstReversedContact(st.pb, st.ws);
+  if (bad >= 0) why = "path reverses direction";
+  // The path must also be a local length minimum: no conjugate point.
+  if (bad < 0 && !jacobiPositive(st.pb, st.ws, bad)) why = "conjugate point (stationary, not shortest)";
+  if (bad >= 0) changed = repairContact(st, bad, why);
+  return changed;
+}
+
+// ---- Phase 3: contact rounds -------------------------------------------------
+// Newton on the contact set, then restart, change or check it, until a round
+// leaves it unchanged. Returns the last round's Newton outcome.
+detail::NewtonOutcome solveContactRounds(SolveState& st, int& iterations) {
+  const int max_rounds = 8 + 2 * int(st.pb.obstacles.size());
   detail::NewtonOutcome nout;
   for (int round = 0;; ++round) {
-    loadActive(warm, ws);
-    const int cap =
-        (!cold && !recovering && opt.max_warm_iterations > 0) ? opt.max_warm_iterations : opt.max_iterations;
-    nout = detail::runNewton(pb, ws, cap, opt);
-    sol.iterations += nout.iterations;
-    storeActive(warm, ws);
-    if (kDebug) {  // SINEW_WRAP_DEBUG=1: trace the contact rounds on stderr
-      std::fprintf(stderr, "round %d: m=%d it=%d err=%.3e conv=%d stalled=%d\n", round, ws.m(), nout.iterations,
-                   nout.error, nout.converged, nout.stalled);
-      for (int k = 0; k < ws.m(); ++k)
-        std::fprintf(stderr, "   obst %d l=%.6g P=%.3f %.3f %.3f\n", ws.active[std::size_t(k)], ws.geos[std::size_t(k)].ends.length,
-                     ws.geos[std::size_t(k)].P.x.x(), ws.geos[std::size_t(k)].P.x.y(), ws.geos[std::size_t(k)].P.x.z());
-    }
-    if (cold && !nout.converged && restarts <= 1 && round < max_rounds) {
-      // A cold start that did not converge: retry once from the straight line
-      // without hints (the side the line passes), then give up.
-      const bool used_hints = restarts == 0;
-      bool any_hint = false;
-      for (const auto& o : pb.obstacles) any_hint = any_hint || o.hint_G.has_value();
-      if (used_hints && any_hint) {
-        appendMessage(msg, "no convergence from the hinted start: restarted without hints");
-        coldStart(pb, warm, tol_len, false);
-        restarts = 2;
-        continue;
-      }
-    }
-    if (!cold && !nout.converged && !nout.stalled && cap == opt.max_iterations && restarts == 0 &&
-        round < max_rounds) {
-      // A warm start that the full iteration budget did not converge (e.g. the
-      // configuration jumped far since the last solve and Newton runs off along a
-      // cylinder) would be returned and then poison every later warm start:
-      // start again from the straight line and the hints instead.
-      appendMessage(msg, "warm start did not converge in " + std::to_string(cap) +
-                             " iterations: restarted from the straight line with hints");
-      coldStart(pb, warm, tol_len, true);
-      restarts = 1;
-      cold = recovering = true;
-      continue;
-    }
-    if (nout.stalled && !nout.converged) break;
-    if (cold && !nout.converged) break;
-    if (round >= max_rounds) {
-      appendMessage(msg, "contact set did not settle in " + std::to_string(max_rounds) + " rounds");
-      break;
-    }
+    const int cap = runNewtonRound(st, nout, iterations);
+    const RoundVerdict verdict = judgeNewtonRound(st, nout, cap, round, max_rounds);
+    if (verdict == RoundVerdict::Rerun) continue;
+    if (verdict == RoundVerdict::Stop) break;
     bool changed = false;
-    if (opt.contact_changes) {
-      // Lift-off: a geodesic whose length went negative is released (its straight
-      // replacement is then tangent to the surface: length stays continuous).
-      for (std::size_t k = 0; k < ws.active.size(); ++k)
-        if (ws.geos[k].ends.length < -tol_len) {
-          const std::size_t i = std::size_t(ws.active[k]);
-          warm.in_contact[i] = false;
-          unforced[i] = 1;
-          ws.events[i] = ContactEvent::LiftOff;
-          changed = true;
-        }
-      // Touch-down: an inactive obstacle penetrated by its straight segment starts
-      // a contact at the deepest point of that segment.
-      if (!changed)
-        for (std::size_t i = 0; i < n; ++i) {
-          if (warm.in_contact[i]) continue;
-          Eigen::Vector3d A, B;
-          detail::neighbourPoints(pb, ws, int(i), A, B);
-          double d = 0;
-          const Eigen::Vector3d c = detail::deepestPoint(pb.obstacles[i], A, B, d);
-          const bool force = pb.obstacles[i].forced && !unforced[i];
-          if (d < -tol_len || force) {
-            const Eigen::Vector3d anchor = force                                  ? forcedAnchor(pb.obstacles[i], c)
-                                           : (cold && pb.obstacles[i].hint_G) ? *pb.obstacles[i].hint_G
-                                                                              : c;
-            warm.geodesics[i] = detail::makeContactGeodesic(pb.obstacles[i], A, B, anchor);
-            warm.in_contact[i] = true;
-            ws.events[i] = ContactEvent::TouchDown;
-            changed = true;
-          }
-        }
+    if (st.opt.contact_changes) {
+      changed = liftOff(st);
+      if (!changed) changed = touchDown(st);
     }
-    if (!changed && opt.check_shortest && nout.converged) {
-      // Shortest, not merely stationary: each contact must press on its surface
-      // (the path curves into it: kn <= 0 at both ends, outward normal) ...
-      for (std::size_t k = 0; k < ws.active.size(); ++k) {
-        const GeodesicEnds& e = ws.geos[k].ends;
-        if (e.kn_P > tol_kn || e.kn_Q > tol_kn) {
-          const std::size_t i = std::size_t(ws.active[k]);
-          warm.in_contact[i] = false;
-          unforced[i] = 1;
-          ws.events[i] = ContactEvent::Released;
-          appendMessage(msg, "released " + obstacleLabel(pb, i) + ": contact does not press on the surface");
-          changed = true;
-        }
-      }
-      // ... each contact on a convex obstacle must be pushed by it: the straight
-      // segment between its neighbouring path points A (previous Q or O) and B
-      // (next P or I) must pass through the obstacle. This rule is not in
-      // Scholz2015; it is needed because on a flat surface (a cylinder, K = 0) a
-      // path wrapped the other way round (around the far side, e.g. left over by
-      // a warm start after the straight line moved off the obstacle) is a true
-      // local minimum with no conjugate point, so neither kn nor Jacobi rejects
-      // it. If segment AB clears a convex obstacle, AB itself is the shortest
-      // path from A to B around it; the wrap lies in another winding class, wrong
-      // for a muscle (OpenSim does not wrap an unconstrained cylinder the line
-      // misses either). With several contacts AB may cut into a neighbouring
-      // obstacle (a path draped over two pegs whose ends moved below both): the
-      // contact is still released, as OpenSim, which wraps each object against
-      // the line between its neighbours, would not wrap it; a contact whose
-      // straight replacement then penetrates it touches down again on the side
-      // that line passes (the winding of the straight line). In 20466 random
-      // cold-solved paths over two parallel cylinders or two spheres, both in
-      // contact and both penetrated by the line O-I, no contact had AB clearing
-      // its obstacle (measured while adding this rule). An obstacle with a
-      // hint is exempt: the hint is the user's wrap side (e.g. an OpenSim
-      // quadrant) and may force the wrap. So is a contact winding at least one
-      // full turn (the normal turns by l |dN/ds| >= 2 pi, |dN/ds| = sqrt(kn^2 +
-      // tau^2) from Scholz2015 Eq. 23, averaged over P and Q: exact on a cylinder,
-      // where it is constant): a wrong-way wrap from outside points winds less
-      // than one turn, and a multi-turn helix (Scholz2015 Sec. 6.2, Fig. 8) is
-      // set up on purpose by its warm start. The margin 1e3 tol_len keeps a tangent
-      // contact (AB touching, distance ~ 0) and a genuine wrap (AB penetrating,
-      // distance < 0) in place; touch-down only fires for distance < -tol_len,
-      // so the two rules cannot alternate on one segment.
-      if (!changed)
-        for (std::size_t k = 0; k < ws.active.size(); ++k) {
-          const std::size_t i = std::size_t(ws.active[k]);
-          const Obstacle& o = pb.obstacles[i];
-          if (o.hint_G || o.forced || !o.surface->isConvex()) continue;
-          const GeodesicEnds& e = ws.geos[k].ends;
-          const double normal_turn =
-              e.length * 0.5 * (std::hypot(e.kn_P, e.tau_P) + std::hypot(e.kn_Q, e.tau_Q));
-          if (normal_turn >= 6.283185307179586) continue;  // 2 pi
-          Eigen::Vector3d A, B;
-          detail::neighbourPoints(pb, ws, int(i), A, B);
-          double d = 0;
-          detail::deepestPoint(o, A, B, d);
-          if (d > 1e3 * tol_len) {
-            warm.in_contact[i] = false;
-            ws.events[i] = ContactEvent::Released;
-            char clear[32];
-            std::snprintf(clear, sizeof clear, "%.3g", d);
-            appendMessage(msg, "released " + obstacleLabel(pb, i) +
-                                   ": the straight segment between its neighbours clears it by " + clear +
-                                   " m (wrapped the wrong way round)");
-            changed = true;
-            recovering = true;  // the neighbours may move far: allow the full iteration count
-          }
-        }
-      // ... each contact must be traversed forwards (eps = 0 also holds with the
-      // segment antiparallel to the geodesic tangent) ...
-      int bad = -1;
-      std::string why;
-      if (!changed)
-        for (std::size_t k = 0; k < ws.active.size() && bad < 0; ++k) {
-          Eigen::Vector3d A, B;
-          A = k == 0 ? pb.origin_G : ws.geos[k - 1].Q.x;
-          B = k + 1 < ws.active.size() ? ws.geos[k + 1].P.x : pb.insertion_G;
-          if ((ws.geos[k].P.x - A).dot(ws.geos[k].P.t) < 0 || (B - ws.geos[k].Q.x).dot(ws.geos[k].Q.t) < 0) {
-            bad = int(k);
-            why = "path reverses direction";
-          }
-        }
-      // ... and the path must be a local length minimum (no conjugate point).
-      if (!changed && bad < 0 && !jacobiPositive(pb, ws, bad)) why = "conjugate point (stationary, not shortest)";
-      if (bad >= 0) {
-        const std::size_t bi = std::size_t(ws.active[std::size_t(bad)]);
-        const std::string who = obstacleLabel(pb, bi);
-        if (local_fixes < 2) {
-          // First remedy: restart this contact alone from the straight segment
-          // between its neighbours (the side that segment passes), or release it
-          // if that segment clears the obstacle.
-          Eigen::Vector3d A = bad == 0 ? pb.origin_G : ws.geos[std::size_t(bad) - 1].Q.x;
-          Eigen::Vector3d B = std::size_t(bad) + 1 < ws.active.size() ? ws.geos[std::size_t(bad) + 1].P.x
-                                                                      : pb.insertion_G;
-          double d = 0;
-          const Eigen::Vector3d c = detail::deepestPoint(pb.obstacles[bi], A, B, d);
-          if (pb.obstacles[bi].forced && !unforced[bi]) {
-            warm.geodesics[bi] = detail::makeContactGeodesic(pb.obstacles[bi], A, B, forcedAnchor(pb.obstacles[bi], c));
-            appendMessage(msg, why + " at " + who + ": forced contact re-initialised on its hint's side");
-          } else if (d < -tol_len) {
-            warm.geodesics[bi] = detail::makeContactGeodesic(pb.obstacles[bi], A, B, c);
-            appendMessage(msg, why + " at " + who + ": contact re-initialised from its neighbours");
-          } else {
-            warm.in_contact[bi] = false;
-            ws.events[bi] = ContactEvent::Released;
-            appendMessage(msg, why + " at " + who + ": contact released");
-          }
-          ++local_fixes;
-          changed = true;
-        } else if (restarts == 0 && !cold) {
-          appendMessage(msg, why + " at " + who + ": restarted from the straight line with hints");
-          coldStart(pb, warm, tol_len, true);
-          restarts = 1;
-          cold = changed = true;
-        } else if (restarts <= 1) {
-          appendMessage(msg, why + " at " + who + ": restarted from the straight line without hints");
-          coldStart(pb, warm, tol_len, false);
-          restarts = 2;
-          cold = changed = true;
-        } else {
-          appendMessage(msg, why + " at " + who + ": no shortest path found");
-        }
-        recovering = true;
-      }
-    }
+    if (!changed && st.opt.check_shortest && nout.converged) changed = enforceShortest(st);
     if (!changed) break;
   }
+  return nout;
+}
 
-  if (nout.converged) {
-    sol.status = SolveStatus::Converged;
-  } else if (nout.stalled) {
-    sol.status = SolveStatus::Failed;
+// ---- Phase 4: status, failure fallback, outputs -------------------------------
+SolveStatus statusOf(const detail::NewtonOutcome& nout) {
+  if (nout.converged) return SolveStatus::Converged;
+  if (nout.stalled) return SolveStatus::Failed;
+  return SolveStatus::MaxIterations;
+}
+
+// Newton failed: go back to the previous path if there was one (else keep the
+// best iterate) and re-evaluate ws for it.
+void fallBackAfterFailure(const PathProblem& pb, WarmStart& warm, Workspace& ws, bool had_previous,
+                          std::string& msg) {
+  if (had_previous) {
+    warm.geodesics = ws.saved_geodesics;
+    warm.in_contact = ws.saved_in_contact;
+    for (auto& ev : ws.events) ev = ContactEvent::None;
+    appendMessage(msg, "Newton failed (singular Jacobian or no descent); kept the previous path");
   } else {
-    sol.status = SolveStatus::MaxIterations;
+    appendMessage(msg, "Newton failed from the straight-line start; returned the best iterate");
   }
+  loadActive(warm, ws);
+  detail::evaluate(pb, ws, false, false);
+}
 
-  if (sol.status == SolveStatus::Failed) {
-    if (had_previous) {
-      warm.geodesics = ws.saved_geodesics;
-      warm.in_contact = ws.saved_in_contact;
-      for (auto& ev : ws.events) ev = ContactEvent::None;
-      appendMessage(msg, "Newton failed (singular Jacobian or no descent); kept the previous path");
-    } else {
-      appendMessage(msg, "Newton failed from the straight-line start; returned the best iterate");
-    }
-    loadActive(warm, ws);
-    detail::evaluate(pb, ws, false, false);
-  }
+// Outputs (Eqs. 74, 81); never NaN: a non-finite path falls back to the straight line.
+void writeFiniteOutputs(const PathProblem& pb, WarmStart& warm, Workspace& ws, PathSolution& sol) {
   writeOutputs(pb, ws, sol);
   if (!std::isfinite(sol.length) || !std::isfinite(sol.length_dot) || !std::isfinite(sol.path_error)) {
-    // Never NaN: fall back to the straight line.
-    warm.in_contact.assign(n, false);
+    warm.in_contact.assign(pb.obstacles.size(), false);
     loadActive(warm, ws);
     writeOutputs(pb, ws, sol);
     sol.status = SolveStatus::Failed;
-    appendMessage(msg, "non-finite path; returned the straight line");
+    appendMessage(sol.message, "non-finite path; returned the straight line");
     warm.valid = false;
-    return sol;
+    return;
   }
   warm.valid = true;
+}
+
+PathSolution solvePathUnguarded(const PathProblem& pb, WarmStart& warm, const SolverOptions& opt) {
+  const std::size_t n = pb.obstacles.size();
+  Workspace& ws = prepareWorkspace(warm, n);                     // phase 1
+  const Tolerances tol = contactTolerances(pb);
+  const bool had_previous = initialGuess(pb, warm, ws, tol);     // phase 2
+  PathSolution sol;
+  SolveState st{pb, opt, warm, ws, sol.message, tol, !had_previous, 0, 0, std::vector<char>(n, 0), false};
+  const detail::NewtonOutcome nout = solveContactRounds(st, sol.iterations);  // phase 3
+  sol.status = statusOf(nout);                                   // phase 4
+  if (sol.status == SolveStatus::Failed) fallBackAfterFailure(pb, warm, ws, had_previous, sol.message);
+  writeFiniteOutputs(pb, warm, ws, sol);
   return sol;
 }
 

@@ -18,6 +18,6 @@ bool launchedByMpirun();
 /// report.html. MPI_Finalize before returning. `rank` receives this rank.
 /// The returned summary is complete on rank 0 (this rank's share elsewhere).
 BatchSummary runBatchMpi(const std::vector<BatchTrial>& trials, BatchOptions options,
-                                 int& rank, int& ranks);
+                         int& rank, int& ranks);
 
 }  // namespace sinew::batch

@@ -1,5 +1,6 @@
 // `mpirun -np K sinew batch ...` (see batch_mpi.hpp). Compiled only with SINEW_WITH_MPI.
-#include "batch_mpi.hpp"
+#include <sinew/batch/batch_mpi.hpp>
+#include <sinew/report/batch_report.hpp>
 
 #include <mpi.h>
 #include <nlohmann/json.hpp>
@@ -12,21 +13,19 @@
 namespace sinew::batch {
 
 using nlohmann::json;
-using TrialResult;
 
 bool launchedByMpirun() {
   return std::getenv("OMPI_COMM_WORLD_SIZE") != nullptr || std::getenv("PMIX_RANK") != nullptr ||
          std::getenv("PMI_RANK") != nullptr;
 }
 
-BatchSummary runBatchMpi(const std::vector<BatchTrial>& trials, BatchOptions options,
-                                 int& rank, int& ranks) {
+BatchSummary runBatchMpi(const std::vector<BatchTrial>& trials, BatchOptions options, int& rank, int& ranks) {
   const auto t0 = std::chrono::steady_clock::now();
   MPI_Init(nullptr, nullptr);
   int initialized = 0;
   MPI_Initialized(&initialized);
   if (!initialized)  // MPI_Init bound to MUMPS's sequential stub (link order, see apps/CMakeLists.txt)
-    throw engine::BatchError("batch: MPI_Init did not initialize OpenMPI (a stub MPI_Init shadows it)");
+    throw BatchError("batch: MPI_Init did not initialize OpenMPI (a stub MPI_Init shadows it)");
   int size = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &size);

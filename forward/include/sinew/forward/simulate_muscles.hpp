@@ -98,7 +98,7 @@ struct MuscleForwardResult {
 /// keep `a`'s input values.
 /// `fiber_lengths` (optional, dim numMuscles): <muscle>.fiber_length or
 /// /forceset/<m>/fiber_length where present, NaN where absent.
-void initialStateFromStorage(const Engine& engine, const models::Storage& s, double time, Eigen::VectorXd& q,
+void initialStateFromStorage(const engine::Engine& engine, const models::Storage& s, double time, Eigen::VectorXd& q,
                              Eigen::VectorXd& u, Eigen::VectorXd& a, Eigen::VectorXd* fiber_lengths = nullptr);
 
 /// Generalized forces tau(t) (engine coordinate order) from the reserve columns of
@@ -106,10 +106,10 @@ void initialStateFromStorage(const Engine& engine, const models::Storage& s, dou
 /// column = actuator name, value = optimal_force * control [N m or N]), linear in time.
 /// Several actuators on one coordinate add up. Throws InputError naming the file and a
 /// missing actuator column or an unknown coordinate.
-std::function<Eigen::VectorXd(double)> reserveForcesFromStorage(const Engine& engine, const models::Storage& forces,
+std::function<Eigen::VectorXd(double)> reserveForcesFromStorage(const engine::Engine& engine, const models::Storage& forces,
                                                                 const std::vector<models::CoordinateActuator>& reserves);
 
-MuscleForwardResult simulateMuscleDriven(Engine& engine, const MuscleSignals& controls, const Eigen::VectorXd& q0,
+MuscleForwardResult simulateMuscleDriven(engine::Engine& engine, const MuscleSignals& controls, const Eigen::VectorXd& q0,
                                          const Eigen::VectorXd& u0, const Eigen::VectorXd& a0,
                                          const MuscleForwardOptions& options);
 
