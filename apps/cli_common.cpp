@@ -14,7 +14,7 @@ std::optional<double> parseLowpass(const std::string& s) {
     if (pos == s.size() && v > 0 && std::isfinite(v)) return v;
   } catch (const std::exception&) {
   }
-  throw std::invalid_argument("--lowpass: expected a cutoff in Hz (> 0) or 'none', got '" + s + "'");
+  throw UsageError("--lowpass: expected a cutoff in Hz (> 0) or 'none', got '" + s + "'");
 }
 
 }  // namespace sinew::app

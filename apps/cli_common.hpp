@@ -1,13 +1,21 @@
 // Small helpers shared by several `sinew` subcommands.
 #pragma once
 
+#include <sinew/error.hpp>
+
 #include <optional>
 #include <string>
 
 namespace sinew::app {
 
+/// A bad or missing command-line option; the message names the option.
+class UsageError : public Error {
+ public:
+  using Error::Error;
+};
+
 /// --lowpass value: a cutoff [Hz] > 0, or "none"/"off" (nullopt).
-/// Throws std::invalid_argument naming --lowpass and the value otherwise.
+/// Throws UsageError naming --lowpass and the value otherwise.
 std::optional<double> parseLowpass(const std::string& s);
 
 }  // namespace sinew::app

@@ -98,8 +98,8 @@ int run(int argc, char** argv) {
     return app.exit(e);
   }
   if (manifest.empty() == (model.empty() || motions.empty()))
-    throw std::invalid_argument("give either --manifest M.csv or both --model M and --motions 'glob'");
-  if (jobs < 1) throw std::invalid_argument("--jobs: expected >= 1");
+    throw sinew::app::UsageError("give either --manifest M.csv or both --model M and --motions 'glob'");
+  if (jobs < 1) throw sinew::app::UsageError("--jobs: expected >= 1");
 
   std::vector<sinew::batch::BatchTrial> trials;
   if (!manifest.empty()) {
@@ -111,7 +111,7 @@ int run(int argc, char** argv) {
     o.end = end;
     o.lowpass_hz = parseLowpass(lowpass);
     o.physiological = criterion == "physiological";
-    if (!(exponent >= 1)) throw std::invalid_argument("--exponent: expected p >= 1");
+    if (!(exponent >= 1)) throw sinew::app::UsageError("--exponent: expected p >= 1");
     o.exponent = exponent;
     trials = sinew::batch::trialsFromMotions(model, expandGlob(motions), o);
   }

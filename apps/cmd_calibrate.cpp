@@ -25,6 +25,7 @@
 #include "calibrate_ngv.hpp"
 #include "calibrate_moment_arms.hpp"
 #include <sinew/report/calibration_report.hpp>
+#include "cli_common.hpp"
 #include "command.hpp"
 
 namespace {
@@ -123,11 +124,11 @@ int run(int argc, char** argv) {
     return sinew::calibration::tool::runNgvCommand({model_file, motion_file, arm_files, validate, muscles_arg, structure, noise,
                                              starts, jobs, compare, threshold, algorithm, gradient, seed,
                                              ngv_include_initial, out_dir}, model);
-  if (motion_file.empty() || arm_files.empty()) throw std::invalid_argument("--motion and --moment-arms are required");
+  if (motion_file.empty() || arm_files.empty()) throw sinew::app::UsageError("--motion and --moment-arms are required");
   double noise_rel = 0, noise_abs = 0;
   if (!noise.empty()) {
     const auto v = split(noise, ',');
-    if (v.size() != 2) throw std::invalid_argument("--noise: expected REL,ABS_MM (e.g. 0.2,2), got '" + noise + "'");
+    if (v.size() != 2) throw sinew::app::UsageError("--noise: expected REL,ABS_MM (e.g. 0.2,2), got '" + noise + "'");
     noise_rel = std::stod(v[0]);
     noise_abs = std::stod(v[1]);
   }

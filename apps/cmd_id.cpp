@@ -5,6 +5,7 @@
 
 #include <sinew/engine/pipeline.hpp>
 #include <sinew/models/model.hpp>
+#include <sinew/models/io.hpp>
 #include <sinew/models/storage.hpp>
 
 #include <unistd.h>
@@ -83,7 +84,7 @@ int run(int argc, char** argv) {
   opt.exponent = exponent;
   opt.run_static_optimization = !no_so;
   opt.opensim_cylinders = opensim_cylinders;
-  if (!(exponent >= 1)) throw std::invalid_argument("--exponent: expected p >= 1");
+  if (!(exponent >= 1)) throw sinew::app::UsageError("--exponent: expected p >= 1");
   opt.reactions.clear();
   const auto on_v = on == "child" ? sinew::engine::ReactionBody::Child : sinew::engine::ReactionBody::Parent;
   const auto in_v = in == "ground"  ? sinew::engine::ReactionFrame::Ground
@@ -97,19 +98,12 @@ int run(int argc, char** argv) {
 
   const sinew::models::Model model = sinew::models::readOsim(model_file);
   if (!reserves_file.empty()) opt.reserves = sinew::models::readActuators(reserves_file, model);
-  const sinew::models::Storage motion = sinew::models::readStorage(motion_file);
-
-  // Degrees rule: --in-degrees, else the header's flag, else .mot = degrees, .sto = radians.
-  bool degrees;
-  if (!in_degrees.empty()) {
-    degrees = in_degrees == "yes";
-  } else if (motion.in_degrees) {
-    degrees = *motion.in_degrees;
-  } else {
-    degrees = fs::path(motion_file).extension() != ".sto";
-    note("notice: " + motion_file + " has no inDegrees header; reading angles as " +
-         (degrees ? "degrees (.mot)" : "radians (.sto)") + " (override with --in-degrees yes|no)");
-  }
+  // Degrees rule (models/io.hpp): --in-degrees, else the header's flag, else .mot = degrees, .sto = radians.
+  const sinew::models::Motion m =
+      sinew::models::readMotion(motion_file, in_degrees.empty() ? std::nullopt : std::optional<bool>(in_degrees == "yes"));
+  const sinew::models::Storage& motion = m.table;
+  const bool degrees = m.in_degrees;
+  if (m.notice) note("notice: " + *m.notice);
 
   note(std::string("wrap cylinders: ") +
        (opensim_cylinders ? "OpenSim's one-sided quadrant and finite length (--opensim-cylinders)"

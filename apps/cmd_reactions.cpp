@@ -5,6 +5,7 @@
 #include <sinew/engine/errors.hpp>
 #include <sinew/engine/reactions_tool.hpp>
 #include <sinew/models/model.hpp>
+#include <sinew/models/io.hpp>
 #include <sinew/models/storage.hpp>
 
 #include <cmath>
@@ -50,9 +51,9 @@ int run(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
-  if (states_file.empty() && motion_file.empty()) throw std::invalid_argument("one of --states or --motion is required");
+  if (states_file.empty() && motion_file.empty()) throw sinew::app::UsageError("one of --states or --motion is required");
   if (!states_file.empty() && lowpass != "none")
-    throw std::invalid_argument("--lowpass applies to --motion only (states are used as they are)");
+    throw sinew::app::UsageError("--lowpass applies to --motion only (states are used as they are)");
 
   const sinew::models::Model model = sinew::models::readOsim(model_file);
   sinew::engine::Engine engine(model);
@@ -65,17 +66,11 @@ int run(int argc, char** argv) {
   if (!states_file.empty()) {
     kin = sinew::engine::kinematicsFromStates(engine, sinew::models::readStorage(states_file));
   } else {
-    const auto motion = sinew::models::readStorage(motion_file);
-    bool degrees;
-    if (!in_degrees.empty()) {
-      degrees = in_degrees == "yes";
-    } else if (motion.in_degrees) {
-      degrees = *motion.in_degrees;
-    } else {
-      degrees = fs::path(motion_file).extension() != ".sto";
-      std::printf("notice: %s has no inDegrees header; reading angles as %s (override with --in-degrees yes|no)\n",
-                  motion_file.c_str(), degrees ? "degrees (.mot)" : "radians (.sto)");
-    }
+    const sinew::models::Motion m = sinew::models::readMotion(
+        motion_file, in_degrees.empty() ? std::nullopt : std::optional<bool>(in_degrees == "yes"));
+    const auto& motion = m.table;
+    const bool degrees = m.in_degrees;
+    if (m.notice) std::printf("notice: %s\n", m.notice->c_str());
     kin = sinew::engine::kinematicsFromMotion(engine, motion, degrees, parseLowpass(lowpass));
   }
   sinew::engine::ActuatorForces forces;

@@ -6,6 +6,8 @@
 #include <exception>
 #include <string>
 
+#include <sinew/error.hpp>
+
 #include "command.hpp"
 
 namespace sinew::app {
@@ -49,7 +51,10 @@ int main(int argc, char** argv) {
     for (int i = 2; i < argc; ++i) args.push_back(argv[i]);
     try {
       return c.run(static_cast<int>(args.size()), args.data());
-    } catch (const std::exception& e) {
+    } catch (const sinew::Error& e) {  // every module's errors: the message names file, element or option
+      std::fprintf(stderr, "sinew %s: error: %s\n", name.c_str(), e.what());
+      return 1;
+    } catch (const std::exception& e) {  // from the standard library or a dependency (filesystem, JSON, ...)
       std::fprintf(stderr, "sinew %s: error: %s\n", name.c_str(), e.what());
       return 1;
     }

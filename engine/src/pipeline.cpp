@@ -52,24 +52,8 @@ PipelineResult runPipeline(const models::Model& model, const models::Storage& mo
   r.warnings.insert(r.warnings.end(), e.warnings().begin(), e.warnings().end());
   const auto reactions = resolveReactions(e, opt.reactions);
 
-  // Reserves must act on model coordinates.
-  std::vector<Reserve> reserves;
-  for (const auto& a : opt.reserves) {
-    const int j = e.assembly().findCoordinate(a.coordinate);
-    if (j < 0) {
-      std::string names;
-      for (const auto& n : e.coordinateNames()) names += (names.empty() ? "" : ", ") + n;
-      throw InputError("reserve actuator '" + a.name + "': unknown coordinate '" + a.coordinate +
-                       "' (model coordinates: " + names + ")");
-    }
-    Reserve rs;
-    rs.name = a.name;
-    rs.coordinate = j;
-    rs.optimal_force = a.optimal_force;
-    rs.min_control = a.min_control;
-    rs.max_control = a.max_control;
-    reserves.push_back(rs);
-  }
+  // Reserves must act on model coordinates (throws SOInputError, an InputError, naming them).
+  const std::vector<Reserve> reserves = resolveReserves(opt.reserves, e.coordinateNames(), false);
 
   // Kinematics (throws KinematicsError naming the motion file and column).
   auto t0 = Clock::now();

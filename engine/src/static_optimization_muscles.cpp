@@ -24,15 +24,22 @@ SOProblem makeSOProblem(const models::Model& model, const std::vector<std::strin
     pb.a_min[i] = m.min_control;  // OpenSim SO: activation bounds are the actuator's control bounds
     pb.a_max[i] = m.max_control;
   }
+  pb.reserves = resolveReserves(reserves, coordinate_names, true);
+  return pb;
+}
+
+std::vector<Reserve> resolveReserves(const std::vector<models::CoordinateActuator>& reserves,
+                                     const std::vector<std::string>& coordinate_names, bool skip_disabled) {
+  std::vector<Reserve> out;
   for (const models::CoordinateActuator& a : reserves) {
-    if (!a.applies_force) continue;
+    if (skip_disabled && !a.applies_force) continue;
     int j = -1;
     for (size_t c = 0; c < coordinate_names.size(); ++c)
       if (coordinate_names[c] == a.coordinate) j = static_cast<int>(c);
     if (j < 0) {
       std::string known;
       for (const auto& n : coordinate_names) known += (known.empty() ? "" : ", ") + n;
-      throw SOInputError("reserve actuator '" + a.name + "' acts on unknown coordinate '" + a.coordinate +
+      throw SOInputError("reserve actuator '" + a.name + "': unknown coordinate '" + a.coordinate +
                          "' (model coordinates: " + known + ")");
     }
     Reserve r;
@@ -41,9 +48,9 @@ SOProblem makeSOProblem(const models::Model& model, const std::vector<std::strin
     r.optimal_force = a.optimal_force;
     r.min_control = a.min_control;
     r.max_control = a.max_control;
-    pb.reserves.push_back(r);
+    out.push_back(r);
   }
-  return pb;
+  return out;
 }
 
 void setSOMuscleForces(const std::vector<muscles::ThelenParams>& muscles,

@@ -5,6 +5,7 @@
 #include <sinew/report/svg_chart.hpp>
 
 #include "batch_report_internal.hpp"
+#include "page.hpp"
 
 #include <cstdio>
 #include <cstring>
@@ -48,10 +49,7 @@ span.sw{display:inline-block;width:18px;height:4px;margin-right:4px;vertical-ali
 )";
 
 // Counts what was drawn (not what was meant to be): charts, and series / bands per chart kind.
-const char* kCheckScript = R"(<script>
-(function(){
-  var out = {}, kinds = {};
-  var charts = document.querySelectorAll('svg.chart');
+const char* kCheckCounts = R"(  var charts = document.querySelectorAll('svg.chart');
   charts.forEach(function(s){
     var k = s.getAttribute('data-kind');
     var e = kinds[k] || (kinds[k] = {charts: 0, series: [], bands: []});
@@ -73,12 +71,6 @@ const char* kCheckScript = R"(<script>
   out.failed = document.querySelectorAll('#summary tbody tr.failed').length;
   out.flagged = document.querySelectorAll('#summary td.flag').length;
   out.flagged_bars = document.querySelectorAll('svg.chart rect.flagged').length;
-  var pre = document.createElement('pre');
-  pre.id = 'sinew-check'; pre.style.display = 'none';
-  pre.textContent = JSON.stringify(out);
-  document.body.appendChild(pre);
-})();
-</script>
 )";
 
 void summaryTable(std::ostringstream& o, const std::vector<ReportTrial>& trials) {
@@ -135,8 +127,8 @@ std::string renderPage(const std::vector<ReportTrial>& trials, const std::string
     for (const auto& n : t.notes) notes << "<li>" << escapeXml(n) << "</li>";
   }
   std::ostringstream o;
-  o << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>sinew batch report</title>\n"
-    << kStyle << "</head><body>\n<h1>sinew batch: joint reactions over " << trials.size() << " trials</h1>\n"
+  o << pageHead("sinew batch report", kStyle) << "<h1>sinew batch: joint reactions over " << trials.size()
+    << " trials</h1>\n"
     << "<p class=\"stats\">" << ok << " ran, " << resumed << " resumed, " << failed << " failed; " << so_fail
     << " static-optimization frame failures; " << flagged
     << " trial-joint(s) with reserves &gt; 10 %.</p>\n<p class=\"note\">Pipeline per trial as <code>sinew id</code>: "
@@ -154,7 +146,7 @@ std::string renderPage(const std::vector<ReportTrial>& trials, const std::string
   summaryTable(o, trials);
   o << charts;
   if (!notes.str().empty()) o << "<h2>Notes</h2><ul class=\"note\">" << notes.str() << "</ul>\n";
-  o << kCheckScript << "</body></html>\n";
+  o << pageTail(kCheckCounts);
   return o.str();
 }
 

@@ -6,6 +6,7 @@
 
 #include <sinew/report/calibration_report.hpp>
 #include "calibration_report_internal.hpp"
+#include "page.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -61,10 +62,7 @@ td.flag{background:#ffd6d6;color:#a00;font-weight:bold}
 
 // Counts what was drawn: charts, series per chart kind, muscle sections, red-box
 // entries, table rows.
-const char* kCheckScript = R"(<script>
-(function(){
-  var out = {}, kinds = {};
-  ['cost_iteration', 'cost_fevals', 'cost_best', 'momentarm', 'validation_mean', 'validation_max'].forEach(function(k){
+const char* kCheckCounts = R"(  ['cost_iteration', 'cost_fevals', 'cost_best', 'momentarm', 'validation_mean', 'validation_max'].forEach(function(k){
     kinds[k] = {charts: 0, series: [0]};
   });
   var charts = document.querySelectorAll('svg.chart');
@@ -88,12 +86,6 @@ const char* kCheckScript = R"(<script>
   out.muscle_rows = document.querySelectorAll('#permuscle tbody tr').length;
   out.comparison_rows = document.querySelectorAll('#comparison tbody tr').length;
   out.moment_arm_points = document.querySelectorAll('svg.chart[data-kind="momentarm"] g.series circle').length;
-  var pre = document.createElement('pre');
-  pre.id = 'sinew-check'; pre.style.display = 'none';
-  pre.textContent = JSON.stringify(out);
-  document.body.appendChild(pre);
-})();
-</script>
 )";
 
 bool hasComparison(const json& j) {
@@ -280,8 +272,8 @@ std::string renderPage(const json& j, const std::vector<ArmError>& arms, bool ha
                        const std::string& validation, const std::string& muscles) {
   std::ostringstream o;
   const std::string model = jsonString(j, "model");
-  o << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>sinew calibrate report</title>\n"
-    << kStyle << "</head><body>\n<h1>sinew calibrate: " << escapeXml(model.empty() ? "(model not recorded)" : model)
+  o << pageHead("sinew calibrate report", kStyle) << "<h1>sinew calibrate: "
+    << escapeXml(model.empty() ? "(model not recorded)" : model)
     << "</h1>\n<p class=\"stats\">" << j["muscles"].size() << " muscle(s); method " << escapeXml(methodText(j))
     << ", structure " << escapeXml(jsonString(j, "structure")) << ", " << noiseText(j) << "; "
     << escapeXml(jsonString(j, "algorithm")) << " (" << escapeXml(jsonString(j, "gradient")) << " Jacobian), "
@@ -302,7 +294,7 @@ std::string renderPage(const json& j, const std::vector<ArmError>& arms, bool ha
   muscleTable(o, j, arms, have_ma);
   o << validation << muscles;
   comparisonTable(o, j);
-  o << kCheckScript << "</body></html>\n";
+  o << pageTail(kCheckCounts);
   return o.str();
 }
 

@@ -110,8 +110,9 @@ TrialResult runOne(const BatchTrial& t, const models::Model& model, const fs::pa
   opt.physiological = t.physiological;
   opt.exponent = t.exponent;
   if (!t.reserves.empty()) opt.reserves = models::readActuators(t.reserves, model);
-  const models::Storage motion = models::readStorage(t.motion);
-  const bool degrees = motion.in_degrees ? *motion.in_degrees : fs::path(t.motion).extension() != ".sto";
+  const models::Motion m = models::readMotion(t.motion);  // the degrees rule of `sinew id`, without a notice
+  const models::Storage& motion = m.table;
+  const bool degrees = m.in_degrees;
   const engine::PipelineResult r = engine::runPipeline(model, motion, degrees, opt);
   detail::computeMetrics(model, opt, r, res);
 

@@ -26,6 +26,7 @@
 
 #include <Eigen/Dense>
 
+#include "sinew/engine/errors.hpp"
 #include "sinew/models/model.hpp"
 #include "sinew/muscles/thelen2003.hpp"
 
@@ -33,9 +34,9 @@ namespace sinew::engine {
 
 /// Bad static-optimization input (sizes, bounds, NaN). The message names the
 /// frame, muscle, reserve or coordinate and what was expected.
-class SOInputError : public Error {
+class SOInputError : public InputError {
  public:
-  using Error::Error;
+  using InputError::InputError;
 };
 
 /// One time frame of the problem (rigid tendon: everything is known but a, u).
@@ -154,6 +155,13 @@ struct SOMuscleForceOptions {
 /// a reserve whose coordinate is not in `coordinate_names`.
 SOProblem makeSOProblem(const models::Model& model, const std::vector<std::string>& coordinate_names,
                         const std::vector<models::CoordinateActuator>& reserves, double exponent = 2);
+
+/// The reserve actuators mapped onto their coordinates (index into
+/// `coordinate_names`); with `skip_disabled`, those with applies_force = false
+/// are left out. Throws SOInputError naming the actuator, its coordinate and the
+/// model's coordinates when the coordinate is not one of them.
+std::vector<Reserve> resolveReserves(const std::vector<models::CoordinateActuator>& reserves,
+                                     const std::vector<std::string>& coordinate_names, bool skip_disabled);
 
 /// Rigid-tendon muscle forces for SO: frame.f_active (per unit activation) and
 /// frame.f_passive from musculotendon lengths [m] and lengthening speeds [m/s]
