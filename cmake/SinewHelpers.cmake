@@ -16,7 +16,8 @@ endfunction()
 function(sinew_add_test)
   cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS" ${ARGN})
   add_executable(${T_NAME} ${T_SOURCES})
-  target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main Threads::Threads)
+  # Eigen for tests/common/finite_difference.hpp, the one finite-difference helper.
+  target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} Eigen3::Eigen GTest::gtest GTest::gtest_main Threads::Threads)
   target_compile_definitions(${T_NAME} PRIVATE
     SINEW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     SINEW_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

@@ -272,7 +272,7 @@ std::string renderPage(const json& j, const std::vector<ArmError>& arms, bool ha
                        const std::string& validation, const std::string& muscles) {
   std::ostringstream o;
   const std::string model = jsonString(j, "model");
-  o << pageHead("sinew calibrate report", kStyle) << "<h1>sinew calibrate: "
+  o << detail::pageHead("sinew calibrate report", kStyle) << "<h1>sinew calibrate: "
     << escapeXml(model.empty() ? "(model not recorded)" : model)
     << "</h1>\n<p class=\"stats\">" << j["muscles"].size() << " muscle(s); method " << escapeXml(methodText(j))
     << ", structure " << escapeXml(jsonString(j, "structure")) << ", " << noiseText(j) << "; "
@@ -294,7 +294,7 @@ std::string renderPage(const json& j, const std::vector<ArmError>& arms, bool ha
   muscleTable(o, j, arms, have_ma);
   o << validation << muscles;
   comparisonTable(o, j);
-  o << pageTail(kCheckCounts);
+  o << detail::pageTail(kCheckCounts);
   return o.str();
 }
 

@@ -7,7 +7,7 @@
 #include <sinew/engine/engine.hpp>
 #include <sinew/models/model.hpp>
 
-#include "wrapping/fd_check.hpp"
+#include "../common/finite_difference.hpp"
 
 #include <algorithm>
 #include <cmath>

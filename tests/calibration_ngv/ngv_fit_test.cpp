@@ -2,7 +2,7 @@
 // Ceres Jacobian against central differences of re-solved paths, recovery of a
 // perturbed single-cylinder muscle from noise-free targets, and the written .osim
 // reloaded in the engine giving the calibrated paths' moment arms back.
-#include "wrapping/fd_check.hpp"
+#include "../common/finite_difference.hpp"
 
 #include <sinew/calibration/errors.hpp>
 #include <sinew/calibration/ngv_fit.hpp>

@@ -1,7 +1,7 @@
 // Muscle path kinematics and the muscle force element (straight paths; the
 // wrapped cases are in wrapped_path_test.cpp).
 #include "engine/fixtures.hpp"
-#include "muscles/finite_difference.hpp"
+#include "../common/finite_difference.hpp"
 
 #include <sinew/engine/engine.hpp>
 #include <sinew/engine/errors.hpp>

@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "../muscles/finite_difference.hpp"
+#include "../common/finite_difference.hpp"
 #include "sinew/models/storage.hpp"
 
 namespace e = sinew::engine;

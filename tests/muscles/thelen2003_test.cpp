@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "finite_difference.hpp"
+#include "../common/finite_difference.hpp"
 
 namespace m = sinew::muscles;
 using sinew::testing::checkDerivative;

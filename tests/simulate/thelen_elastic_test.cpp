@@ -10,7 +10,7 @@
 #include <cmath>
 #include <string>
 
-#include "../muscles/finite_difference.hpp"
+#include "../common/finite_difference.hpp"
 
 namespace {
 

@@ -1,6 +1,6 @@
 // Finite-difference checks of every analytic derivative of the NGV method
 // (Scholz2015 Secs. 3-4) and of the banded Newton solve.
-#include "fd_check.hpp"
+#include "../common/finite_difference.hpp"
 #include "test_scenes.hpp"
 
 #include <sinew/wrapping/ngv.hpp>

@@ -2,7 +2,7 @@
 // wrapping/muscle_sensitivity.hpp): equal to the Simbody engine's moment arms and
 // lengths, and their parameter derivatives equal central differences of
 // re-evaluated (re-solved) paths.
-#include "../wrapping/fd_check.hpp"
+#include "../common/finite_difference.hpp"
 
 #include <sinew/engine/engine.hpp>
 #include <sinew/engine/ngv_muscle.hpp>

@@ -3,7 +3,7 @@
 // (central differences of fully re-solved paths, via the one shared FD helper).
 #pragma once
 
-#include "../wrapping/fd_check.hpp"
+#include "../common/finite_difference.hpp"
 
 #include <sinew/wrapping/path.hpp>
 #include <sinew/wrapping/sensitivity.hpp>

@@ -2,7 +2,7 @@
 // shortest lengths against an independent polyline minimisation, Eq. (81) against
 // finite differences on moving ellipsoids and tori, and a three-turn cylinder wrap
 // that stays continuous while the scene moves (Scholz2015 Fig. 8).
-#include "fd_check.hpp"
+#include "../common/finite_difference.hpp"
 #include "polyline_reference.hpp"
 #include "surface_fixtures.hpp"
 

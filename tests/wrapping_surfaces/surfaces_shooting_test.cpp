@@ -1,7 +1,7 @@
 // Numeric geodesic shooting: closed forms on sphere and cylinder, parametric vs
 // implicit ellipsoid, natural-variation derivatives (Scholz2015 Eqs. 23-52) by finite
 // differences on every numeric shape, thread safety.
-#include "fd_check.hpp"
+#include "../common/finite_difference.hpp"
 #include "surface_fixtures.hpp"
 
 #include <sinew/wrapping/ngv.hpp>
