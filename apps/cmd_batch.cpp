@@ -1,5 +1,5 @@
 // `sinew batch`: the `sinew id` pipeline over many trials, in parallel, resumable.
-// Engine side: sinew/engine/batch.hpp. Documentation: docs/batch.md.
+// Engine side: sinew/batch/batch.hpp. Documentation: docs/batch.md.
 #include <CLI/CLI.hpp>
 
 #include <sinew/batch/batch.hpp>

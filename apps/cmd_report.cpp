@@ -1,5 +1,5 @@
 // `sinew report DIR`: regenerates DIR/report.html from the results of a `sinew batch` run
-// (or of a `sinew calibrate` run when DIR holds calibration.json: apps/calibrate_report.hpp).
+// (or of a `sinew calibrate` run when DIR holds calibration.json: sinew/report/calibration_report.hpp).
 #include <CLI/CLI.hpp>
 
 #include <sinew/batch/batch.hpp>

@@ -1,5 +1,5 @@
 // `sinew simulate SCENE.json --out DIR`: forward simulation of a force-driven
-// wrapping scene (issue 7; schema in docs/simulate.md).
+// wrapping scene (schema in docs/simulate.md).
 #include <sinew/engine/errors.hpp>
 #include <sinew/forward/simulate.hpp>
 #include <sinew/forward/simulate_muscles.hpp>

@@ -6,7 +6,7 @@
 # Works from any directory; reuses the build folder if present.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
-DIR="$ROOT/build"; EXTRA=(-DCMAKE_BUILD_TYPE=Release)
+DIR="$ROOT/build"; EXTRA=("${MAIN_BUILD_FLAGS[@]}")
 if [ "${1:-}" = "--sanitize" ]; then
   DIR="$ROOT/build-asan"; # -O1 -g1: line tables for the sanitizer stack traces at a fraction of the -O2 -g
   # compile time (the 2-core CI budget, docs/reliability.md). clang (installed for the

@@ -48,7 +48,7 @@ namespace cal = sinew::calibration;
 using Clock = std::chrono::steady_clock;
 using nlohmann::json;
 
-constexpr double kTargetWholeModelS = 30.0;  // issue 8: whole-model calibration <= 30 s on 2 cores
+constexpr double kTargetWholeModelS = 30.0;  // target: whole-model calibration <= 30 s on 2 cores
 
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 

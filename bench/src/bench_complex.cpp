@@ -1,5 +1,5 @@
 // `sinew bench wrapping-complex [--json] [--quick]`: the complex-geometry benchmark of
-// Scholz2015 Sec. 6.2 (Fig. 8) on the numeric surfaces of issue 4, plus the cost of a
+// Scholz2015 Sec. 6.2 (Fig. 8) on the numeric surfaces, plus the cost of a
 // numeric shoot and the numeric-vs-analytic slowdown on cylinders.
 //
 // Scene (ground frame, metres): O -> cylinder (R 0.03, axis y, wrapped three full
@@ -45,7 +45,7 @@ using Eigen::Vector3d;
 using nlohmann::json;
 namespace w = sinew::wrapping;
 
-// Figures quoted for comparison (Scholz2015 Sec. 6.2; issue 4).
+// Figures quoted for comparison (Scholz2015 Sec. 6.2).
 constexpr double kPaperStartError = 1.53, kPaperFinalError = 8.72e-14;
 constexpr int kPaperStartIterations = 7;
 constexpr double kPaperRunMax = 3.93e-4, kPaperRunMean = 2.87e-4;

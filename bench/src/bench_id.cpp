@@ -49,7 +49,7 @@ namespace fs = std::filesystem;
 namespace se = sinew::engine;
 using Clock = std::chrono::steady_clock;
 
-constexpr double kTargetMsPerFrame = 0.5;  // issue 5, "Performance"
+constexpr double kTargetMsPerFrame = 0.5;  // target of the id pipeline per frame
 constexpr double kTargetTotalMs = 100.0;   // 121 arm26 frames
 
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }

@@ -1,5 +1,5 @@
 // `sinew bench simulate [--json] [--quick]`: real-time factors of the forward
-// simulations of issue 7 and the share of wall time spent in wrapping:
+// force-driven and muscle-driven simulations and the share of wall time spent in wrapping:
 //   ribcage   data/scenes/ribcage.json (Scholz2015 Sec. 6.2 scene, force-driven)
 //   pendulum  data/scenes/pendulum_cylinder.json
 //   arm26     arm26.osim driven by the tutorial's SO controls as excitations, tendons as
@@ -97,7 +97,7 @@ nlohmann::json benchArm26(const std::string& data, double end) {
 }
 
 int run(int argc, char** argv) {
-  CLI::App app{"Real-time factors of the issue-7 forward simulations", "sinew bench simulate"};
+  CLI::App app{"Real-time factors of the forward simulations", "sinew bench simulate"};
   bool json = false, quick = false;
   int repeats = 3;
   app.add_flag("--json", json, "machine-readable output");

@@ -33,16 +33,16 @@ using nlohmann::json;
 namespace sb = sinew::bench;
 namespace w = sinew::wrapping;
 
-// Figures quoted for comparison (issue 3 / Scholz2015).
+// Figures quoted for comparison (Scholz2015).
 constexpr double kPaperMaxError2 = 2.04e-9;    // Sec. 6.1, 2 iterations per step
 constexpr double kPaperMeanError2 = 1.45e-10;  // Sec. 6.1
 constexpr double kPaperMaxError1 = 1.31e-5;    // Sec. 6.1, 1 iteration per step
 constexpr double kPaperMeanError1 = 4.69e-6;   // Sec. 6.1
 constexpr double kPaperRtf1000 = 0.61;         // Table 1, 1000 analytic cylinders
 constexpr double kPaperMaxError1000 = 5.4e-4;  // Sec. 6.3
-// Upstream Simbody CableSpan on the weaving scene, this machine kind (issue 3).
+// Upstream Simbody CableSpan on the weaving scene, this machine kind.
 const std::vector<std::pair<int, double>> kCableSpanUsPerObstacle = {{1, 4.3}, {10, 6.2}, {50, 44.6}, {100, 152.6}};
-// Targets (issue 3).
+// Targets.
 constexpr double kTargetUsPerObstacleIteration = 1.0;  // at N = 1000
 constexpr double kTargetSpeedup = 10.0;                // vs CablePath
 

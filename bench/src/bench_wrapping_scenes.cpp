@@ -1,4 +1,4 @@
-// Benchmark scenes of `sinew bench wrapping` (Scholz2015 Sec. 6.1, 6.3; issue 3).
+// Benchmark scenes of `sinew bench wrapping` (Scholz2015 Sec. 6.1, 6.3).
 #include <sinew/error.hpp>
 #include <sinew/bench/bench_wrapping_scenes.hpp>
 

@@ -1,6 +1,6 @@
 // OpenSim's motion-file preprocessing (InverseDynamicsTool::run with
 // Storage::pad, Storage::lowpassIIR, Storage::resample, GCVSplineSet(5, ·)):
-// see kinematics.hpp and MODEL_NOTES §10.
+// see kinematics.hpp and docs/arm26_model.md §12.
 #include <algorithm>
 #include <cmath>
 #include <limits>

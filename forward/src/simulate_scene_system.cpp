@@ -95,7 +95,7 @@ struct SceneSystem::Cable {
   }
 
   double tension(double L, double Ldot) const {
-    return std::max(0.0, spec.stiffness * (L - spec.rest_length) + spec.damping * Ldot);  // issue 7
+    return std::max(0.0, spec.stiffness * (L - spec.rest_length) + spec.damping * Ldot);  // simulate.hpp: T = max(0, k (L - L0) + c Ldot)
   }
   double elasticEnergy(double L) const {
     const double stretch = std::max(0.0, L - spec.rest_length);
@@ -199,7 +199,7 @@ SceneSystem::SceneSystem(const SimSceneSpec& spec)
       } else if (co.initial) {
         // An 'initial' geodesic fixes the side as a hint does: the scene lays the cable
         // over the surface there (e.g. a pulley the straight line misses), so the convex
-        // clear-line release of wrapping/src/path_solve.cpp must not undo it.
+        // clear-line release of wrapping/src/ngv/path_solve.cpp must not undo it.
         od.hint_S = toSimTK(Eigen::Vector3d(it->surface->projectToSurface(co.initial->p_S)));
       }
       seg.obstacles.push_back(int(c->def.obstacles.size()));

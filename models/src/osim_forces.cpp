@@ -2,7 +2,7 @@
 // GeometryPath path points and path wraps) and CoordinateActuator. Property
 // names of every format version are accepted (pennation_angle and Vmax of
 // 1.x/2.x files; MusclePointSet/MuscleWrapSet of 1.x files). Properties the
-// file omits take the OpenSim 4.x class defaults (MODEL_NOTES.md §4).
+// file omits take the OpenSim 4.x class defaults (docs/arm26_model.md §5).
 #include <cmath>
 #include <cstdio>
 #include <limits>

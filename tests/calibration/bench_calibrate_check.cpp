@@ -1,6 +1,6 @@
 // Smoke check of `sinew bench calibrate --quick --json`: runs the command given on
 // the command line, requires exit status 0, parses stdout as JSON and checks the
-// documented keys (apps/bench_calibrate.cpp) and that the figures are sane.
+// documented keys (bench/src/bench_calibrate.cpp) and that the figures are sane.
 #include <nlohmann/json.hpp>
 
 #include <cmath>

@@ -4,7 +4,7 @@
 // force / activation of its stored tutorial result is that per-activation
 // force at every frame. BICshort has no wrap objects, so its musculotendon
 // length and lengthening speed follow from the body kinematics alone
-// (MODEL_NOTES §5), with q, q̇ from CoordinateTrajectories (6 Hz, as the
+// (docs/arm26_model.md §6), with q, q̇ from CoordinateTrajectories (6 Hz, as the
 // tutorial's SO setup).
 //
 // MEASURED DISAGREEMENT, not hidden: the stored result (setup file format
@@ -60,7 +60,7 @@ TEST(Arm26BicShort, PerActivationForceMatchesOpenSimStaticOptimization) {
       {&arm.humerus, Vec3(0.01703, -0.12125, -0.01079)},
       {&arm.humerus, Vec3(0.0228, -0.1754, -0.0063)},
       {&arm.ulna, Vec3(0.00751, -0.04839, 0.02179)}};
-  sinew::muscles::ThelenParams p;  // OpenSim 4 defaults + BICshort (MODEL_NOTES §4)
+  sinew::muscles::ThelenParams p;  // OpenSim 4 defaults + BICshort (docs/arm26_model.md §5)
   p.max_isometric_force = 435.56;
   p.optimal_fiber_length = 0.1321;
   p.tendon_slack_length = 0.1923;

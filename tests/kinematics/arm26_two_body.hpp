@@ -1,5 +1,5 @@
 // arm26 (OpenSim 4 file) as a hand-built two-body Simbody system for the
-// kinematics tests: numbers from MODEL_NOTES §1–3 (base welded at (0, 0.8, 0),
+// kinematics tests: numbers from docs/arm26_model.md §2–4 (base welded at (0, 0.8, 0),
 // gravity −9.8066 m/s² in y, shoulder and elbow pins about their file axes).
 // The engine's .osim assembly is tested elsewhere; this is an independent oracle.
 #pragma once

@@ -64,7 +64,7 @@ IdError compareWithOpenSim(std::optional<double> lowpass_hz, const std::string& 
 
 }  // namespace
 
-// The reference is printed with 8 decimals (±5e-9 N·m); issue 5 asks ≤ 1e-2 N·m RMS.
+// The reference is printed with 8 decimals (±5e-9 N·m); the target is ≤ 1e-2 N·m RMS.
 constexpr double kPrintPrecisionBound = 1e-7;
 
 TEST(KinematicsArm26, InverseDynamicsMatchesOpenSimFiltered) {

@@ -317,7 +317,7 @@ TEST(KinematicsArm26, OpenSimCoreMotionInDegrees) {
   const e::CoordinateTrajectories k(mot, {"r_shoulder_elev", "r_elbow_flex"}, {true, true}, true);
   const std::vector<double> frames = k.sampleTimes();
   EXPECT_EQ(frames.size(), 121u);
-  EXPECT_NEAR(frames.front(), -2e-7, 5e-8);  // MODEL_NOTES §10.2: shifted time stamps
+  EXPECT_NEAR(frames.front(), -2e-7, 5e-8);  // docs/arm26_model.md §12 item 2: shifted time stamps
   Eigen::VectorXd q, qd, qdd;
   k.eval(frames.back(), q, qd, qdd);
   EXPECT_NEAR(q[1], 90.11 * kPi / 180.0, 0.5 * kPi / 180.0);  // elbow ends near 90°

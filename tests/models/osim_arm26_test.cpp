@@ -1,6 +1,6 @@
 // The .osim reader on the real arm26 files: the canonical 4.0 model against
-// the numbers in MODEL_NOTES.md §2–§7, and every older copy against the
-// canonical one within the differences MODEL_NOTES §9 documents.
+// the numbers in docs/arm26_model.md §3–§9, and every older copy against the
+// canonical one within the differences docs/arm26_model.md §10 documents.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -139,7 +139,7 @@ TEST(OsimArm26, CanonicalMusclesWithOpenSim4Defaults) {
     EXPECT_DOUBLE_EQ(mu.params.Flen, 1.8);
     EXPECT_DOUBLE_EQ(mu.params.activation_time_constant, 0.01);
     EXPECT_DOUBLE_EQ(mu.params.deactivation_time_constant, 0.04);
-    // Omitted in the 4.0 file: OpenSim 4 class defaults (MODEL_NOTES §4).
+    // Omitted in the 4.0 file: OpenSim 4 class defaults (docs/arm26_model.md §5).
     EXPECT_DOUBLE_EQ(mu.params.minimum_activation, 0.01);
     EXPECT_DOUBLE_EQ(mu.min_control, 0.01);
     EXPECT_DOUBLE_EQ(mu.max_control, 1.0);
@@ -194,7 +194,7 @@ TEST(OsimArm26, CanonicalWrapObjectsAndMarkers) {
 
 namespace {
 
-// MODEL_NOTES §9: what legitimately differs per copy.
+// docs/arm26_model.md §10: what legitimately differs per copy.
 struct VersionFacts {
   std::string file;
   int version;

@@ -99,7 +99,7 @@ TEST(Storage, EveryBundledStorageFileReads) {
   for (const auto& e : fs::recursive_directory_iterator(kData)) {
     const std::string ext = e.path().extension().string();
     if (ext != ".sto" && ext != ".mot") continue;
-    if (e.path().parent_path().filename() == "batch") ++n_batch;  // synthesized motions (issue 6)
+    if (e.path().parent_path().filename() == "batch") ++n_batch;  // synthesized motions (scripts/synth_motions.py)
     SCOPED_TRACE(e.path().string());
     const sm::Storage s = sm::readStorage(e.path().string());
     EXPECT_GE(s.rows(), 1u);

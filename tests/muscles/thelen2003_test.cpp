@@ -15,7 +15,7 @@ using sinew::testing::checkDerivative;
 
 namespace {
 
-// arm26 TRIlong (MODEL_NOTES §4) with the OpenSim 4 defaults.
+// arm26 TRIlong (docs/arm26_model.md §5) with the OpenSim 4 defaults.
 m::ThelenParams triLong() {
   m::ThelenParams p;
   p.max_isometric_force = 798.52;

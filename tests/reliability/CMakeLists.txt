@@ -1,4 +1,4 @@
-# Reliability tests (issue 9; docs/reliability.md): NGV property fuzz with fixed
+# Reliability tests (docs/reliability.md): NGV property fuzz with fixed
 # seeds, fault injection on the `sinew` executable, infeasible static
 # optimization, determinism of `sinew id` outputs.
 sinew_add_test(NAME ngv_property_test SOURCES ngv_property_test.cpp LIBS sinew_wrapping)

@@ -1,4 +1,4 @@
-// Fault injection for `sinew id` and `sinew reactions` (issue 9): output
+// Fault injection for `sinew id` and `sinew reactions`: output
 // directory unwritable, disk full (a 44-48 KiB tmpfs when we may mount one,
 // RLIMIT_FSIZE with SIGXFSZ ignored otherwise / in addition). Every case must
 // exit non-zero with an error naming the path and leave no partial file: the

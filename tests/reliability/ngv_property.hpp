@@ -4,7 +4,7 @@
 // perturbed by large angles. Every result must be either Converged with a finite
 // length >= the straight line, ||eps|| <= tolerance and no segment penetrating an
 // obstacle, or an explicit MaxIterations/Failed status (Failed with a message); never NaN,
-// never an escaping exception (issue 9).
+// never an escaping exception.
 #pragma once
 
 #include <sinew/wrapping/path.hpp>

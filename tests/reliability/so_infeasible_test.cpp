@@ -1,4 +1,4 @@
-// Static optimization infeasible at some frames (issue 9): arm26 with its
+// Static optimization infeasible at some frames: arm26 with its
 // muscles weakened and no reserves. The frames that cannot be balanced are
 // listed with the violated constraint (coordinate) in the message, the other
 // frames are written, and nothing written is NaN.

@@ -1,4 +1,4 @@
-// arm26 muscle-driven forward dynamics (issue 7): driving the model with the
+// arm26 muscle-driven forward dynamics: driving the model with the
 // tutorial's static-optimization activations reproduces the motion's elbow
 // trajectory at first, and the muscles' work equals the change of mechanical energy.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Wrapping pendulums (issue 7): energy conservation, dissipation with damping,
+// Wrapping pendulums: energy conservation, dissipation with damping,
 // continuity of the cable force through lift-off / touch-down, and the warm
 // start surviving trial (rejected) evaluations.
 #include <gtest/gtest.h>

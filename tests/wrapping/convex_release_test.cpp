@@ -2,7 +2,7 @@
 // block; not in Scholz2015): an unhinted contact on a convex obstacle whose
 // neighbouring straight segment clears the obstacle wraps the wrong way round and
 // is released. On a cylinder (K = 0) such a wrap has no conjugate point, so before
-// this rule a warm start could keep it indefinitely (issue 8: arm26 BRA).
+// this rule a warm start could keep it indefinitely (seen on arm26 BRA during calibration).
 #include <sinew/wrapping/path.hpp>
 #include <sinew/wrapping/surfaces_shapes.hpp>
 

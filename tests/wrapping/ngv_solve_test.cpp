@@ -14,7 +14,7 @@
 namespace sinew::wrapping {
 namespace {
 
-constexpr double kLengthTol = 1e-10;  // issue 3: closed-form lengths to 1e-10
+constexpr double kLengthTol = 1e-10;  // closed-form lengths to 1e-10
 
 // Single cylinder: closed form via the planar belt (unrolled helix).
 double cylinderExact(const Eigen::Vector3d& O_S, const Eigen::Vector3d& I_S, double R, int sigma) {

@@ -73,7 +73,7 @@ inline double beltLength(const Eigen::Vector2d& a, const Eigen::Vector2d& b, con
   return L;
 }
 
-/// Weaving cylinders (issue 3 benchmark): N cylinders of radius 1, axis z, at
+/// Weaving cylinders (the `sinew bench wrapping` scene): N cylinders of radius 1, axis z, at
 /// (3i, 0, 0); over +y for even i, -y for odd i; O = (-3,0,0), I = (3N, 0, 0.6(N+1)).
 inline PathProblem weavingCylinders(int N) {
   PathProblem pb;

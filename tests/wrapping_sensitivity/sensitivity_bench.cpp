@@ -2,7 +2,7 @@
 // and d r/d theta for 2 coordinates and all parameters) against one path solve and
 // against the central-difference gradient it replaces (2 warm re-solves per
 // parameter). Scenes: one cylinder (13 parameters), cylinder + sphere (20), and the
-// weaving cylinders of issue 3 with N = 2, 5, 10, 20 (6 + 7N parameters).
+// weaving cylinders of `sinew bench wrapping` with N = 2, 5, 10, 20 (6 + 7N parameters).
 // Counters: params, contacts.
 #include "../wrapping/test_scenes.hpp"
 

@@ -1,4 +1,4 @@
-// `sinew wrap` scene shapes backed by the numeric surfaces (apps/wrap_shapes_numeric.cpp).
+// `sinew wrap` scene shapes backed by the numeric surfaces (forward/src/wrap_shapes_numeric.cpp).
 #include <sinew/forward/wrap_scene.hpp>
 
 #include <sinew/wrapping/surfaces_shapes.hpp>

@@ -18,7 +18,7 @@ namespace {
 using Eigen::Vector3d;
 using testing::tightOptions;
 
-constexpr double kClosedFormTol = 1e-9;  // issue 4: numeric vs closed form
+constexpr double kClosedFormTol = 1e-9;  // numeric vs closed form
 
 void expectVecNear(const Vector3d& a, const Vector3d& b, double tol, const std::string& what) {
   EXPECT_LT((a - b).norm(), tol) << what << ": " << a.transpose() << " vs " << b.transpose();

@@ -52,7 +52,7 @@ void accuracyScene(double t, SceneState& out);
 /// (3n, 0, 0).
 void speedScene(int n, double t, SceneState& out);
 
-/// Weaving-cylinders scene (issue 3): n infinite cylinders of radius 1, axis z,
+/// Weaving-cylinders scene: n infinite cylinders of radius 1, axis z,
 /// centred at (3i, y_i(t), 0) with y_i(t) = 0.1 sin(2 pi t + 0.7 i); origin
 /// (-3, 0, 0), insertion (3n, 0, 0.6 (n + 1)); over +y of even and -y of odd
 /// cylinders.

@@ -1,4 +1,4 @@
-// NGV-path calibration from moment arms (issue 8, "Beyond the paper"): the
+// NGV-path calibration from moment arms (beyond Chen 2025: the engine's own NGV paths are fitted): the
 // parameters of the true NGV path the engine simulates (path points in their body
 // frames, wrap-object translation / rotation, cylinder / sphere radius, ellipsoid
 // semi-axes, torus radii) fitted to target moment arms, with the exact Jacobian of

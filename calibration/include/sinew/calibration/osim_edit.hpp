@@ -1,6 +1,6 @@
 // Editing muscle paths of an OpenSim 4 .osim in place (XML kept, comments too):
 // shared by both calibration methods' writers (osim_output.hpp for obstacle-set
-// paths, apps/calibrate_ngv_osim.cpp for NGV paths).
+// paths, calibration/tool/calibrate_ngv_osim.cpp for NGV paths).
 #pragma once
 
 #include <pugixml.hpp>

@@ -12,7 +12,7 @@
 //   5. interpolating quintic spline (GCVSPL, error variance 0, Woltring 1986)
 //      per coordinate: q, q̇, q̈ at any time in the processed range.
 // Steps 1–3 are skipped when no cutoff is given (OpenSim: cutoff < 0).
-// See MODEL_NOTES §10. The splines are Simbody's GCVSPL (SimTK::GCVSPLUtil).
+// See docs/arm26_model.md §12. The splines are Simbody's GCVSPL (SimTK::GCVSPLUtil).
 //
 // Reference: H.J. Woltring, "A Fortran package for generalized,
 // cross-validatory spline smoothing and differentiation", Adv. Eng. Softw.

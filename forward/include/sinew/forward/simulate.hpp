@@ -1,7 +1,7 @@
-// Forward simulation of force-driven wrapping scenes (issue 7): point masses,
+// Forward simulation of force-driven wrapping scenes: point masses,
 // fixed and prescribed bodies, NGV surfaces attached to bodies, and elastic
 // cables wrapping over ordered obstacles. The cable is a massless string with
-//   T = max(0, k (L - L0) + c Ldot)                       (issue 7)
+//   T = max(0, k (L - L0) + c Ldot)
 // where L is the NGV path length (Scholz2015 Eq. 74) and Ldot its lengthening
 // speed (Scholz2015 Eq. 81). T is applied as a Simbody Force::Custom along the
 // path's straight segments (engine/muscle_path.hpp: applyMuscleTension), i.e. on

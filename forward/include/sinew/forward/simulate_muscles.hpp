@@ -1,4 +1,4 @@
-// Muscle-driven forward dynamics of an .osim model (issue 7, arm26): Thelen 2003
+// Muscle-driven forward dynamics of an .osim model (arm26): Thelen 2003
 // muscles with rigid or elastic tendons, first-order activation dynamics, excitations from a
 // controls .sto (one column per muscle) or an OpenSim ControlSet .xml
 // (ControlLinear, piecewise linear in time).

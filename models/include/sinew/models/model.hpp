@@ -110,7 +110,7 @@ struct PathWrap {
 enum class MuscleType { Thelen2003, Millard2012Equilibrium };
 
 // Hill muscle parameters; defaults are OpenSim 4.x class defaults
-// (MODEL_NOTES.md §4) used when the file omits a property.
+// (docs/arm26_model.md §5) used when the file omits a property.
 struct MuscleParams {
   double max_isometric_force = 0;         // [N]
   double optimal_fiber_length = 0;        // [m]

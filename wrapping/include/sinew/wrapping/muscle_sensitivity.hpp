@@ -1,7 +1,7 @@
 // Moment-arm rows of one muscle and their exact derivatives with respect to its
 // path parameters, from an engine-free description (a kinematic tree of 1-dof
 // joints, path points, NGV obstacles assigned to path segments): the NGV side of
-// muscle-path calibration (issue 8, `--method ngv`). No Simbody, no files.
+// muscle-path calibration (`sinew calibrate --method ngv`). No Simbody, no files.
 //
 // A path with points p_0..p_n has segments k = 0..n-1; segment k is solved as one
 // PathProblem (p_k -> obstacles of segment k -> p_k+1) by solvePath and
@@ -121,7 +121,7 @@ class MuscleSensitivityEvaluator {
   bool reproject_ = false;       // description changed since the last evaluate()
 };
 
-/// Moment-arm least-squares block of one muscle over N configurations (issue 8,
+/// Moment-arm least-squares block of one muscle over N configurations (`--method ngv`,
 /// Eq. 1 of seed 002 with NGV paths): residual[n * n_q + j] = r_target(n, j) -
 /// r_j(q_n, theta), jacobian = d residual / d theta = -d r/d theta (N n_q x P).
 /// Rows whose target is NaN are zero in both (coordinates a muscle does not

@@ -26,7 +26,7 @@ struct Obstacle {
   Eigen::Vector3d w_GS = Eigen::Vector3d::Zero();  ///< angular velocity of S [rad/s], in G
   std::optional<Eigen::Vector3d> hint_G;  ///< ground point near the wanted contact (fixes the side)
   /// The caller has decided that the path wraps this obstacle (e.g. OpenSim's
-  /// one-sided WrapCylinder quadrant rule, engine/src/quadrant.cpp): it starts in
+  /// one-sided WrapCylinder quadrant rule, wrapping/include/sinew/wrapping/opensim_cylinder.hpp and docs/arm26_model.md §8): it starts in
   /// contact on the hint's side even where the straight line misses it (a wrap
   /// around the far side is then a stationary path, not the shortest). It is still
   /// released when its geodesic length goes negative or its contact stops pressing
@@ -46,7 +46,7 @@ struct PathProblem {
 
 namespace detail {
 /// Reusable buffers of the Newton solve (no heap allocation per iteration once
-/// sized). Opaque to callers; defined in wrapping/src/workspace.hpp.
+/// sized). Opaque to callers; defined in wrapping/src/ngv/workspace.hpp.
 struct Workspace;
 struct WorkspaceDeleter {
   void operator()(Workspace* w) const;
