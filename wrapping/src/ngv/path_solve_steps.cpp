@@ -1,0 +1,218 @@
+// The steps of solvePath that act on the warm start and the workspace:
+// validation, loading and storing the active obstacles, the cold start, the
+// outputs (Scholz2015 Eqs. 74, 81) and the Jacobi-field check of a contact.
+// The solve loop that calls them is path_solve.cpp.
+#include "path_solve_steps.hpp"
+
+#include <sinew/wrapping/errors.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace sinew::wrapping::detail {
+
+namespace {
+
+Eigen::Vector3d pointVelocity(const Obstacle& o, const Eigen::Vector3d& p_G) {
+  return o.v_GS + o.w_GS.cross(p_G - o.X_GS.translation());
+}
+
+}  // namespace
+
+std::string obstacleLabel(const PathProblem& pb, std::size_t i) {
+  const Obstacle& o = pb.obstacles[i];
+  std::string s = "obstacle " + std::to_string(i);
+  if (!o.name.empty()) s += " ('" + o.name + "')";
+  if (o.surface) s += " [" + o.surface->typeName() + "]";
+  return s;
+}
+
+void validate(const PathProblem& pb) {
+  if (!pb.origin_G.allFinite() || !pb.insertion_G.allFinite())
+    throw WrappingError("solvePath: origin and insertion must be finite");
+  for (std::size_t i = 0; i < pb.obstacles.size(); ++i) {
+    const Obstacle& o = pb.obstacles[i];
+    if (!o.surface) throw WrappingError("solvePath: " + obstacleLabel(pb, i) + " has no surface");
+    if (!o.X_GS.matrix().allFinite())
+      throw WrappingError("solvePath: " + obstacleLabel(pb, i) + " has a non-finite pose");
+    const Eigen::Isometry3d X_SG = o.X_GS.inverse();
+    if (o.surface->signedDistance(X_SG * pb.origin_G) <= 0)
+      throw WrappingError("solvePath: the origin lies inside " + obstacleLabel(pb, i));
+    if (o.surface->signedDistance(X_SG * pb.insertion_G) <= 0)
+      throw WrappingError("solvePath: the insertion lies inside " + obstacleLabel(pb, i));
+  }
+}
+
+void loadActive(const WarmStart& warm, Workspace& ws) {
+  ws.active.clear();
+  for (std::size_t i = 0; i < warm.in_contact.size(); ++i)
+    if (warm.in_contact[i]) {
+      ws.params[ws.active.size()] = warm.geodesics[i];
+      ws.active.push_back(int(i));
+    }
+}
+
+// A warm start kept from another surface (the caller resized or reshaped an obstacle
+// between solves, e.g. during calibration) may hold start points off the surface: put
+// them back on it, with the start direction made tangent, so Newton starts from a
+// geodesic of the current surface instead of failing its first line search.
+void reprojectWarmStart(const PathProblem& pb, WarmStart& warm, double tol) {
+  for (std::size_t i = 0; i < warm.in_contact.size(); ++i) {
+    if (!warm.in_contact[i]) continue;
+    const Surface& s = *pb.obstacles[i].surface;
+    GeodesicParams& g = warm.geodesics[i];
+    if (!(std::abs(s.signedDistance(g.p_S)) > tol)) continue;
+    const Eigen::Vector3d p = s.projectToSurface(g.p_S);
+    const Eigen::Vector3d N = s.normal(p);
+    const Eigen::Vector3d t = g.t_S - g.t_S.dot(N) * N;
+    if (!p.allFinite() || !(t.norm() > 1e-12)) continue;  // leave it to the repair rounds
+    g.p_S = p;
+    g.t_S = t.normalized();
+  }
+}
+
+void storeActive(WarmStart& warm, const Workspace& ws) {
+  for (std::size_t k = 0; k < ws.active.size(); ++k)
+    warm.geodesics[std::size_t(ws.active[k])] = ws.params[k];
+}
+
+
+// Cold start from the straight line O -> I: every obstacle the line penetrates is
+// in contact, centred at its hint (fixes the wrap side) or else at the point of the
+// line deepest inside it (the side the straight line passes). A forced obstacle the
+// line misses starts in contact at forcedAnchor.
+void coldStart(const PathProblem& pb, WarmStart& warm, double tol, bool use_hints) {
+  const std::size_t n = pb.obstacles.size();
+  warm.geodesics.assign(n, GeodesicParams{});
+  warm.in_contact.assign(n, false);
+  std::vector<Eigen::Vector3d> anchor(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    double d = 0;
+    const Eigen::Vector3d c = detail::deepestPoint(pb.obstacles[i], pb.origin_G, pb.insertion_G, d);
+    if (pb.obstacles[i].forced && (use_hints || !(d < -tol))) {
+      warm.in_contact[i] = true;
+      anchor[i] = use_hints ? forcedAnchor(pb.obstacles[i], c) : c;
+    } else if (d < -tol) {
+      warm.in_contact[i] = true;
+      anchor[i] = c;
+      if (use_hints && pb.obstacles[i].hint_G) {
+        // The hint only chooses the side: from the deepest point c, step by the
+        // penetration depth along the surface normal at the hint's projection
+        // (less its component along the line). This keeps c's position along the
+        // surface, e.g. its height on a cylinder, whatever the hint's height.
+        const Obstacle& o = pb.obstacles[i];
+        const Eigen::Vector3d u = (pb.insertion_G - pb.origin_G).normalized();
+        const Eigen::Vector3d h_S = o.X_GS.inverse() * *o.hint_G;
+        Eigen::Vector3d v = o.X_GS.linear() * o.surface->normal(o.surface->projectToSurface(h_S));
+        v -= v.dot(u) * u;
+        if (v.norm() > 1e-9) anchor[i] = c + (-d) * v.normalized();
+      }
+    }
+  }
+  Eigen::Vector3d A = pb.origin_G;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!warm.in_contact[i]) continue;
+    Eigen::Vector3d B = pb.insertion_G;
+    for (std::size_t j = i + 1; j < n; ++j)
+      if (warm.in_contact[j]) {
+        B = anchor[j];
+        break;
+      }
+    warm.geodesics[i] = detail::makeContactGeodesic(pb.obstacles[i], A, B, anchor[i]);
+    A = anchor[i];
+  }
+  warm.valid = true;
+}
+
+
+// Fill the geometric outputs from ws (evaluated for the active set of warm).
+void writeOutputs(const PathProblem& pb, const Workspace& ws, PathSolution& sol) {
+  const std::size_t n = pb.obstacles.size();
+  sol.obstacles.assign(n, ObstacleSolution{});
+  const std::size_t npts = 2 * ws.active.size() + 2;
+  sol.points_G.clear();
+  sol.point_owner.clear();
+  sol.points_G.reserve(npts);
+  sol.point_owner.reserve(npts);
+  sol.segment_lengths.reserve(npts / 2);
+  sol.points_G.push_back(pb.origin_G);
+  sol.point_owner.push_back(-1);
+  std::vector<Eigen::Vector3d> vel;
+  vel.reserve(npts);
+  vel.push_back(pb.v_origin_G);
+  double geodesic_total = 0;
+  for (std::size_t k = 0; k < ws.active.size(); ++k) {
+    const std::size_t i = std::size_t(ws.active[k]);
+    const ngv::GeodesicState& g = ws.geos[k];
+    ObstacleSolution& os = sol.obstacles[i];
+    os.in_contact = true;
+    os.geodesic_length = g.ends.length;
+    os.P_G = g.P.x;
+    os.Q_G = g.Q.x;
+    os.t_P_G = g.P.t;
+    os.t_Q_G = g.Q.t;
+    geodesic_total += g.ends.length;
+    sol.points_G.push_back(g.P.x);
+    sol.point_owner.push_back(int(i));
+    vel.push_back(pointVelocity(pb.obstacles[i], g.P.x));
+    sol.points_G.push_back(g.Q.x);
+    sol.point_owner.push_back(int(i));
+    vel.push_back(pointVelocity(pb.obstacles[i], g.Q.x));
+  }
+  for (std::size_t i = 0; i < n; ++i) sol.obstacles[i].event = ws.events[i];
+  sol.points_G.push_back(pb.insertion_G);
+  sol.point_owner.push_back(-2);
+  vel.push_back(pb.v_insertion_G);
+  // Eq. (74) and Eq. (81): L = sum l_seg + sum l_geo; Ldot = sum_seg e . (v_B - v_A),
+  // v the velocity of the body-fixed point under each segment end.
+  sol.segment_lengths.clear();
+  double L = geodesic_total, Ldot = 0;
+  for (std::size_t s = 0; s + 1 < sol.points_G.size(); s += 2) {
+    const Eigen::Vector3d d = sol.points_G[s + 1] - sol.points_G[s];
+    const double l = d.norm();
+    sol.segment_lengths.push_back(l);
+    L += l;
+    if (l > 0) Ldot += d.dot(vel[s + 1] - vel[s]) / l;
+  }
+  sol.length = L;
+  sol.length_dot = Ldot;
+  const int m4 = 4 * ws.m();
+  sol.path_error = m4 == 0 ? 0.0 : ws.eps.head(m4).lpNorm<Eigen::Infinity>();
+}
+
+// Jacobi's criterion, contact by contact: with the neighbouring segment ends A
+// (previous Q or O) and B (next P or I) held fixed, the path A -> P_k -> Q_k -> B
+// is a single-obstacle problem whose transverse Jacobi field in the binormal
+// direction is scalar: J(A) = 0, J'(A) = 1, linear on the straight segments
+// (K = 0), and mapped by the geodesic as (J, J') -> (J a + J' r, J a' + J' r')
+// with its Jacobi scalars (Scholz2015 Eqs. 33, 46). If J vanishes before B there
+// is a conjugate point: a shorter neighbouring path exists even with A and B
+// fixed, so the whole path is not a local minimum (this is exact for one
+// obstacle, e.g. it rejects the long way round a sphere, and never rejects a
+// true minimum of several; it may miss instabilities that need A or B to move).
+bool jacobiPositive(const PathProblem& pb, const Workspace& ws, int& bad) {
+  const std::size_t m = ws.active.size();
+  for (std::size_t k = 0; k < m; ++k) {
+    const ngv::GeodesicState& g = ws.geos[k];
+    const Eigen::Vector3d A = k == 0 ? pb.origin_G : ws.geos[k - 1].Q.x;
+    const Eigen::Vector3d B = k + 1 < m ? ws.geos[k + 1].P.x : pb.insertion_G;
+    double J = (g.P.x - A).norm(), dJ = 1;
+    const double Jq = J * g.ends.a + dJ * g.ends.r;
+    dJ = J * g.ends.da + dJ * g.ends.dr;
+    J = Jq;
+    const double Jb = J + dJ * (B - g.Q.x).norm();
+    if (!(J > 0) || !(Jb > 0)) {
+      bad = int(k);
+      return false;
+    }
+  }
+  return true;
+}
+
+void appendMessage(std::string& msg, const std::string& s) {
+  if (!msg.empty()) msg += "; ";
+  msg += s;
+}
+
+}  // namespace sinew::wrapping::detail
