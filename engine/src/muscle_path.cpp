@@ -162,6 +162,62 @@ std::optional<SimTK::Vec3> quadrantHint(const models::WrapObject& w, const std::
   return h;
 }
 
+namespace {
+
+// The obstacle of PathWrap pw on wrap object w (surface made by makeSurface):
+// body, pose, quadrant hint and, for a cylinder, radius, half length and the
+// one-sided (quadrant) axis and sign.
+ObstacleDef obstacleDef(const Assembly& assembly, const models::WrapObject& w, const models::PathWrap& pw,
+                        const std::shared_ptr<const wrapping::Surface>& surface, const std::string& file) {
+  ObstacleDef ob;
+  ob.name = w.name;
+  ob.pathwrap = pw.name;
+  ob.body = assembly.bodyIndex(w.body, "wrap object '" + w.name + "'");
+  ob.X_BS = SimTK::Transform(bodyFixedXYZ(w.xyz_body_rotation), toVec3(w.translation));
+  ob.surface = surface;
+  ob.hint_S = quadrantHint(w, file);
+  if (w.shape == models::WrapShape::Cylinder) {
+    ob.cylinder_radius = w.radius;
+    if (w.length > 0) ob.half_length = 0.5 * w.length;
+    if (ob.hint_S) {
+      const SimTK::Vec3& h = *ob.hint_S;
+      for (int a = 0; a < 2; ++a)
+        if (h[a] != 0) {
+          ob.one_sided_axis = a;
+          ob.one_sided_sign = h[a] > 0 ? 1 : -1;
+        }
+    }
+  }
+  return ob;
+}
+
+// Picks the candidate segment (0-based a-1 .. b-2; a, b: 1-based point indices)
+// the obstacle intersects or lies nearest to at the default pose `s`: its index
+// (`best`, first candidate: stays valid even if every distance is NaN), distance
+// and position along it.
+void nearestSegment(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s, const MusclePathDef& def,
+                    const ObstacleDef& ob, int a, int b, int& best, double& best_d, double& best_lambda) {
+  const SimTK::Transform X_GS = matter.getMobilizedBody(ob.body).getBodyTransform(s) * ob.X_BS;
+  best = a - 1;
+  best_d = std::numeric_limits<double>::infinity();
+  best_lambda = 0;
+  for (int k = a - 1; k <= b - 2; ++k) {
+    const auto& A = def.points[k];
+    const auto& B = def.points[k + 1];
+    const SimTK::Vec3 pA = matter.getMobilizedBody(A.body).findStationLocationInGround(s, A.p_B);
+    const SimTK::Vec3 pB = matter.getMobilizedBody(B.body).findStationLocationInGround(s, B.p_B);
+    double lambda = 0;
+    const double d = ob.surface->minDistanceOnSegment(toEigen(~X_GS * pA), toEigen(~X_GS * pB), lambda);
+    if (d < best_d) {
+      best_d = d;
+      best = k;
+      best_lambda = lambda;
+    }
+  }
+}
+
+}  // namespace
+
 std::vector<MusclePathDef> buildMusclePaths(const Assembly& assembly, const SimTK::State& s,
                                             std::vector<WrapAssignment>* assignments,
                                             std::vector<std::string>* warnings, bool strict) {
@@ -203,25 +259,7 @@ std::vector<MusclePathDef> buildMusclePaths(const Assembly& assembly, const SimT
         if (warnings) warnings->push_back(why + "; " + wwhere + " ignored (straight segment)");
         continue;
       }
-      ObstacleDef ob;
-      ob.name = w->name;
-      ob.pathwrap = pw.name;
-      ob.body = assembly.bodyIndex(w->body, "wrap object '" + w->name + "'");
-      ob.X_BS = SimTK::Transform(bodyFixedXYZ(w->xyz_body_rotation), toVec3(w->translation));
-      ob.surface = surface;
-      ob.hint_S = quadrantHint(*w, file);
-      if (w->shape == models::WrapShape::Cylinder) {
-        ob.cylinder_radius = w->radius;
-        if (w->length > 0) ob.half_length = 0.5 * w->length;
-        if (ob.hint_S) {
-          const SimTK::Vec3& h = *ob.hint_S;
-          for (int a = 0; a < 2; ++a)
-            if (h[a] != 0) {
-              ob.one_sided_axis = a;
-              ob.one_sided_sign = h[a] > 0 ? 1 : -1;
-            }
-        }
-      }
+      const ObstacleDef ob = obstacleDef(assembly, *w, pw, surface, file);
 
       // Candidate segments: OpenSim range (1-based point indices, -1 = path end).
       int a = pw.range[0], b = pw.range[1];
@@ -232,23 +270,9 @@ std::vector<MusclePathDef> buildMusclePaths(const Assembly& assembly, const SimT
         throw ModelError(file + ": " + wwhere + ": range " + std::to_string(pw.range[0]) + " " +
                          std::to_string(pw.range[1]) + " (expected 1 <= first < last <= " +
                          std::to_string(n_seg + 1) + ", or -1 -1)");
-      // Pick the candidate the obstacle intersects or lies nearest to at the default pose.
-      const SimTK::Transform X_GS = matter.getMobilizedBody(ob.body).getBodyTransform(s) * ob.X_BS;
-      int best = a - 1;  // first candidate: stays valid even if every distance is NaN
-      double best_d = std::numeric_limits<double>::infinity(), best_lambda = 0;
-      for (int k = a - 1; k <= b - 2; ++k) {
-        const auto& A = def.points[k];
-        const auto& B = def.points[k + 1];
-        const SimTK::Vec3 pA = matter.getMobilizedBody(A.body).findStationLocationInGround(s, A.p_B);
-        const SimTK::Vec3 pB = matter.getMobilizedBody(B.body).findStationLocationInGround(s, B.p_B);
-        double lambda = 0;
-        const double d = surface->minDistanceOnSegment(toEigen(~X_GS * pA), toEigen(~X_GS * pB), lambda);
-        if (d < best_d) {
-          best_d = d;
-          best = k;
-          best_lambda = lambda;
-        }
-      }
+      int best = a - 1;
+      double best_d = 0, best_lambda = 0;
+      nearestSegment(matter, s, def, ob, a, b, best, best_d, best_lambda);
       const int idx = static_cast<int>(def.obstacles.size());
       def.obstacles.push_back(ob);
       lambda_of.push_back(best_lambda);
@@ -273,13 +297,10 @@ std::vector<MusclePathDef> buildMusclePaths(const Assembly& assembly, const SimT
   return defs;
 }
 
-void solveMusclePath(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s,
-                     const MusclePathDef& def, MusclePathState& ps, PathSolverFn solver,
-                     const wrapping::SolverOptions& options) {
-  // OpenSim semantics: each wrap object acts on its own, so a segment may pass through
-  // an inactive (e.g. quadrant-limited) wrap object; only the solver's own checks apply.
-  wrapping::SolverOptions path_options = options;
-  path_options.check_crossing = false;
+namespace {
+
+// Clears the per-frame results of `ps` and sizes its per-segment state for `def`.
+void resetPathState(const MusclePathDef& def, MusclePathState& ps) {
   ps.stations.clear();
   ps.p_G.clear();
   ps.straight.clear();
@@ -291,161 +312,226 @@ void solveMusclePath(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::S
   if (ps.warm.size() != def.segments.size()) ps.warm.resize(def.segments.size());
   if (ps.problems.size() != def.segments.size()) ps.problems.resize(def.segments.size());
   ps.in_contact.assign(def.obstacles.size(), false);
+}
 
-  auto push = [&](const Station& st, const SimTK::Vec3& p_G, bool straight_to_next) {
-    ps.stations.push_back(st);
-    ps.p_G.push_back(p_G);
-    ps.straight.push_back(straight_to_next ? 1 : 0);
-  };
-  auto stationG = [&](const Station& st) {
-    return matter.getMobilizedBody(st.body).findStationLocationInGround(s, st.p_B);
-  };
+void pushStation(MusclePathState& ps, const Station& st, const SimTK::Vec3& p_G, bool straight_to_next) {
+  ps.stations.push_back(st);
+  ps.p_G.push_back(p_G);
+  ps.straight.push_back(straight_to_next ? 1 : 0);
+}
 
-  for (size_t k = 0; k < def.segments.size(); ++k) {
-    const SegmentDef& seg = def.segments[k];
-    const Station& A = def.points[seg.first_point];
-    const SimTK::Vec3 pA = stationG(A);
-    push(A, pA, true);
-    if (seg.obstacles.empty() || !solver) continue;
+SimTK::Vec3 stationG(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s, const Station& st) {
+  return matter.getMobilizedBody(st.body).findStationLocationInGround(s, st.p_B);
+}
 
-    // One NGV problem per wrapped segment; obstacles move with their bodies.
-    const Station& B = def.points[seg.first_point + 1];
-    wrapping::PathProblem& prob = ps.problems[k];
-    prob.origin_G = toEigen(pA);
-    prob.insertion_G = toEigen(stationG(B));
-    // An obstacle with a segment end point inside it cannot be wrapped (the
-    // path would start inside the surface): it is skipped for this frame, as
-    // OpenSim skips such a wrap, and the diagnostics say so. A one-sided
-    // (quadrant) cylinder is in the path only where OpenSim's rule wraps it, and
-    // is then forced onto its side; a cylinder contact wholly beyond the
-    // cylinder's length is left out and the segment solved again (OpenSim's
-    // finite WrapCylinder, opensim_cylinder.hpp).
-    std::vector<size_t>& used = ps.used_obstacles;
-    // kUnknown: no solve recorded (e.g. a warm start given by the caller): kept.
-    static const std::vector<size_t> kUnknown{std::numeric_limits<size_t>::max()};
-    if (ps.last_used.size() != def.segments.size()) ps.last_used.assign(def.segments.size(), kUnknown);
-    std::vector<char>& off_cylinder = ps.off_cylinder;
-    off_cylinder.assign(seg.obstacles.size(), 0);
-    std::vector<std::optional<CylinderWrapSide>> sides;  // per prob obstacle: OpenSim's side when one-sided and decided
-    wrapping::PathSolution sol;
-    for (size_t attempt = 0; attempt <= seg.obstacles.size(); ++attempt) {
-      used.clear();
-      sides.assign(seg.obstacles.size(), std::nullopt);
-      prob.obstacles.resize(seg.obstacles.size());
-      size_t n_used = 0;
-      for (size_t i = 0; i < seg.obstacles.size(); ++i) {
-        const ObstacleDef& ob = def.obstacles[seg.obstacles[i]];
-        const SimTK::Transform X_GS = matter.getMobilizedBody(ob.body).getBodyTransform(s) * ob.X_BS;
-        const Eigen::Isometry3d X_GS_e = toEigen(X_GS);
-        const Eigen::Isometry3d X_SG_e = X_GS_e.inverse();
-        const Eigen::Vector3d a_S = X_SG_e * prob.origin_G, b_S = X_SG_e * prob.insertion_G;
-        if (ob.surface->signedDistance(a_S) <= 0 || ob.surface->signedDistance(b_S) <= 0) {
-          if (attempt == 0)
-            ps.message += "segment " + std::to_string(k + 1) + ": end point inside wrap object '" + ob.name +
-                          "': wrap skipped; ";
-          continue;
-        }
-        if (off_cylinder[i]) continue;
-        const bool one_sided = ob.one_sided_axis >= 0;
-        if (one_sided &&
-            !openSimConstrainedCylinderWraps(a_S, b_S, ob.cylinder_radius, ob.one_sided_axis, ob.one_sided_sign))
-          continue;
-        wrapping::Obstacle& o = prob.obstacles[n_used++];
-        used.push_back(i);
-        o.surface = ob.surface;
-        o.X_GS = X_GS_e;
-        o.name = ob.name;
-        o.forced = one_sided;
-        o.hint_G.reset();
-        if (ob.hint_S) o.hint_G = toEigen(X_GS * *ob.hint_S);
-        if (one_sided) {
-          // OpenSim's side for this frame: start mid-arc of its wrap.
-          const CylinderWrapSide side = openSimCylinderWrapSide(a_S, b_S, ob.cylinder_radius, ob.one_sided_axis,
-                                                                ob.one_sided_sign);
-          if (side.decided) {
-            o.hint_G = X_GS_e * side.mid;
-            sides[n_used - 1] = side;
-          }
-        }
-      }
-      prob.obstacles.resize(n_used);
-      // The warm start belongs to the last solve's obstacle list.
-      if (ps.last_used[k] != kUnknown && used != ps.last_used[k]) ps.warm[k].valid = false;
-      ps.last_used[k] = used;
-      if (n_used == 0) break;
-      sol = solver(prob, ps.warm[k], path_options);
-      // A one-sided cylinder wound the other way round (a warm start, or Newton
-      // from the hint converging to the other side's wrap), or the solve failed
-      // (measured: a forced wrap over a 1.4 mm calibrated cylinder, started from
-      // its hint, ended at max_iterations on the wrong side): solved again, once,
-      // from OpenSim's side in closed form.
-      bool any_forced = false, released = false;  // released: a decided one-sided contact let go
-      for (size_t j = 0; j < n_used; ++j) {
-        any_forced = any_forced || prob.obstacles[j].forced;
-        released = released || (j < sol.obstacles.size() && sides[j] && !sol.obstacles[j].in_contact);
-      }
-      if (attempt == 0 && any_forced &&
-          (sol.status != wrapping::SolveStatus::Converged || released || !wrongWay(def, seg, used, sides, prob, sol).empty())) {
-        const int it = sol.iterations;
-        const std::string failed = sol.status != wrapping::SolveStatus::Converged
-                                       ? std::string(wrapping::toString(sol.status))
-                                       : released ? "one-sided contact released" : "";
-        sol = solveOneSidedFirst(prob, sides, ps.warm[k], solver, path_options);
-        sol.iterations += it;
-        if (!failed.empty() && sol.status == wrapping::SolveStatus::Converged)
-          ps.message += "segment " + std::to_string(k + 1) + ": " + failed +
-                        ", solved again from the one-sided cylinders' closed-form wrap; ";
-        const std::string still = wrongWay(def, seg, used, sides, prob, sol);
-        if (!still.empty()) ps.message += "segment " + std::to_string(k + 1) + ": " + still + "; ";
-      }
-      bool left_out = false;
-      for (size_t j = 0; j < n_used; ++j) {
-        const ObstacleDef& ob = def.obstacles[seg.obstacles[used[j]]];
-        const auto& os = sol.obstacles[j];
-        if (!os.in_contact || !std::isfinite(ob.half_length)) continue;
-        const Eigen::Isometry3d X_SG_e = prob.obstacles[j].X_GS.inverse();
-        if (offFiniteCylinder(X_SG_e * os.P_G, X_SG_e * os.Q_G, ob.half_length)) {
-          off_cylinder[used[j]] = 1;
-          left_out = true;
-        }
-      }
-      if (!left_out) break;
+// Fills prob.obstacles with the obstacles of segment k (`seg`) that are in the path
+// this frame, posed with their bodies; `used` receives their indices into
+// seg.obstacles, `sides` OpenSim's side of each one-sided cylinder whose side is
+// decided (per prob obstacle). Returns how many are in the path.
+// An obstacle with a segment end point inside it cannot be wrapped (the path
+// would start inside the surface): it is skipped for this frame, as OpenSim skips
+// such a wrap, and the diagnostics say so (on the first attempt). A one-sided
+// (quadrant) cylinder is in the path only where OpenSim's rule wraps it, and is
+// then forced onto its side; one flagged in `off_cylinder` (its contact lay wholly
+// beyond the cylinder's length in an earlier attempt) is left out.
+size_t assembleSegmentProblem(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s,
+                              const MusclePathDef& def, const SegmentDef& seg, size_t k, size_t attempt,
+                              const std::vector<char>& off_cylinder, wrapping::PathProblem& prob,
+                              std::vector<size_t>& used, std::vector<std::optional<CylinderWrapSide>>& sides,
+                              std::string& message) {
+  used.clear();
+  sides.assign(seg.obstacles.size(), std::nullopt);
+  prob.obstacles.resize(seg.obstacles.size());
+  size_t n_used = 0;
+  for (size_t i = 0; i < seg.obstacles.size(); ++i) {
+    const ObstacleDef& ob = def.obstacles[seg.obstacles[i]];
+    const SimTK::Transform X_GS = matter.getMobilizedBody(ob.body).getBodyTransform(s) * ob.X_BS;
+    const Eigen::Isometry3d X_GS_e = toEigen(X_GS);
+    const Eigen::Isometry3d X_SG_e = X_GS_e.inverse();
+    const Eigen::Vector3d a_S = X_SG_e * prob.origin_G, b_S = X_SG_e * prob.insertion_G;
+    if (ob.surface->signedDistance(a_S) <= 0 || ob.surface->signedDistance(b_S) <= 0) {
+      if (attempt == 0)
+        message += "segment " + std::to_string(k + 1) + ": end point inside wrap object '" + ob.name +
+                   "': wrap skipped; ";
+      continue;
     }
-    for (size_t i = 0; i < seg.obstacles.size(); ++i) ps.in_contact[seg.obstacles[i]] = false;
-    if (used.empty()) continue;
-    const size_t n_used = used.size();
-    ps.iterations += sol.iterations;
-    ps.path_error = std::max(ps.path_error, sol.path_error);
-    if (sol.status != wrapping::SolveStatus::Converged) {
-      ps.converged = false;
-      ps.message += "segment " + std::to_string(k + 1) + ": " + wrapping::toString(sol.status) +
-                    (sol.message.empty() ? "" : " (" + sol.message + ")") + "; ";
-    }
-    // Interior stations P_i, Q_i (owned by obstacle bodies); the edge P_i -> Q_i is a geodesic.
-    for (size_t j = 1; j + 1 < sol.points_G.size(); ++j) {
-      const int owner = sol.point_owner[j];
-      const ObstacleDef& ob = def.obstacles[seg.obstacles[used[size_t(owner)]]];
-      const SimTK::Vec3 p_G = toSimTK(sol.points_G[j]);
-      Station st;
-      st.body = ob.body;
-      st.p_B = ~matter.getMobilizedBody(ob.body).getBodyTransform(s) * p_G;
-      const bool next_is_same = j + 2 < sol.points_G.size() && sol.point_owner[j + 1] == owner;
-      push(st, p_G, !next_is_same);
-    }
-    for (size_t i = 0; i < n_used; ++i) {
-      const auto& os = sol.obstacles[i];
-      ps.in_contact[seg.obstacles[used[i]]] = os.in_contact;
-      if (os.in_contact) ps.geodesic_length += os.geodesic_length;
+    if (off_cylinder[i]) continue;
+    const bool one_sided = ob.one_sided_axis >= 0;
+    if (one_sided &&
+        !openSimConstrainedCylinderWraps(a_S, b_S, ob.cylinder_radius, ob.one_sided_axis, ob.one_sided_sign))
+      continue;
+    wrapping::Obstacle& o = prob.obstacles[n_used++];
+    used.push_back(i);
+    o.surface = ob.surface;
+    o.X_GS = X_GS_e;
+    o.name = ob.name;
+    o.forced = one_sided;
+    o.hint_G.reset();
+    if (ob.hint_S) o.hint_G = toEigen(X_GS * *ob.hint_S);
+    if (one_sided) {
+      // OpenSim's side for this frame: start mid-arc of its wrap.
+      const CylinderWrapSide side = openSimCylinderWrapSide(a_S, b_S, ob.cylinder_radius, ob.one_sided_axis,
+                                                            ob.one_sided_sign);
+      if (side.decided) {
+        o.hint_G = X_GS_e * side.mid;
+        sides[n_used - 1] = side;
+      }
     }
   }
-  const Station& I = def.points.back();
-  push(I, stationG(I), false);
+  prob.obstacles.resize(n_used);
+  return n_used;
+}
 
-  // Scholz2015 Eq. (74): straight parts plus geodesics.
+// After the first solve of segment k: when a one-sided cylinder wound the other
+// way round (a warm start, or Newton from the hint converging to the other side's
+// wrap), a decided one-sided contact let go, or the solve failed (Newton from the
+// hint can stall at max_iterations on the wrong side of a thin cylinder), `sol` is
+// solved again, once, from OpenSim's side in closed form (solveOneSidedFirst).
+void resolveOneSided(const MusclePathDef& def, const SegmentDef& seg, size_t k, const std::vector<size_t>& used,
+                     const std::vector<std::optional<CylinderWrapSide>>& sides, const wrapping::PathProblem& prob,
+                     wrapping::WarmStart& warm, PathSolverFn solver, const wrapping::SolverOptions& options,
+                     wrapping::PathSolution& sol, std::string& message) {
+  const size_t n_used = prob.obstacles.size();
+  bool any_forced = false, released = false;  // released: a decided one-sided contact let go
+  for (size_t j = 0; j < n_used; ++j) {
+    any_forced = any_forced || prob.obstacles[j].forced;
+    released = released || (j < sol.obstacles.size() && sides[j] && !sol.obstacles[j].in_contact);
+  }
+  if (!(any_forced &&
+        (sol.status != wrapping::SolveStatus::Converged || released || !wrongWay(def, seg, used, sides, prob, sol).empty())))
+    return;
+  const int it = sol.iterations;
+  const std::string failed = sol.status != wrapping::SolveStatus::Converged
+                                 ? std::string(wrapping::toString(sol.status))
+                                 : released ? "one-sided contact released" : "";
+  sol = solveOneSidedFirst(prob, sides, warm, solver, options);
+  sol.iterations += it;
+  if (!failed.empty() && sol.status == wrapping::SolveStatus::Converged)
+    message += "segment " + std::to_string(k + 1) + ": " + failed +
+               ", solved again from the one-sided cylinders' closed-form wrap; ";
+  const std::string still = wrongWay(def, seg, used, sides, prob, sol);
+  if (!still.empty()) message += "segment " + std::to_string(k + 1) + ": " + still + "; ";
+}
+
+// OpenSim's finite WrapCylinder (opensim_cylinder.hpp): flags in `off_cylinder`
+// every used cylinder whose contact lies wholly beyond its length; true when any
+// was flagged (the segment is then solved again without them).
+bool leaveOutOffCylinder(const MusclePathDef& def, const SegmentDef& seg, const std::vector<size_t>& used,
+                         const wrapping::PathProblem& prob, const wrapping::PathSolution& sol,
+                         std::vector<char>& off_cylinder) {
+  bool left_out = false;
+  for (size_t j = 0; j < used.size(); ++j) {
+    const ObstacleDef& ob = def.obstacles[seg.obstacles[used[j]]];
+    const auto& os = sol.obstacles[j];
+    if (!os.in_contact || !std::isfinite(ob.half_length)) continue;
+    const Eigen::Isometry3d X_SG_e = prob.obstacles[j].X_GS.inverse();
+    if (offFiniteCylinder(X_SG_e * os.P_G, X_SG_e * os.Q_G, ob.half_length)) {
+      off_cylinder[used[j]] = 1;
+      left_out = true;
+    }
+  }
+  return left_out;
+}
+
+// One NGV problem for wrapped segment k (origin pA); obstacles move with their
+// bodies. Attempts: the first solve (then resolveOneSided), and once more each time
+// a finite cylinder is left out. Leaves the obstacles of the final problem in
+// ps.used_obstacles (empty: none in the path, the segment is straight).
+wrapping::PathSolution solveSegment(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s,
+                                    const MusclePathDef& def, size_t k, const SimTK::Vec3& pA,
+                                    MusclePathState& ps, PathSolverFn solver,
+                                    const wrapping::SolverOptions& options) {
+  const SegmentDef& seg = def.segments[k];
+  const Station& B = def.points[seg.first_point + 1];
+  wrapping::PathProblem& prob = ps.problems[k];
+  prob.origin_G = toEigen(pA);
+  prob.insertion_G = toEigen(stationG(matter, s, B));
+  std::vector<size_t>& used = ps.used_obstacles;
+  // kUnknown: no solve recorded (e.g. a warm start given by the caller): kept.
+  static const std::vector<size_t> kUnknown{std::numeric_limits<size_t>::max()};
+  if (ps.last_used.size() != def.segments.size()) ps.last_used.assign(def.segments.size(), kUnknown);
+  std::vector<char>& off_cylinder = ps.off_cylinder;
+  off_cylinder.assign(seg.obstacles.size(), 0);
+  std::vector<std::optional<CylinderWrapSide>> sides;  // per prob obstacle: OpenSim's side when one-sided and decided
+  wrapping::PathSolution sol;
+  for (size_t attempt = 0; attempt <= seg.obstacles.size(); ++attempt) {
+    const size_t n_used =
+        assembleSegmentProblem(matter, s, def, seg, k, attempt, off_cylinder, prob, used, sides, ps.message);
+    // The warm start belongs to the last solve's obstacle list.
+    if (ps.last_used[k] != kUnknown && used != ps.last_used[k]) ps.warm[k].valid = false;
+    ps.last_used[k] = used;
+    if (n_used == 0) break;
+    sol = solver(prob, ps.warm[k], options);
+    if (attempt == 0) resolveOneSided(def, seg, k, used, sides, prob, ps.warm[k], solver, options, sol, ps.message);
+    if (!leaveOutOffCylinder(def, seg, used, prob, sol, off_cylinder)) break;
+  }
+  return sol;
+}
+
+// Records the solution of segment k: contacts, iterations, error, status, and the
+// interior stations P_i, Q_i (owned by obstacle bodies; the edge P_i -> Q_i is a
+// geodesic) appended after the segment's first point.
+void recordSegment(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s, const MusclePathDef& def,
+                   size_t k, const wrapping::PathSolution& sol, MusclePathState& ps) {
+  const SegmentDef& seg = def.segments[k];
+  const std::vector<size_t>& used = ps.used_obstacles;
+  for (size_t i = 0; i < seg.obstacles.size(); ++i) ps.in_contact[seg.obstacles[i]] = false;
+  if (used.empty()) return;
+  const size_t n_used = used.size();
+  ps.iterations += sol.iterations;
+  ps.path_error = std::max(ps.path_error, sol.path_error);
+  if (sol.status != wrapping::SolveStatus::Converged) {
+    ps.converged = false;
+    ps.message += "segment " + std::to_string(k + 1) + ": " + wrapping::toString(sol.status) +
+                  (sol.message.empty() ? "" : " (" + sol.message + ")") + "; ";
+  }
+  for (size_t j = 1; j + 1 < sol.points_G.size(); ++j) {
+    const int owner = sol.point_owner[j];
+    const ObstacleDef& ob = def.obstacles[seg.obstacles[used[size_t(owner)]]];
+    const SimTK::Vec3 p_G = toSimTK(sol.points_G[j]);
+    Station st;
+    st.body = ob.body;
+    st.p_B = ~matter.getMobilizedBody(ob.body).getBodyTransform(s) * p_G;
+    const bool next_is_same = j + 2 < sol.points_G.size() && sol.point_owner[j + 1] == owner;
+    pushStation(ps, st, p_G, !next_is_same);
+  }
+  for (size_t i = 0; i < n_used; ++i) {
+    const auto& os = sol.obstacles[i];
+    ps.in_contact[seg.obstacles[used[i]]] = os.in_contact;
+    if (os.in_contact) ps.geodesic_length += os.geodesic_length;
+  }
+}
+
+// Scholz2015 Eq. (74): straight parts plus geodesics.
+double pathLength(const MusclePathState& ps) {
   double L = ps.geodesic_length;
   for (size_t k = 0; k + 1 < ps.p_G.size(); ++k)
     if (ps.straight[k]) L += (ps.p_G[k + 1] - ps.p_G[k]).norm();
-  ps.length = L;
+  return L;
+}
+
+}  // namespace
+
+void solveMusclePath(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s,
+                     const MusclePathDef& def, MusclePathState& ps, PathSolverFn solver,
+                     const wrapping::SolverOptions& options) {
+  // OpenSim semantics: each wrap object acts on its own, so a segment may pass through
+  // an inactive (e.g. quadrant-limited) wrap object; only the solver's own checks apply.
+  wrapping::SolverOptions path_options = options;
+  path_options.check_crossing = false;
+  resetPathState(def, ps);
+  for (size_t k = 0; k < def.segments.size(); ++k) {
+    const SegmentDef& seg = def.segments[k];
+    const Station& A = def.points[seg.first_point];
+    const SimTK::Vec3 pA = stationG(matter, s, A);
+    pushStation(ps, A, pA, true);
+    if (seg.obstacles.empty() || !solver) continue;
+    const wrapping::PathSolution sol = solveSegment(matter, s, def, k, pA, ps, solver, path_options);
+    recordSegment(matter, s, def, k, sol, ps);
+  }
+  const Station& I = def.points.back();
+  pushStation(ps, I, stationG(matter, s, I), false);
+  ps.length = pathLength(ps);
 }
 
 double calcLengtheningSpeed(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s,

@@ -1,4 +1,13 @@
 // `sinew id` pipeline: kinematics -> paths/ID per frame -> SO -> reactions.
+//
+// runPipeline() is a list of phases, each a function below in the order it runs:
+//   engineOptions / recordEngineSetUp   engine, its warnings, reactions, reserves
+//   trajectories / frameTimes           kinematics and the frames to analyse
+//   addOutputTables                     the empty OpenSim-style result tables
+//   soProblem                           static optimization problem (frames filled by pass 1)
+//   analyzeFrames                       pass 1 per frame: pathsAndInverseDynamics, muscleAnalysis
+//   staticOptimization                  SO over all frames -> muscle forces
+//   jointReactions                      pass 2 per frame: reactions with those forces
 #include <sinew/engine/errors.hpp>
 #include <sinew/engine/kinematics.hpp>
 #include <sinew/engine/pipeline.hpp>
@@ -34,34 +43,42 @@ void addRow(models::Storage& s, double t, const Eigen::VectorXd& v) {
   s.data.emplace_back(v.data(), v.data() + v.size());
 }
 
-}  // namespace
+// ---------------------------------------------------------------------------
+// Engine set-up
+// ---------------------------------------------------------------------------
 
-PipelineResult runPipeline(const models::Model& model, const models::Storage& motion, bool in_degrees,
-                           const PipelineOptions& opt) {
-  const auto t_total = Clock::now();
-  PipelineResult r;
-  r.model_name = model.name;
-  r.lowpass_hz = opt.lowpass_hz;
-
+EngineOptions engineOptions(const PipelineOptions& opt) {
   EngineOptions eo;
   eo.one_sided_cylinders = eo.finite_cylinders = opt.opensim_cylinders;
-  Engine e(model, eo);
-  const int nc = e.numCoordinates(), nm = e.numMuscles();
+  return eo;
+}
+
+// Wrap assignments and the model's and engine's warnings, into the result.
+void recordEngineSetUp(const models::Model& model, const Engine& e, PipelineResult& r) {
   r.assignments = e.wrapAssignments();
   r.warnings = model.warnings;
   r.warnings.insert(r.warnings.end(), e.warnings().begin(), e.warnings().end());
-  const auto reactions = resolveReactions(e, opt.reactions);
+}
 
-  // Reserves must act on model coordinates (throws SOInputError, an InputError, naming them).
-  const std::vector<Reserve> reserves = resolveReserves(opt.reserves, e.coordinateNames(), false);
+// ---------------------------------------------------------------------------
+// Kinematics
+// ---------------------------------------------------------------------------
 
-  // Kinematics (throws KinematicsError naming the motion file and column).
-  auto t0 = Clock::now();
+// The motion's coordinate trajectories (throws KinematicsError naming the motion
+// file and column).
+CoordinateTrajectories trajectories(const Engine& e, const models::Storage& motion, bool in_degrees,
+                                    const PipelineOptions& opt) {
   std::vector<bool> rotational;
   for (const auto& c : e.assembly().coordinates()) rotational.push_back(c.rotational);
   KinematicsOptions kopt;
   kopt.lowpass_hz = opt.lowpass_hz;
-  CoordinateTrajectories kin(motion, e.coordinateNames(), rotational, in_degrees, kopt);
+  return CoordinateTrajectories(motion, e.coordinateNames(), rotational, in_degrees, kopt);
+}
+
+// The analysed frames: the motion's sample times, within [start_time, end_time]
+// when given (throws InputError when that range is empty or outside the motion).
+std::vector<double> frameTimes(const CoordinateTrajectories& kin, const models::Storage& motion,
+                               const PipelineOptions& opt) {
   const std::string mname = motion.source_file.empty() ? "motion" : motion.source_file;
   if (opt.start_time || opt.end_time) {
     const double a = opt.start_time.value_or(kin.startTime()), b = opt.end_time.value_or(kin.endTime());
@@ -74,38 +91,58 @@ PipelineResult runPipeline(const models::Model& model, const models::Storage& mo
       throw InputError(os.str());
     }
   }
-  const std::vector<double> times = (opt.start_time || opt.end_time)
-                                        ? kin.sampleTimes(opt.start_time.value_or(kin.startTime()),
-                                                          opt.end_time.value_or(kin.endTime()))
-                                        : kin.sampleTimes();
-  const size_t nf = times.size();
-  r.frames = static_cast<int>(nf);
-  r.timing.kinematics = since(t0);
+  return (opt.start_time || opt.end_time)
+             ? kin.sampleTimes(opt.start_time.value_or(kin.startTime()), opt.end_time.value_or(kin.endTime()))
+             : kin.sampleTimes();
+}
 
-  // Tables.
-  std::vector<std::string> id_labels, muscles = e.muscleNames();
-  for (const auto& c : e.assembly().coordinates()) id_labels.push_back(c.name + (c.rotational ? "_moment" : "_force"));
-  r.inverse_dynamics = table("Inverse Dynamics", id_labels, nf, opt.lowpass_hz);
-  r.length = table("Length", muscles, nf, opt.lowpass_hz);
-  r.lengthening_speed = table("LengtheningSpeed", muscles, nf, opt.lowpass_hz);
-  r.fiber_length = table("FiberLength", muscles, nf, opt.lowpass_hz);
-  r.pennation_angle = table("PennationAngle", muscles, nf, opt.lowpass_hz);
-  for (const auto& c : e.coordinateNames()) r.moment_arms.push_back(table("MomentArm_" + c, muscles, nf, opt.lowpass_hz));
+// ---------------------------------------------------------------------------
+// Output tables
+// ---------------------------------------------------------------------------
+
+// Per muscle: <m>_iterations, <m>_path_error, <m>_converged, <m>_contact_<obstacle>...
+std::vector<std::string> diagnosticLabels(const Engine& e) {
+  const std::vector<std::string>& muscles = e.muscleNames();
   std::vector<std::string> diag_labels;
-  for (int i = 0; i < nm; ++i) {
+  for (int i = 0; i < e.numMuscles(); ++i) {
     diag_labels.push_back(muscles[i] + "_iterations");
     diag_labels.push_back(muscles[i] + "_path_error");
     diag_labels.push_back(muscles[i] + "_converged");
     for (const auto& ob : e.paths()[i].obstacles) diag_labels.push_back(muscles[i] + "_contact_" + ob.name);
   }
-  r.wrapping_diagnostics = table("Wrapping_diagnostics", diag_labels, nf, opt.lowpass_hz);
+  return diag_labels;
+}
 
+// Inverse dynamics, muscle analysis and wrapping diagnostics tables, labelled and
+// reserved for nf rows (SO and reaction tables are made by their phases).
+void addOutputTables(const Engine& e, size_t nf, const std::optional<double>& lowpass, PipelineResult& r) {
+  std::vector<std::string> id_labels, muscles = e.muscleNames();
+  for (const auto& c : e.assembly().coordinates()) id_labels.push_back(c.name + (c.rotational ? "_moment" : "_force"));
+  r.inverse_dynamics = table("Inverse Dynamics", id_labels, nf, lowpass);
+  r.length = table("Length", muscles, nf, lowpass);
+  r.lengthening_speed = table("LengtheningSpeed", muscles, nf, lowpass);
+  r.fiber_length = table("FiberLength", muscles, nf, lowpass);
+  r.pennation_angle = table("PennationAngle", muscles, nf, lowpass);
+  for (const auto& c : e.coordinateNames()) r.moment_arms.push_back(table("MomentArm_" + c, muscles, nf, lowpass));
+  r.wrapping_diagnostics = table("Wrapping_diagnostics", diagnosticLabels(e), nf, lowpass);
+}
+
+// ---------------------------------------------------------------------------
+// Static optimization problem
+// ---------------------------------------------------------------------------
+
+std::vector<muscles::ThelenParams> thelenParams(const models::Model& model) {
   std::vector<muscles::ThelenParams> params;
   for (const auto& m : model.muscles) params.push_back(muscles::thelenParamsFrom(m.params));
+  return params;
+}
 
-  // Pass 1: paths, muscle analysis, inverse dynamics, SO frames.
+// Names, activation bounds, reserves and exponent; nf frames, filled by pass 1.
+SOProblem soProblem(const models::Model& model, const Engine& e, const std::vector<Reserve>& reserves,
+                    const PipelineOptions& opt, size_t nf) {
+  const int nm = e.numMuscles();
   SOProblem so;
-  so.muscle_names = muscles;
+  so.muscle_names = e.muscleNames();
   so.coordinate_names = e.coordinateNames();
   so.a_min.resize(nm);
   so.a_max.resize(nm);
@@ -116,89 +153,147 @@ PipelineResult runPipeline(const models::Model& model, const models::Storage& mo
   so.reserves = reserves;
   so.exponent = opt.exponent;
   so.frames.resize(nf);
-  std::vector<Eigen::VectorXd> Q(nf), QD(nf), QDD(nf);
-  Eigen::VectorXd tau(nc), fl(nm), pen(nm), diag(diag_labels.size());
+  return so;
+}
+
+// ---------------------------------------------------------------------------
+// Pass 1: paths, muscle analysis, inverse dynamics, SO frames
+// ---------------------------------------------------------------------------
+
+// q, qd, qdd of every frame (pass 2 sets the same frames again).
+struct FrameStates {
+  std::vector<Eigen::VectorXd> q, qd, qdd;
+};
+
+// Work vectors of pass 1, sized once: ID forces, fibre lengths, pennation angles,
+// one wrapping-diagnostics row.
+struct FrameWork {
+  Eigen::VectorXd tau, fl, pen, diag;
+};
+
+// Solves every muscle path at (t, q, qd), then the inverse dynamics tau for qdd.
+void pathsAndInverseDynamics(Engine& e, double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                             const Eigen::VectorXd& qdd, Eigen::VectorXd& tau, PipelineResult& r) {
+  auto tp = Clock::now();
+  e.setFrame(t, q, qd);
+  r.timing.paths += since(tp);
+  auto ti = Clock::now();
+  e.calcInverseDynamics(qdd, tau);
+  r.timing.inverse_dynamics += since(ti);
+  addRow(r.inverse_dynamics, t, tau);
+}
+
+// Rigid-tendon muscle analysis of the frame just set: fills the SO frame f and
+// the muscle-analysis and wrapping-diagnostics rows.
+void muscleAnalysis(const Engine& e, const std::vector<muscles::ThelenParams>& params, const PipelineOptions& opt,
+                    double t, FrameWork& w, SOFrame& f, PipelineResult& r) {
+  const int nc = e.numCoordinates(), nm = e.numMuscles();
+  const Eigen::VectorXd& L = e.muscleLengths();
+  const Eigen::VectorXd& Ld = e.muscleLengtheningSpeeds();
+  f.time = t;
+  f.tau = w.tau;
+  f.R = e.momentArms();
+  f.f_active.resize(nm);
+  f.f_passive.resize(nm);
+  bool failed = false;
+  int d = 0;
+  for (int i = 0; i < nm; ++i) {
+    const auto kinm = muscles::calcRigidTendonKinematics(params[i], L[i], Ld[i]);
+    w.fl[i] = kinm.fiber_length;
+    w.pen[i] = kinm.pennation_angle;
+    const auto forces = muscles::calcRigidTendonForces(params[i], L[i], Ld[i], opt.physiological);
+    f.f_active[i] = forces.active_per_activation;
+    f.f_passive[i] = opt.passive ? forces.passive : 0.0;
+    const PathDiagnostics& pd = e.pathDiagnostics(i);
+    w.diag[d++] = pd.iterations;
+    w.diag[d++] = pd.path_error;
+    w.diag[d++] = pd.converged ? 1 : 0;
+    for (bool c : pd.in_contact) w.diag[d++] = c ? 1 : 0;
+    failed = failed || !pd.converged;
+    r.max_path_error = std::max(r.max_path_error, pd.path_error);
+    r.max_newton_iterations = std::max(r.max_newton_iterations, pd.iterations);
+  }
+  if (failed) r.path_failure_times.push_back(t);
+  addRow(r.length, t, L);
+  addRow(r.lengthening_speed, t, Ld);
+  addRow(r.fiber_length, t, w.fl);
+  addRow(r.pennation_angle, t, w.pen);
+  for (int j = 0; j < nc; ++j) addRow(r.moment_arms[j], t, e.momentArms().row(j).transpose());
+  addRow(r.wrapping_diagnostics, t, w.diag);
+}
+
+FrameStates analyzeFrames(Engine& e, const CoordinateTrajectories& kin, const std::vector<double>& times,
+                          const std::vector<muscles::ThelenParams>& params, const PipelineOptions& opt,
+                          SOProblem& so, PipelineResult& r) {
+  const size_t nf = times.size();
+  const int nc = e.numCoordinates(), nm = e.numMuscles();
+  FrameStates x{std::vector<Eigen::VectorXd>(nf), std::vector<Eigen::VectorXd>(nf),
+                std::vector<Eigen::VectorXd>(nf)};
+  FrameWork w{Eigen::VectorXd(nc), Eigen::VectorXd(nm), Eigen::VectorXd(nm),
+              Eigen::VectorXd(r.wrapping_diagnostics.labels.size())};
   for (size_t k = 0; k < nf; ++k) {
     const double t = times[k];
-    kin.eval(t, Q[k], QD[k], QDD[k]);
-    auto tp = Clock::now();
-    e.setFrame(t, Q[k], QD[k]);
-    r.timing.paths += since(tp);
-    auto ti = Clock::now();
-    e.calcInverseDynamics(QDD[k], tau);
-    r.timing.inverse_dynamics += since(ti);
-    addRow(r.inverse_dynamics, t, tau);
-
-    const Eigen::VectorXd& L = e.muscleLengths();
-    const Eigen::VectorXd& Ld = e.muscleLengtheningSpeeds();
-    SOFrame& f = so.frames[k];
-    f.time = t;
-    f.tau = tau;
-    f.R = e.momentArms();
-    f.f_active.resize(nm);
-    f.f_passive.resize(nm);
-    bool failed = false;
-    int d = 0;
-    for (int i = 0; i < nm; ++i) {
-      const auto kinm = muscles::calcRigidTendonKinematics(params[i], L[i], Ld[i]);
-      fl[i] = kinm.fiber_length;
-      pen[i] = kinm.pennation_angle;
-      const auto forces = muscles::calcRigidTendonForces(params[i], L[i], Ld[i], opt.physiological);
-      f.f_active[i] = forces.active_per_activation;
-      f.f_passive[i] = opt.passive ? forces.passive : 0.0;
-      const PathDiagnostics& pd = e.pathDiagnostics(i);
-      diag[d++] = pd.iterations;
-      diag[d++] = pd.path_error;
-      diag[d++] = pd.converged ? 1 : 0;
-      for (bool c : pd.in_contact) diag[d++] = c ? 1 : 0;
-      failed = failed || !pd.converged;
-      r.max_path_error = std::max(r.max_path_error, pd.path_error);
-      r.max_newton_iterations = std::max(r.max_newton_iterations, pd.iterations);
-    }
-    if (failed) r.path_failure_times.push_back(t);
-    addRow(r.length, t, L);
-    addRow(r.lengthening_speed, t, Ld);
-    addRow(r.fiber_length, t, fl);
-    addRow(r.pennation_angle, t, pen);
-    for (int j = 0; j < nc; ++j) addRow(r.moment_arms[j], t, e.momentArms().row(j).transpose());
-    addRow(r.wrapping_diagnostics, t, diag);
+    kin.eval(t, x.q[k], x.qd[k], x.qdd[k]);
+    pathsAndInverseDynamics(e, t, x.q[k], x.qd[k], x.qdd[k], w.tau, r);
+    muscleAnalysis(e, params, opt, t, w, so.frames[k], r);
   }
+  return x;
+}
 
-  // Static optimization over all frames.
+// ---------------------------------------------------------------------------
+// Static optimization over all frames
+// ---------------------------------------------------------------------------
+
+// Solves `so` (when asked and there are muscles) into the SO tables; returns the
+// muscle forces per frame (zero where SO did not run or a frame failed).
+std::vector<Eigen::VectorXd> staticOptimization(const Engine& e, const SOProblem& so,
+                                                const std::vector<Reserve>& reserves, const PipelineOptions& opt,
+                                                PipelineResult& r) {
+  const size_t nf = so.frames.size();
+  const int nm = e.numMuscles();
   std::vector<Eigen::VectorXd> muscle_force(nf, Eigen::VectorXd::Zero(nm));
-  if (opt.run_static_optimization && nm > 0) {
-    auto ts = Clock::now();
-    const SOResult res = solveStaticOptimization(so);
-    r.timing.static_optimization = since(ts);
-    r.timing.ipopt = res.ipopt_seconds;
-    r.so_ran = true;
-    std::vector<std::string> labels = muscles;
-    for (const auto& rs : reserves) labels.push_back(rs.name);
-    r.so_activation = table("Static Optimization", labels, nf, opt.lowpass_hz);
-    r.so_force = table("Static Optimization", labels, nf, opt.lowpass_hz);
-    Eigen::VectorXd act(labels.size()), frc(labels.size());
-    for (size_t k = 0; k < nf; ++k) {
-      const SOFrameResult& fr = res.frames[k];
-      if (!fr.ok) {
-        r.so_failure_times.push_back(fr.time);
-        r.so_failure_messages.push_back(fr.message);
-        continue;  // listed, never silently written
-      }
-      act << fr.activation, fr.reserve_control;
-      frc << fr.force, fr.reserve_force;
-      addRow(r.so_activation, fr.time, act);
-      addRow(r.so_force, fr.time, frc);
-      muscle_force[k] = fr.force;
+  if (!(opt.run_static_optimization && nm > 0)) return muscle_force;
+  auto ts = Clock::now();
+  const SOResult res = solveStaticOptimization(so);
+  r.timing.static_optimization = since(ts);
+  r.timing.ipopt = res.ipopt_seconds;
+  r.so_ran = true;
+  std::vector<std::string> labels = e.muscleNames();
+  for (const auto& rs : reserves) labels.push_back(rs.name);
+  r.so_activation = table("Static Optimization", labels, nf, opt.lowpass_hz);
+  r.so_force = table("Static Optimization", labels, nf, opt.lowpass_hz);
+  Eigen::VectorXd act(labels.size()), frc(labels.size());
+  for (size_t k = 0; k < nf; ++k) {
+    const SOFrameResult& fr = res.frames[k];
+    if (!fr.ok) {
+      r.so_failure_times.push_back(fr.time);
+      r.so_failure_messages.push_back(fr.message);
+      continue;  // listed, never silently written
     }
+    act << fr.activation, fr.reserve_control;
+    frc << fr.force, fr.reserve_force;
+    addRow(r.so_activation, fr.time, act);
+    addRow(r.so_force, fr.time, frc);
+    muscle_force[k] = fr.force;
   }
+  return muscle_force;
+}
 
-  // Pass 2: joint reactions with the muscle forces; the rest of the ID forces
-  // (reserves and any residual) are applied as mobility forces and reported apart.
+// ---------------------------------------------------------------------------
+// Pass 2: joint reactions
+// ---------------------------------------------------------------------------
+
+// Joint reactions with the muscle forces; the rest of the ID forces (reserves and
+// any residual, tau - R f) are applied as mobility forces and reported apart.
+void jointReactions(Engine& e, const std::vector<ResolvedReaction>& reactions, const std::vector<double>& times,
+                    const FrameStates& x, const SOProblem& so, const std::vector<Eigen::VectorXd>& muscle_force,
+                    const PipelineOptions& opt, PipelineResult& r) {
+  const size_t nf = times.size();
   auto tr = Clock::now();
   r.reactions = table("Joint Reaction Loads", reactionLabels(reactions), nf, opt.lowpass_hz);
-  Eigen::VectorXd loads, residual(nc);
+  Eigen::VectorXd loads, residual(e.numCoordinates());
   for (size_t k = 0; k < nf; ++k) {
-    e.setFrame(times[k], Q[k], QD[k], /*with_kinematics=*/false);  // R of this frame is in so.frames[k]
+    e.setFrame(times[k], x.q[k], x.qd[k], /*with_kinematics=*/false);  // R of this frame is in so.frames[k]
     e.setMuscleTensions(muscle_force[k]);
     residual = so.frames[k].tau - so.frames[k].R * muscle_force[k];
     e.setMobilityForces(residual);
@@ -206,6 +301,39 @@ PipelineResult runPipeline(const models::Model& model, const models::Storage& mo
     addRow(r.reactions, times[k], loads);
   }
   r.timing.reactions = since(tr);
+}
+
+}  // namespace
+
+PipelineResult runPipeline(const models::Model& model, const models::Storage& motion, bool in_degrees,
+                           const PipelineOptions& opt) {
+  const auto t_total = Clock::now();
+  PipelineResult r;
+  r.model_name = model.name;
+  r.lowpass_hz = opt.lowpass_hz;
+
+  // Engine set-up; requested reactions and reserves are checked before any computation.
+  Engine e(model, engineOptions(opt));
+  recordEngineSetUp(model, e, r);
+  const std::vector<ResolvedReaction> reactions = resolveReactions(e, opt.reactions);
+  // Reserves must act on model coordinates (throws SOInputError, an InputError, naming them).
+  const std::vector<Reserve> reserves = resolveReserves(opt.reserves, e.coordinateNames(), false);
+
+  // Kinematics (throws KinematicsError naming the motion file and column).
+  auto t0 = Clock::now();
+  const CoordinateTrajectories kin = trajectories(e, motion, in_degrees, opt);
+  const std::vector<double> times = frameTimes(kin, motion, opt);
+  const size_t nf = times.size();
+  r.frames = static_cast<int>(nf);
+  r.timing.kinematics = since(t0);
+
+  addOutputTables(e, nf, opt.lowpass_hz, r);
+  const std::vector<muscles::ThelenParams> params = thelenParams(model);
+  SOProblem so = soProblem(model, e, reserves, opt, nf);
+
+  const FrameStates x = analyzeFrames(e, kin, times, params, opt, so, r);   // pass 1
+  const std::vector<Eigen::VectorXd> muscle_force = staticOptimization(e, so, reserves, opt, r);
+  jointReactions(e, reactions, times, x, so, muscle_force, opt, r);        // pass 2
   r.timing.total = since(t_total);
   return r;
 }
