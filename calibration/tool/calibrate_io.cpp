@@ -55,6 +55,25 @@ TargetSet readTargets(const models::Model& model, const std::string& motion_file
   return t;
 }
 
+std::unique_ptr<TargetSet> readValidationTargets(const models::Model& model, const std::vector<std::string>& validate) {
+  if (validate.empty()) return nullptr;
+  return std::make_unique<TargetSet>(
+      readTargets(model, validate[0], std::vector<std::string>(validate.begin() + 1, validate.end())));
+}
+
+std::vector<std::string> muscleNames(const models::Model& model, const std::string& arg) {
+  if (arg != "all") return split(arg, ',');
+  std::vector<std::string> muscles;
+  for (const auto& m : model.muscles) muscles.push_back(m.name);
+  return muscles;
+}
+
+std::string muscleTableHeader() {
+  return "| muscle | dim(p) | N x m | starts | stage | J/(N m) [mm^2] | wall [s] | validation mean |e| per moment arm "
+         "[mm] |\n"
+         "|---|---|---|---|---|---|---|---|\n";
+}
+
 TargetSet makeTargets(const models::Model& model, int n, std::uint64_t seed, int* rejected) {
   engine::Engine e(model);
   const auto& names = e.coordinateNames();

@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <ostream>
 #include <set>
 #include <string>
@@ -33,6 +34,16 @@ struct TargetSet {
 /// differ from the motion's or the coordinate is unknown.
 TargetSet readTargets(const models::Model& model, const std::string& motion_file,
                       const std::vector<std::string>& arm_files);
+
+/// --validate: readTargets of the motion validate[0] and the moment-arm files
+/// after it; null when `validate` is empty.
+std::unique_ptr<TargetSet> readValidationTargets(const models::Model& model, const std::vector<std::string>& validate);
+
+/// --muscle: every muscle of the model for "all", else the comma list.
+std::vector<std::string> muscleNames(const models::Model& model, const std::string& arg);
+
+/// Header and separator rows of summary.md's per-muscle table (both methods).
+std::string muscleTableHeader();
 
 /// --make-targets: `n` configurations uniform over the coordinate ranges (seeded),
 /// engine moment arms of the original model; configurations where any path fails

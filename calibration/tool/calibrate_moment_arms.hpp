@@ -1,6 +1,6 @@
 // OUT/moment_arms.csv of `sinew calibrate`: the per-configuration moment arms
 // behind the Eq. (17) validation numbers, for the report page's "moment arm vs
-// joint angle" charts (apps/calibrate_report.hpp) and for other tools.
+// joint angle" charts (sinew/report/calibration_report.hpp) and for other tools.
 #pragma once
 
 #include <sinew/calibration/osim_output.hpp>

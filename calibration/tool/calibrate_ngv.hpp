@@ -1,5 +1,5 @@
 // `sinew calibrate --method ngv`: calibrates the true NGV path of each muscle
-// (points, wrap-object poses and sizes; calibration/ngv_fit.hpp), writes the
+// (points, wrap-object poses and sizes; sinew/calibration/ngv_fit.hpp), writes the
 // calibrated .osim (one wrap object per muscle, pinned to its segment), reloads it
 // in the engine and reports validation errors in the same OUT/ layout and
 // calibration.json schema as the obstacle-set method (plus "method": "ngv").
