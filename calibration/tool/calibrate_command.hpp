@@ -27,7 +27,7 @@ struct CalibrateCommandOptions {
   std::string algorithm = "dogleg", gradient = "analytic";
   std::uint64_t seed = 1;
   // Default unwrap (not Chen2025's push): the written .osim must be one OpenSim
-  // and the engine reproduce (docs/measurements/calibration.md, fifth pass).
+  // and the engine reproduce (docs/calibration.md, "Anchors inside cylinders").
   std::string inside_anchors = "unwrap";         ///< push|unwrap|keep-out
   double clearance_mm = 1.0, clearance_weight = 10.0;  ///< keep-out residual w max(0, R + c - rho)
   std::string idle_obstacles = "drop";           ///< drop|keep (original structure)
