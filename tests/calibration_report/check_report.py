@@ -22,7 +22,7 @@ import shutil
 import subprocess
 import sys
 
-FLAG_MM = 1.0  # apps/calibrate_report.hpp kReportFlagMm
+FLAG_MM = 1.0  # report/include/sinew/report/calibration_report.hpp kReportFlagMm
 
 
 def fail(msg):
