@@ -6,3 +6,4 @@ sinew_add_test(NAME wrapping_scene_json_test SOURCES wrap_scene_test.cpp LIBS si
 sinew_add_test(NAME wrapping_solver_exception_test SOURCES solver_exception_test.cpp LIBS sinew_wrapping)
 sinew_add_test(NAME wrapping_convex_release_test SOURCES convex_release_test.cpp LIBS sinew_wrapping)
 sinew_add_test(NAME wrapping_opensim_cylinder_test SOURCES opensim_cylinder_test.cpp LIBS sinew_wrapping)
+sinew_add_test(NAME wrapping_degenerate_start_test SOURCES degenerate_start_test.cpp LIBS sinew_wrapping)

@@ -80,7 +80,8 @@ Workspace& prepareWorkspace(WarmStart& warm, std::size_t n) {
 // Returns whether warm held a previous path of this problem (kept in ws as the
 // fallback on failure and reprojected onto the current surfaces); otherwise warm
 // is replaced by a cold start.
-bool initialGuess(const PathProblem& pb, WarmStart& warm, Workspace& ws, const Tolerances& tol) {
+bool initialGuess(const PathProblem& pb, WarmStart& warm, Workspace& ws, const Tolerances& tol,
+                  std::string& note) {
   const std::size_t n = pb.obstacles.size();
   const bool cold = !(warm.valid && warm.geodesics.size() == n && warm.in_contact.size() == n);
   const bool had_previous = !cold;
@@ -89,7 +90,7 @@ bool initialGuess(const PathProblem& pb, WarmStart& warm, Workspace& ws, const T
     ws.saved_in_contact = warm.in_contact;
     reprojectWarmStart(pb, warm, 1e3 * tol.len);
   } else {
-    coldStart(pb, warm, tol.len);
+    note = coldStart(pb, warm, tol.len);
   }
   return had_previous;
 }
@@ -119,7 +120,7 @@ RoundVerdict judgeNewtonRound(SolveState& st, const detail::NewtonOutcome& nout,
     for (const auto& o : pb.obstacles) any_hint = any_hint || o.hint_G.has_value();
     if (used_hints && any_hint) {
       appendMessage(st.msg, "no convergence from the hinted start: restarted without hints");
-      coldStart(pb, st.warm, st.tol.len, false);
+      appendMessage(st.msg, coldStart(pb, st.warm, st.tol.len, false));
       st.restarts = 2;
       return RoundVerdict::Rerun;
     }
@@ -132,7 +133,7 @@ RoundVerdict judgeNewtonRound(SolveState& st, const detail::NewtonOutcome& nout,
     // start again from the straight line and the hints instead.
     appendMessage(st.msg, "warm start did not converge in " + std::to_string(cap) +
                               " iterations: restarted from the straight line with hints");
-    coldStart(pb, st.warm, st.tol.len, true);
+    appendMessage(st.msg, coldStart(pb, st.warm, st.tol.len, true));
     st.restarts = 1;
     st.cold = st.recovering = true;
     return RoundVerdict::Rerun;
@@ -218,8 +219,7 @@ bool releaseNotPressing(SolveState& st) {
 // neither kn nor Jacobi rejects it; if AB clears a convex obstacle, AB itself is
 // the shortest path around it (OpenSim does not wrap an unconstrained cylinder
 // the line misses either). It released no correct wrap in 20466 random cold-solved
-// paths over two cylinders or two spheres (docs/measurements/wrapping_solver.md,
-// 2026-12-13).
+// paths over two cylinders or two spheres (docs/measurements/wrapping_solver.md).
 // Exempt: a hinted or forced obstacle (the user's wrap side), a non-convex one,
 // and a contact winding at least one full turn (normal turn l |dN/ds| >= 2 pi,
 // |dN/ds| = sqrt(kn^2 + tau^2), Scholz2015 Eq. 23, averaged over P and Q; e.g. a
@@ -306,12 +306,12 @@ bool repairContact(SolveState& st, int bad, const std::string& why) {
     changed = true;
   } else if (st.restarts == 0 && !st.cold) {
     appendMessage(st.msg, why + " at " + who + ": restarted from the straight line with hints");
-    coldStart(pb, warm, st.tol.len, true);
+    appendMessage(st.msg, coldStart(pb, warm, st.tol.len, true));
     st.restarts = 1;
     st.cold = changed = true;
   } else if (st.restarts <= 1) {
     appendMessage(st.msg, why + " at " + who + ": restarted from the straight line without hints");
-    coldStart(pb, warm, st.tol.len, false);
+    appendMessage(st.msg, coldStart(pb, warm, st.tol.len, false));
     st.restarts = 2;
     st.cold = changed = true;
   } else {
@@ -401,8 +401,8 @@ PathSolution solvePathUnguarded(const PathProblem& pb, WarmStart& warm, const So
   const std::size_t n = pb.obstacles.size();
   Workspace& ws = prepareWorkspace(warm, n);                     // phase 1
   const Tolerances tol = contactTolerances(pb);
-  const bool had_previous = initialGuess(pb, warm, ws, tol);     // phase 2
   PathSolution sol;
+  const bool had_previous = initialGuess(pb, warm, ws, tol, sol.message);  // phase 2
   SolveState st{pb, opt, warm, ws, sol.message, tol, !had_previous, 0, 0, std::vector<char>(n, 0), false};
   const detail::NewtonOutcome nout = solveContactRounds(st, sol.iterations);  // phase 3
   sol.status = statusOf(nout);                                   // phase 4

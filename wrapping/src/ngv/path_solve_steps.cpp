@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 namespace sinew::wrapping::detail {
@@ -78,21 +79,109 @@ void storeActive(WarmStart& warm, const Workspace& ws) {
 }
 
 
+namespace {
+
+// The rule for a cold start with no preferred side (docs/wrapping_surfaces.md,
+// "Cold starts with no preferred side"). The contact of a penetrated obstacle
+// starts at the surface point nearest c, the point of the line O -> I deepest
+// inside it, i.e. on the side the line passes. When c lies on (within 1e-6 of the
+// penetration depth of) the set where that nearest point is not unique -- a
+// cylinder's axis, a sphere's or ellipsoid's centre, a torus's core circle -- the
+// side is undefined (the projection falls back to an arbitrary point, e.g. one on
+// the line itself, from which Newton cannot start). Detected by probing: c moved
+// by +-eta along either of two perpendiculars w1, w2 of the line projects to
+// surface points whose normals point apart (dot < 0). Then the side is fixed by:
+//   w1 = normalize(e_k x u), e_k the S-frame axis least aligned with the line
+//        direction u (lowest index on ties), w2 = u x w1;
+//   among the 16 directions e_j = cos(j pi/8) w1 + sin(j pi/8) w2 (j = 0..15),
+//   the one along which the surface is nearest to c (ray distance; ties within
+//   1e-6 relative go to the lowest j), i.e. the side needing the least push;
+//   the contact is anchored at that surface point.
+// Non-degenerate starts only run the probe: their anchor (and result) is unchanged.
+constexpr int kSideDirections = 16;
+
+double rayDistance(const Surface& s, const Eigen::Vector3d& c, const Eigen::Vector3d& e, double depth) {
+  double lo = 0, hi = depth;
+  int k = 0;
+  while (!(s.signedDistance(c + hi * e) > 0)) {
+    lo = hi;
+    hi *= 2;
+    if (++k > 40) return std::numeric_limits<double>::infinity();
+  }
+  for (int it = 0; it < 80 && hi - lo > 1e-15 * hi; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (s.signedDistance(c + mid * e) > 0 ? hi : lo) = mid;
+  }
+  return hi;
+}
+
+// If c (deepest point of O -> I in obstacle o, depth -d > 0) has no preferred
+// side, returns true with anchor_G on the side chosen by the rule above and a
+// description of the choice in `why`.
+bool noPreferredSide(const Obstacle& o, const Eigen::Vector3d& O_G, const Eigen::Vector3d& I_G,
+                     const Eigen::Vector3d& c_G, double d, Eigen::Vector3d& anchor_G, std::string& why) {
+  const Surface& S = *o.surface;
+  const Eigen::Isometry3d X_SG = o.X_GS.inverse();
+  const Eigen::Vector3d c = X_SG * c_G;
+  const Eigen::Vector3d line = X_SG.linear() * (I_G - O_G);
+  if (!(line.norm() > 0) || !(d < 0)) return false;
+  const Eigen::Vector3d u = line.normalized();
+  int k = 0;
+  for (int j = 1; j < 3; ++j)
+    if (std::abs(u[j]) < std::abs(u[k])) k = j;
+  const Eigen::Vector3d w1 = Eigen::Vector3d::Unit(k).cross(u).normalized();
+  const Eigen::Vector3d w2 = u.cross(w1);
+  const double depth = -d, eta = 1e-6 * depth;
+  bool degenerate = false;
+  for (const Eigen::Vector3d& w : {w1, w2}) {
+    const Eigen::Vector3d np = S.normal(S.projectToSurface(c + eta * w));
+    const Eigen::Vector3d nm = S.normal(S.projectToSurface(c - eta * w));
+    if (!np.allFinite() || !nm.allFinite() || np.dot(nm) < 0) degenerate = true;
+  }
+  if (!degenerate) return false;
+  int best = -1;
+  double tbest = std::numeric_limits<double>::infinity();
+  Eigen::Vector3d ebest = w1;
+  for (int j = 0; j < kSideDirections; ++j) {
+    const double a = 2 * M_PI * j / kSideDirections;
+    const Eigen::Vector3d e = std::cos(a) * w1 + std::sin(a) * w2;
+    const double t = rayDistance(S, c, e, depth);
+    if (best < 0 || t < tbest * (1 - 1e-6)) {
+      best = j;
+      tbest = t;
+      ebest = e;
+    }
+  }
+  if (!std::isfinite(tbest)) return false;
+  anchor_G = o.X_GS * (c + tbest * ebest);
+  why = "direction " + std::to_string(best) + "/" + std::to_string(kSideDirections) +
+        " about the line from its first perpendicular, surface at " + std::to_string(tbest) + " m";
+  return true;
+}
+
+}  // namespace
+
 // Cold start from the straight line O -> I: every obstacle the line penetrates is
 // in contact, centred at its hint (fixes the wrap side) or else at the point of the
-// line deepest inside it (the side the straight line passes). A forced obstacle the
-// line misses starts in contact at forcedAnchor.
-void coldStart(const PathProblem& pb, WarmStart& warm, double tol, bool use_hints) {
+// line deepest inside it (the side the straight line passes; if that side is
+// undefined, the side of the nearest surface point in the plane perpendicular to
+// the line, see noPreferredSide). A forced obstacle the line misses starts in
+// contact at forcedAnchor. Returns a note naming each obstacle whose side the
+// no-preferred-side rule decided (empty otherwise).
+std::string coldStart(const PathProblem& pb, WarmStart& warm, double tol, bool use_hints) {
   const std::size_t n = pb.obstacles.size();
   warm.geodesics.assign(n, GeodesicParams{});
   warm.in_contact.assign(n, false);
   std::vector<Eigen::Vector3d> anchor(n);
+  std::string note;
   for (std::size_t i = 0; i < n; ++i) {
     double d = 0;
     const Eigen::Vector3d c = detail::deepestPoint(pb.obstacles[i], pb.origin_G, pb.insertion_G, d);
+    bool sided = false;  // a hint chose the side
     if (pb.obstacles[i].forced && (use_hints || !(d < -tol))) {
       warm.in_contact[i] = true;
       anchor[i] = use_hints ? forcedAnchor(pb.obstacles[i], c) : c;
+      sided = use_hints && pb.obstacles[i].hint_G.has_value();
     } else if (d < -tol) {
       warm.in_contact[i] = true;
       anchor[i] = c;
@@ -106,9 +195,18 @@ void coldStart(const PathProblem& pb, WarmStart& warm, double tol, bool use_hint
         const Eigen::Vector3d h_S = o.X_GS.inverse() * *o.hint_G;
         Eigen::Vector3d v = o.X_GS.linear() * o.surface->normal(o.surface->projectToSurface(h_S));
         v -= v.dot(u) * u;
-        if (v.norm() > 1e-9) anchor[i] = c + (-d) * v.normalized();
+        if (v.norm() > 1e-9) {
+          anchor[i] = c + (-d) * v.normalized();
+          sided = true;
+        }
       }
     }
+    std::string why;
+    if (warm.in_contact[i] && !sided && d < -tol &&
+        noPreferredSide(pb.obstacles[i], pb.origin_G, pb.insertion_G, c, d, anchor[i], why))
+      appendMessage(note, "cold start: the straight line has no preferred side at " + obstacleLabel(pb, i) +
+                              " (its deepest point is on the axis/centre); side chosen by the "
+                              "nearest-perpendicular rule: " + why);
   }
   Eigen::Vector3d A = pb.origin_G;
   for (std::size_t i = 0; i < n; ++i) {
@@ -123,6 +221,7 @@ void coldStart(const PathProblem& pb, WarmStart& warm, double tol, bool use_hint
     A = anchor[i];
   }
   warm.valid = true;
+  return note;
 }
 
 
@@ -211,6 +310,7 @@ bool jacobiPositive(const PathProblem& pb, const Workspace& ws, int& bad) {
 }
 
 void appendMessage(std::string& msg, const std::string& s) {
+  if (s.empty()) return;
   if (!msg.empty()) msg += "; ";
   msg += s;
 }

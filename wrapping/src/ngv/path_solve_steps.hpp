@@ -26,13 +26,14 @@ void loadActive(const WarmStart& warm, Workspace& ws);
 void storeActive(WarmStart& warm, const Workspace& ws);
 /// Puts a warm start kept from another surface back onto the current one.
 void reprojectWarmStart(const PathProblem& pb, WarmStart& warm, double tol);
-/// Cold start from the straight line origin -> insertion (hints fix the side).
-void coldStart(const PathProblem& pb, WarmStart& warm, double tol, bool use_hints = true);
+/// Cold start from the straight line origin -> insertion (hints fix the side; a
+/// start with no preferred side is decided by a fixed rule, named in the returned note).
+std::string coldStart(const PathProblem& pb, WarmStart& warm, double tol, bool use_hints = true);
 /// Geometric outputs (points, length Eq. 74, rate Eq. 81) from the workspace.
 void writeOutputs(const PathProblem& pb, const Workspace& ws, PathSolution& sol);
 /// False (and `bad` = the contact) if a contact's Jacobi field has a conjugate point.
 bool jacobiPositive(const PathProblem& pb, const Workspace& ws, int& bad);
-/// Appends "; s" (or s) to a message.
+/// Appends "; s" (or s) to a message; nothing for an empty s.
 void appendMessage(std::string& msg, const std::string& s);
 
 }  // namespace sinew::wrapping::detail
