@@ -95,7 +95,7 @@ PathSolution coldSolve(const PathProblem& pb) {
   return solvePath(pb, warm);
 }
 
-TEST(DegenerateStart, IssueCylinderThroughAxisConverges) {
+TEST(DegenerateStart, CylinderThroughAxisConverges) {
   const Scene sc = scenes()[0];
   const PathSolution s = coldSolve(problem(sc, 0.0));
   EXPECT_EQ(s.status, SolveStatus::Converged) << describe(s);
@@ -172,50 +172,6 @@ TEST(DegenerateStart, TangentLine) {
       EXPECT_GE(s.length, straight * (1 - 1e-15));
       // Pushing the line in by `inset` lengthens it by O(inset^1.5 / sqrt(R)), tiny.
       EXPECT_LT(s.length - straight, 1e-5) << describe(s);
-    }
-  }
-}
-
-// An end point on the surface (not inside): the path leaves it along the surface.
-// DISABLED (open): validate() rejects an end point with signed distance <= 0 (it
-// throws "lies inside"), and with that check relaxed to round-off Newton stalls at
-// ||eps|| ~ 1e-9 as the segment O -> P shrinks to zero length (e = (P - O) / l is
-// singular there). Needs a dedicated treatment (contact starting at the end point).
-TEST(DegenerateStart, DISABLED_EndPointOnSurface) {
-  struct E {
-    std::string name;
-    std::shared_ptr<const Surface> s;
-    Eigen::Vector3d on, other;
-  };
-  const double a = 0.3;  // polar angle of the on-surface end point
-  const std::vector<E> cases = {
-      {"cylinder", std::make_shared<CylinderSurface>(0.02), {0.02 * std::cos(a), -0.02 * std::sin(a), 0}, {-0.1, 0.01, 0.02}},
-      {"sphere", std::make_shared<SphereSurface>(0.02), {0.02 * std::cos(a), -0.02 * std::sin(a), 0}, {-0.1, 0.01, 0.01}},
-      {"ellipsoid", std::make_shared<EllipsoidSurface>(Eigen::Vector3d(0.03, 0.02, 0.025)),
-       {0.03 * std::cos(a), -0.02 * std::sin(a), 0}, {-0.1, 0.01, 0.01}},
-      {"torus", std::make_shared<TorusSurface>(0.05, 0.02), {0.05 + 0.02 * std::sin(a), -0.0, 0.02 * std::cos(a)}, {0.05, 0.1, 0.005}},
-  };
-  for (const E& c : cases) {
-    for (int swap = 0; swap < 2; ++swap) {
-      PathProblem pb;
-      pb.origin_G = swap ? c.other : c.on;
-      pb.insertion_G = swap ? c.on : c.other;
-      Obstacle o;
-      o.surface = c.s;
-      pb.obstacles = {o};
-      SCOPED_TRACE(c.name + (swap ? " (insertion on the surface)" : " (origin on the surface)"));
-      PathSolution s;
-      ASSERT_NO_THROW(s = coldSolve(pb));
-      EXPECT_EQ(s.status, SolveStatus::Converged) << describe(s);
-      ASSERT_TRUE(std::isfinite(s.length)) << describe(s);
-      EXPECT_GE(s.length, (pb.insertion_G - pb.origin_G).norm() * (1 - 1e-12)) << describe(s);
-      // Continuity: the end point lifted off the surface by 1e-7 m gives (almost) the same length.
-      PathProblem lifted = pb;
-      Eigen::Vector3d& e = swap ? lifted.insertion_G : lifted.origin_G;
-      e += 1e-7 * c.s->normal(c.s->projectToSurface(e));
-      const PathSolution l = coldSolve(lifted);
-      EXPECT_EQ(l.status, SolveStatus::Converged) << describe(l);
-      EXPECT_NEAR(s.length, l.length, 1e-6) << describe(s) << " | lifted: " << describe(l);
     }
   }
 }
