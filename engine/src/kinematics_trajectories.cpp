@@ -33,6 +33,51 @@ size_t findIndex(const std::vector<double>& times, double t) {
   return i == 0 ? 0 : i - 1;
 }
 
+// Whether `label` is the state path of coordinate `coord`'s `leaf` (value or
+// speed): /jointset/<joint>/<coord>/<leaf> or any shorter tail of it
+// (<joint>/<coord>/<leaf>, <coord>/<leaf>) — the forms OpenSim's
+// TableUtilities::findStateLabelIndex accepts for 4.0 and its betas.
+bool isStatePathOf(const std::string& label, const std::string& coord, const std::string& leaf) {
+  const std::string tail = coord + "/" + leaf;
+  if (label == tail) return true;
+  return label.size() > tail.size() + 1 && label.compare(label.size() - tail.size(), tail.size(), tail) == 0 &&
+         label[label.size() - tail.size() - 1] == '/';
+}
+
+// Column of coordinate `coord`: for "value", the plain name first (as OpenSim's
+// SimbodyEngine::formCompleteStorages), else its state path; for "speed", the
+// state path only. -1 if absent; throws if two state-path columns match.
+int coordinateColumn(const models::Storage& s, const std::string& source, const std::string& coord,
+                     const std::string& leaf) {
+  if (leaf == "value")
+    if (const int c = s.columnIndex(coord); c >= 0) return c;
+  int found = -1;
+  for (size_t c = 0; c < s.labels.size(); ++c) {
+    if (!isStatePathOf(s.labels[c], coord, leaf)) continue;
+    if (found >= 0) {
+      std::ostringstream msg;
+      msg << source << ": columns '" << s.labels[static_cast<size_t>(found)] << "' and '" << s.labels[c]
+          << "' are both the " << leaf << " of coordinate '" << coord << "'";
+      throw KinematicsError(msg.str());
+    }
+    found = static_cast<int>(c);
+  }
+  return found;
+}
+
+std::vector<double> columnValues(const models::Storage& s, const std::string& source, size_t c) {
+  std::vector<double> col(s.time.size());
+  for (size_t r = 0; r < s.time.size(); ++r) {
+    if (c >= s.data[r].size()) {
+      std::ostringstream msg;
+      msg << source << ": row " << r + 1 << " has no value for column '" << s.labels[c] << "'";
+      throw KinematicsError(msg.str());
+    }
+    col[r] = s.data[r][c];
+  }
+  return col;
+}
+
 }  // namespace
 
 CoordinateTrajectories::CoordinateTrajectories(const models::Storage& motion,
@@ -67,30 +112,35 @@ CoordinateTrajectories::CoordinateTrajectories(const models::Storage& motion,
   start_time_ = motion.time.front();
   end_time_ = motion.time.back();
 
-  // Columns by name
+  // Columns by name: `<coord>` or its state path /jointset/<joint>/<coord>/value;
+  // speeds from /jointset/<joint>/<coord>/speed when present (a states file) and
+  // nothing is filtered — OpenSim's AnalyzeTool with a states_file. With a
+  // low-pass filter the coordinates are filtered and differentiated, speed
+  // columns unused (OpenSim's coordinates_file: the filter "does not apply to
+  // states_file or speeds_file", and formCompleteStorages differentiates q).
+  const bool take_speeds = options.use_speed_columns && !lowpass_hz_;
   std::vector<std::vector<double>> cols;
-  for (const std::string& name : coordinates) {
-    auto it = std::find(motion.labels.begin(), motion.labels.end(), name);
-    if (it == motion.labels.end()) {
+  std::vector<std::optional<std::vector<double>>> speeds(coordinates.size());
+  for (size_t i = 0; i < coordinates.size(); ++i) {
+    const std::string& name = coordinates[i];
+    const int c = coordinateColumn(motion, source_, name, "value");
+    if (c < 0) {
       std::ostringstream msg;
-      msg << source_ << ": no column '" << name << "' for coordinate '" << name
-          << "' (columns:";
-      for (const auto& l : motion.labels) msg << " " << l;
+      msg << source_ << ": no column for coordinate '" << name << "' (expected '" << name
+          << "' or '/jointset/<joint>/" << name << "/value'; columns:";
+      constexpr size_t kShown = 12;
+      for (size_t l = 0; l < motion.labels.size() && l < kShown; ++l) msg << " " << motion.labels[l];
+      if (motion.labels.size() > kShown) msg << " ... (" << motion.labels.size() << " in all)";
       msg << ")";
       throw KinematicsError(msg.str());
     }
-    const size_t c = static_cast<size_t>(it - motion.labels.begin());
-    std::vector<double> col(n);
-    for (size_t r = 0; r < n; ++r) {
-      if (c >= motion.data[r].size()) {
-        std::ostringstream msg;
-        msg << source_ << ": row " << r + 1 << " has no value for column '" << name << "'";
-        throw KinematicsError(msg.str());
-      }
-      col[r] = motion.data[r][c];
-    }
-    cols.push_back(std::move(col));
+    cols.push_back(columnValues(motion, source_, static_cast<size_t>(c)));
+    if (take_speeds)
+      if (const int u = coordinateColumn(motion, source_, name, "speed"); u >= 0)
+        speeds[i] = columnValues(motion, source_, static_cast<size_t>(u));
   }
+  speed_from_motion_.resize(coordinates.size());
+  for (size_t i = 0; i < coordinates.size(); ++i) speed_from_motion_[i] = speeds[i].has_value();
   times_ = motion.time;
 
   if (lowpass_hz_) {
@@ -124,11 +174,14 @@ CoordinateTrajectories::CoordinateTrajectories(const models::Storage& motion,
     for (auto& c : cols) c = lowpassButterworth3(c, dt, *lowpass_hz_);
   }
 
-  // 4. degrees → radians for rotational coordinates
+  // 4. degrees → radians for rotational coordinates (and their speeds)
   if (in_degrees)
     for (size_t i = 0; i < cols.size(); ++i)
-      if (rotational[i])
+      if (rotational[i]) {
         for (double& v : cols[i]) v *= kDegToRad;
+        if (speeds[i])
+          for (double& v : *speeds[i]) v *= kDegToRad;
+      }
 
   // 5. interpolating quintic spline per coordinate
   values_ = std::move(cols);
@@ -136,13 +189,23 @@ CoordinateTrajectories::CoordinateTrajectories(const models::Storage& motion,
   for (size_t i = 0; i < values_.size(); ++i)
     splines_.emplace_back(times_, values_[i], source_ + " column '" + names_[i] + "'");
 
-  // speeds at the samples, splined again (OpenSim SO's states spline set)
+  // speeds at the samples, splined again (OpenSim SO's states spline set):
+  // the motion's own speed column where it has one (AnalyzeTool with a states
+  // file), else q̇ of the coordinate spline.
   speed_splines_.reserve(values_.size());
   for (size_t i = 0; i < values_.size(); ++i) {
     std::vector<double> u(times_.size());
-    for (size_t k = 0; k < times_.size(); ++k) u[k] = splines_[i].eval(times_[k], 1);
+    if (speeds[i]) {
+      u = std::move(*speeds[i]);
+    } else {
+      for (size_t k = 0; k < times_.size(); ++k) u[k] = splines_[i].eval(times_[k], 1);
+    }
     speed_splines_.emplace_back(times_, u, source_ + " speed of '" + names_[i] + "'");
   }
+}
+
+bool CoordinateTrajectories::speedFromMotion(int i) const {
+  return speed_from_motion_.at(static_cast<size_t>(i));
 }
 
 int CoordinateTrajectories::size() const { return static_cast<int>(names_.size()); }
@@ -201,8 +264,15 @@ void CoordinateTrajectories::eval(double t, Eigen::VectorXd& q, Eigen::VectorXd&
   for (int i = 0; i < nc; ++i) {
     const QuinticSpline& s = splines_[static_cast<size_t>(i)];
     q[i] = s.eval(t, 0);
-    qd[i] = s.eval(t, 1);
-    qdd[i] = s.eval(t, 2);
+    if (speed_from_motion_[static_cast<size_t>(i)]) {
+      // the motion's speeds are the speeds; their derivative the accelerations
+      const QuinticSpline& su = speed_splines_[static_cast<size_t>(i)];
+      qd[i] = su.eval(t, 0);
+      qdd[i] = su.eval(t, 1);
+    } else {
+      qd[i] = s.eval(t, 1);
+      qdd[i] = s.eval(t, 2);
+    }
   }
 }
 

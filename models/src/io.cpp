@@ -82,6 +82,13 @@ Motion motionFromStorage(Storage table, const std::string& path, std::optional<b
     m.notice = path + " has no inDegrees header; reading angles as " +
                (m.in_degrees ? "degrees (.mot)" : "radians (.sto)") + " (override with --in-degrees yes|no)";
   }
+  // The reader's notices (e.g. an OpenSim 4 table whose nColumns disagrees
+  // with its label row) come first, then the degrees one; one line for all.
+  if (!table.notices.empty()) {
+    std::string all;
+    for (const auto& n : table.notices) all += (all.empty() ? "" : "; ") + n;
+    m.notice = m.notice ? all + "; " + *m.notice : all;
+  }
   m.table = std::move(table);
   return m;
 }

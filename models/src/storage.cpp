@@ -10,6 +10,16 @@
 // lines (no name line); those are read too. After `endheader` comes one label
 // row beginning with `time`, then numeric rows; cells are tab or space
 // separated. nColumns counts the time column.
+//
+// OpenSim 4 table files (`version=` 2 or more; STOFileAdapter writes
+// version=3, DataType=double, OpenSimVersion=...) are read as OpenSim reads
+// them: Storage(file) hands such files to the STOFileAdapter, which keeps
+// nRows/nColumns as plain metadata and lets the label row and the data rows
+// decide the table's shape (every data row must still have one value per
+// label). So for those files a disagreeing nRows/nColumns is not an error but
+// one notice (Storage::notices). Older files (no version, or version=1) are
+// read by OpenSim's legacy reader, which reads exactly nRows x nColumns
+// numbers; there a disagreement is still an error (truncated file).
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -114,6 +124,24 @@ class Reader {
     return n;
   }
 
+  struct DeclaredCount {
+    size_t line = 0;
+    std::string key, value;  // key empty: not in the header
+  };
+
+  // nRows/nColumns: -1 if absent. A malformed count is an error in older files;
+  // OpenSim 4 table files keep it as text that nothing reads, so it is ignored.
+  long parseDeclaredCount(const DeclaredCount& d) const {
+    if (d.key.empty()) return -1;
+    if (version_ >= 2) {
+      char* endp = nullptr;
+      errno = 0;
+      const long n = std::strtol(d.value.c_str(), &endp, 10);
+      return (d.value.empty() || *endp != '\0' || errno != 0 || n < 0) ? -1 : n;
+    }
+    return parseCount(d.line, d.key, d.value);
+  }
+
   // Returns the index of the `endheader` line.
   size_t readHeader(Storage& s) {
     size_t i = 0;
@@ -122,7 +150,11 @@ class Reader {
     bool first = true;
     for (; i < lines_.size(); ++i) {
       const std::string line = trim(lines_[i]);
-      if (lower(line) == "endheader") return i;
+      if (lower(line) == "endheader") {
+        n_rows_ = parseDeclaredCount(n_rows_text_);
+        n_columns_ = parseDeclaredCount(n_columns_text_);
+        return i;
+      }
       if (line.empty()) continue;
       if (lower(line).rfind("time\t", 0) == 0) {
         fail(i, "found what looks like the column label row before 'endheader' (expected the header to end with a line 'endheader')");
@@ -144,9 +176,9 @@ class Reader {
   void readKeyValue(Storage& s, size_t i, const std::string& key, const std::string& value) {
     const std::string k = lower(key);
     if (k == "nrows") {
-      n_rows_ = parseCount(i, key, value);
+      n_rows_text_ = {i, key, value};  // parsed at endheader, once the version is known
     } else if (k == "ncolumns") {
-      n_columns_ = parseCount(i, key, value);
+      n_columns_text_ = {i, key, value};
     } else if (k == "indegrees") {
       const std::string v = lower(value);
       if (v == "yes" || v == "true") {
@@ -157,7 +189,14 @@ class Reader {
         fail(i, "header 'inDegrees': expected yes or no, got '" + value + "'");
       }
     } else if (k == "version") {
-      // Written by writeStorage itself; nothing to keep.
+      // Written by writeStorage itself; not kept. It decides the dialect
+      // (OpenSim: version <= 1 legacy Storage reader, else STOFileAdapter).
+      char* endp = nullptr;
+      const long v = std::strtol(value.c_str(), &endp, 10);
+      if (!value.empty() && *endp == '\0') version_ = v;
+    } else if (k == "datatype" && lower(value) != "double") {
+      fail(i, "header 'DataType=" + value + "': only tables of numbers (DataType=double) are read, not " + value +
+                  " tables");
     } else {
       s.header.emplace_back(key, value);
     }
@@ -200,8 +239,9 @@ class Reader {
     }
     s.labels.assign(labels.begin() + 1, labels.end());
     const size_t ncol = labels.size();
+    const bool table_file = version_ >= 2;  // OpenSim 4 table file: counts are not checked
     for (long declared : {n_columns_, simm_columns_}) {
-      if (declared >= 0 && static_cast<size_t>(declared) != ncol) {
+      if (!table_file && declared >= 0 && static_cast<size_t>(declared) != ncol) {
         fail(label_line, "header declares " + std::to_string(declared) + " columns (including time), label row has " +
                              std::to_string(ncol));
       }
@@ -229,12 +269,35 @@ class Reader {
       }
       s.data.push_back(std::move(row));
     }
+    if (table_file) {
+      noteCountMismatch(s, ncol);
+      return;
+    }
     for (long declared : {n_rows_, simm_rows_}) {
       if (declared >= 0 && static_cast<size_t>(declared) != s.time.size()) {
         failFile("header declares " + std::to_string(declared) + " rows, file has " + std::to_string(s.time.size()) +
                  " data rows (truncated file?)");
       }
     }
+  }
+
+  // OpenSim 4 table file whose nColumns/nRows disagree with the labels/rows:
+  // one notice naming the file and both counts of each disagreement.
+  void noteCountMismatch(Storage& s, size_t ncol) const {
+    std::vector<std::string> parts;
+    if (n_columns_ >= 0 && static_cast<size_t>(n_columns_) != ncol) {
+      parts.push_back("nColumns=" + std::to_string(n_columns_) + " but the label row has " + std::to_string(ncol) +
+                      " columns (including time)");
+    }
+    if (n_rows_ >= 0 && static_cast<size_t>(n_rows_) != s.time.size()) {
+      parts.push_back("nRows=" + std::to_string(n_rows_) + " but the file has " + std::to_string(s.time.size()) +
+                      " data rows");
+    }
+    if (parts.empty()) return;
+    std::string msg = src_ + ": header says ";
+    for (size_t k = 0; k < parts.size(); ++k) msg += (k ? " and " : "") + parts[k];
+    msg += "; using the label row and the data rows, as OpenSim's reader does";
+    s.notices.push_back(std::move(msg));
   }
 
   double parseCell(size_t i, const std::string& label, size_t c, const std::string& cell) const {
@@ -250,6 +313,8 @@ class Reader {
   std::string src_;
   bool in_simm_block_ = false;
   long n_rows_ = -1, n_columns_ = -1, simm_rows_ = -1, simm_columns_ = -1;
+  long version_ = 0;  // header `version=`; 0 if absent
+  DeclaredCount n_rows_text_, n_columns_text_;
 };
 
 // Checks a storage before writing: consistent shape, finite values, increasing time.

@@ -326,3 +326,147 @@ TEST(KinematicsArm26, OpenSimCoreMotionInDegrees) {
     ASSERT_TRUE(q.allFinite() && qd.allFinite() && qdd.allFinite());
   }
 }
+
+// ------------------------------------------- OpenSim 4 state-path columns
+// Coordinates found by state path (/jointset/<joint>/<coord>/value, as
+// OpenSim's formCompleteStorages / findStateLabelIndex), speeds from
+// /jointset/<joint>/<coord>/speed used as q̇ (AnalyzeTool with a states file).
+namespace {
+// arm26 states table: shoulder q = sin, its speed column = 2·cos (deliberately
+// not dq/dt, so a test can tell which one is used); elbow has no speed column.
+Storage arm26StatesTable(int n, double dt) {
+  const std::vector<double> t = uniformTimes(n, dt);
+  std::vector<double> sh(n), el(n), sh_u(n), act(n, 0.05);
+  for (int i = 0; i < n; ++i) {
+    sh[i] = std::sin(t[i]);
+    sh_u[i] = 2.0 * std::cos(t[i]);
+    el[i] = 0.5 + 0.25 * t[i] * t[i];
+  }
+  return makeStorage(t,
+                     {"/forceset/BIClong/activation", "/jointset/r_shoulder/r_shoulder_elev/value",
+                      "/jointset/r_elbow/r_elbow_flex/value", "/jointset/r_shoulder/r_shoulder_elev/speed",
+                      "/forceset/BIClong/fiber_length"},
+                     {act, sh, el, sh_u, act});
+}
+}  // namespace
+
+TEST(KinematicsStatePaths, ValueColumnsByStatePathAndSpeedColumnsUsed) {
+  const Storage s = arm26StatesTable(40, 0.01);
+  const e::CoordinateTrajectories k(s, {"r_shoulder_elev", "r_elbow_flex"}, {true, true}, false,
+                                    e::KinematicsOptions{std::nullopt});
+  EXPECT_TRUE(k.speedFromMotion(0));
+  EXPECT_FALSE(k.speedFromMotion(1));
+  Eigen::VectorXd q, qd, qdd, qdd_so;
+  for (size_t r = 0; r < s.rows(); ++r) {
+    const double t = s.time[r];
+    k.eval(t, q, qd, qdd);
+    EXPECT_NEAR(q[0], std::sin(t), 1e-12);
+    EXPECT_NEAR(q[1], 0.5 + 0.25 * t * t, 1e-12);
+    EXPECT_NEAR(qd[0], 2.0 * std::cos(t), 1e-12);  // the speed column, not d(sin)/dt
+    EXPECT_NEAR(qd[1], 0.5 * t, 1e-9);              // differentiated
+    EXPECT_NEAR(qdd[1], 0.5, 1e-6);
+    k.evalSpeedSplineAcceleration(t, qdd_so);
+    EXPECT_DOUBLE_EQ(qdd_so[0], qdd[0]);  // q̈ is the speed spline's derivative
+  }
+  k.eval(0.205, q, qd, qdd);
+  EXPECT_NEAR(qdd[0], -2.0 * std::sin(0.205), 1e-7);
+  // opting out differentiates q as before
+  e::KinematicsOptions no_u{std::nullopt};
+  no_u.use_speed_columns = false;
+  const e::CoordinateTrajectories kq(s, {"r_shoulder_elev"}, {true}, false, no_u);
+  EXPECT_FALSE(kq.speedFromMotion(0));
+  kq.eval(0.2, q, qd, qdd);
+  EXPECT_NEAR(qd[0], std::cos(0.2), 1e-9);
+}
+
+TEST(KinematicsStatePaths, SpeedColumnsInDegreesAndUnusedWhenFiltered) {
+  // a slow states table in degrees: q = 40 sin(ωt), u = 40 ω cos(ωt) [deg/s]
+  const double dt = 1.0 / 100.0, w = 2 * kPi * 0.5;
+  const int n = 101;
+  const std::vector<double> t = uniformTimes(n, dt);
+  std::vector<double> q_deg(n), u_deg(n);
+  for (int i = 0; i < n; ++i) {
+    q_deg[i] = 40.0 * std::sin(w * t[i]);
+    u_deg[i] = 40.0 * w * std::cos(w * t[i]);
+  }
+  const Storage s = makeStorage(t, {"/jointset/elbow/elbow_flex/value", "/jointset/elbow/elbow_flex/speed"},
+                                {q_deg, u_deg});
+  const double d2r = kPi / 180.0;
+  Eigen::VectorXd q, qd, qdd;
+  // unfiltered: the speed column, converted like its angle
+  const e::CoordinateTrajectories k(s, {"elbow_flex"}, {true}, true, e::KinematicsOptions{std::nullopt});
+  ASSERT_TRUE(k.speedFromMotion(0));
+  for (size_t r = 0; r < s.rows(); ++r) {
+    k.eval(t[r], q, qd, qdd);
+    EXPECT_NEAR(q[0], q_deg[r] * d2r, 1e-12);
+    EXPECT_NEAR(qd[0], u_deg[r] * d2r, 1e-12);
+  }
+  // filtered (OpenSim's coordinates_file path): q filtered and differentiated
+  const e::CoordinateTrajectories kf(s, {"elbow_flex"}, {true}, true, e::KinematicsOptions{6.0});
+  EXPECT_FALSE(kf.speedFromMotion(0));
+  double eqd = 0;
+  for (double tf : kf.sampleTimes()) {
+    kf.eval(tf, q, qd, qdd);
+    eqd = std::max(eqd, std::abs(qd[0] - 40.0 * w * std::cos(w * tf) * d2r));
+  }
+  EXPECT_LT(eqd, 5e-4);  // rad/s, as KinematicsPipeline.FilteredSlowSignalKeepsShapeAndDerivatives
+}
+
+TEST(KinematicsStatePaths, PlainNameFirstShortTailsAndAmbiguity) {
+  const std::vector<double> t = uniformTimes(10, 0.01);
+  const std::vector<double> one(10, 1.0), two(10, 2.0), three(10, 3.0);
+  Eigen::VectorXd q, qd, qdd;
+  // plain name wins over a state path (formCompleteStorages tries the name first)
+  const Storage both = makeStorage(t, {"/jointset/j/c/value", "c"}, {one, two});
+  e::CoordinateTrajectories(both, {"c"}, {false}, false, e::KinematicsOptions{std::nullopt}).eval(0.02, q, qd, qdd);
+  EXPECT_DOUBLE_EQ(q[0], 2.0);
+  // shorter tails of the path (OpenSim 4.0 betas): j/c/value, c/value
+  for (const char* label : {"j/c/value", "c/value"}) {
+    const Storage s = makeStorage(t, {label}, {three});
+    e::CoordinateTrajectories(s, {"c"}, {false}, false, e::KinematicsOptions{std::nullopt}).eval(0.02, q, qd, qdd);
+    EXPECT_DOUBLE_EQ(q[0], 3.0) << label;
+  }
+  // not a path element boundary: "/jointset/j/xc/value" is not coordinate c
+  const Storage other = makeStorage(t, {"/jointset/j/xc/value"}, {one});
+  EXPECT_THROW(e::CoordinateTrajectories(other, {"c"}, {false}, false), e::KinematicsError);
+  // two paths for one coordinate: an error naming both
+  const Storage twice = makeStorage(t, {"/jointset/j/c/value", "/jointset/k/c/value"}, {one, two});
+  try {
+    e::CoordinateTrajectories k(twice, {"c"}, {false}, false);
+    FAIL() << "expected KinematicsError";
+  } catch (const e::KinematicsError& ex) {
+    const std::string m = ex.what();
+    EXPECT_NE(m.find("/jointset/j/c/value"), std::string::npos) << m;
+    EXPECT_NE(m.find("/jointset/k/c/value"), std::string::npos) << m;
+  }
+  // the missing-column message shows both accepted forms
+  try {
+    e::CoordinateTrajectories k(other, {"r_elbow_flex"}, {true}, false);
+    FAIL() << "expected KinematicsError";
+  } catch (const e::KinematicsError& ex) {
+    const std::string m = ex.what();
+    EXPECT_NE(m.find("/jointset/<joint>/r_elbow_flex/value"), std::string::npos) << m;
+    EXPECT_NE(m.find("synthetic.mot"), std::string::npos) << m;
+  }
+}
+
+// The shipped OpenSim 4.5 file: every coordinate found by its state path.
+TEST(KinematicsStatePaths, MocoWalkingCoordinatesByStatePath) {
+  const Storage mot =
+      sinew::models::readStorage(std::string(SINEW_DATA_DIR) + "/gait/rajagopal-walk/coordinates.sto");
+  const std::vector<std::string> coords = {"pelvis_tilt", "pelvis_ty", "hip_flexion_r", "knee_angle_r",
+                                           "ankle_angle_l", "lumbar_extension", "elbow_flex_r"};
+  const std::vector<bool> rot = {true, false, true, true, true, true, true};
+  const e::CoordinateTrajectories k(mot, coords, rot, false, e::KinematicsOptions{6.0});
+  for (int i = 0; i < k.size(); ++i) EXPECT_FALSE(k.speedFromMotion(i));  // a coordinates file: no speeds
+  const std::vector<double> frames = k.sampleTimes();
+  EXPECT_NEAR(static_cast<double>(frames.size()), 1350.0, 2.0);  // 1 ms steps, padded, maybe resampled
+  EXPECT_NEAR(frames.front(), 0.45, 1e-3);
+  Eigen::VectorXd q, qd, qdd;
+  k.eval(mot.time[0], q, qd, qdd);
+  EXPECT_NEAR(q[1], 0.96796985, 2e-3);  // pelvis_ty [m], filtered
+  for (double tf : k.sampleTimes()) {
+    k.eval(tf, q, qd, qdd);
+    ASSERT_TRUE(q.allFinite() && qd.allFinite() && qdd.allFinite());
+  }
+}

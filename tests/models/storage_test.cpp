@@ -11,6 +11,7 @@
 #include <string>
 
 #include "sinew/models/errors.hpp"
+#include "sinew/models/io.hpp"
 #include "sinew/models/storage.hpp"
 
 namespace sm = sinew::models;
@@ -282,4 +283,97 @@ TEST(StorageBadInput, BadLabelRow) {
   expectParseError("x\nendheader\nframe\ta\n0\t1\n", {"bad.sto:3:", "expected 'time'", "'frame'"});
   expectParseError("x\nendheader\ntime\ta\ta\n0\t1\t2\n", {"bad.sto:3:", "duplicate column label 'a'"});
   expectParseError("x\nendheader\n\n", {"bad.sto", "no column label row"});
+}
+
+// ------------------------------------------------- OpenSim 4 table files
+// OpenSim's STOFileAdapter (version=3) keeps nRows/nColumns as metadata and
+// lets the label row and the data rows decide; sinew does the same, with one
+// notice. Ragged rows and non-numeric cells stay errors (OpenSim rejects them).
+namespace {
+const std::string kTableHeader = "Coordinates\ninDegrees=no\nnColumns=5\nnRows=2\nDataType=double\nversion=3\n"
+                                 "OpenSimVersion=4.5-2024-03-01-1daf88a4f\nendheader\n";
+}  // namespace
+
+TEST(StorageOpenSim4, ReadsTheShippedMocoWalkingCoordinates) {
+  const std::string path = std::string(SINEW_DATA_DIR) + "/gait/rajagopal-walk/coordinates.sto";
+  const sm::Storage s = sm::readStorage(path);
+  EXPECT_EQ(s.name, "Coordinates");
+  ASSERT_TRUE(s.in_degrees.has_value());
+  EXPECT_FALSE(*s.in_degrees);
+  ASSERT_EQ(s.rows(), 1350u);
+  ASSERT_EQ(s.labels.size(), 31u);  // the header says nColumns=40
+  EXPECT_EQ(s.labels.front(), "/jointset/ground_pelvis/pelvis_tilt/value");
+  EXPECT_EQ(s.labels[9], "/jointset/walker_knee_r/knee_angle_r/value");
+  EXPECT_EQ(s.labels.back(), "/jointset/patellofemoral_l/knee_angle_l_beta/value");
+  EXPECT_DOUBLE_EQ(s.time.front(), 0.45);
+  EXPECT_DOUBLE_EQ(s.time.back(), 1.799);
+  EXPECT_DOUBLE_EQ(s.data[0][0], 0.001606593553352076);
+  EXPECT_DOUBLE_EQ(s.column("/jointset/ground_pelvis/pelvis_ty/value")[0], 0.96796985);
+  // DataType / OpenSimVersion are kept as header pairs; version, nRows, nColumns are not
+  bool has_datatype = false, has_osim_version = false;
+  for (const auto& [k, v] : s.header) {
+    has_datatype |= (k == "DataType" && v == "double");
+    has_osim_version |= (k == "OpenSimVersion" && v == "4.5-2024-03-01-1daf88a4f");
+    EXPECT_NE(k, "nColumns");
+    EXPECT_NE(k, "version");
+  }
+  EXPECT_TRUE(has_datatype);
+  EXPECT_TRUE(has_osim_version);
+  // one notice, naming the file and both column counts
+  ASSERT_EQ(s.notices.size(), 1u);
+  const std::string& n = s.notices[0];
+  EXPECT_NE(n.find(path), std::string::npos) << n;
+  EXPECT_NE(n.find("nColumns=40"), std::string::npos) << n;
+  EXPECT_NE(n.find("32 columns"), std::string::npos) << n;
+  EXPECT_EQ(n.find("nRows"), std::string::npos) << n;  // nRows=1350 agrees
+  // readMotion passes it on (`sinew id` prints Motion::notice)
+  const sm::Motion m = sm::readMotion(path);
+  EXPECT_FALSE(m.in_degrees);
+  ASSERT_TRUE(m.notice.has_value());
+  EXPECT_EQ(*m.notice, n);
+}
+
+TEST(StorageOpenSim4, CountsDisagreeingGiveOneNotice) {
+  // header says 5 columns and 2 rows; the file has 3 columns and 3 rows
+  const std::string body = "time\ta\tb\n0\t1\t2\n0.1\t1\t2\n0.2\t1\t2\n";
+  const sm::Storage s = sm::readStorageString(kTableHeader + body, "walk.sto");
+  EXPECT_EQ(s.labels, (std::vector<std::string>{"a", "b"}));
+  EXPECT_EQ(s.rows(), 3u);
+  ASSERT_EQ(s.notices.size(), 1u);
+  for (const char* f : {"walk.sto", "nColumns=5", "3 columns", "nRows=2", "3 data rows", "OpenSim"})
+    EXPECT_NE(s.notices[0].find(f), std::string::npos) << s.notices[0] << " lacks " << f;
+  // counts that agree: no notice
+  const sm::Storage ok = sm::readStorageString(
+      "version=3\nnRows=1\nnColumns=3\nDataType=double\nendheader\ntime\ta\tb\n0\t1\t2\n", "ok.sto");
+  EXPECT_TRUE(ok.notices.empty());
+  // no counts at all (what STOFileAdapter writes for a fresh table): no notice
+  const sm::Storage none = sm::readStorageString("DataType=double\nversion=3\nendheader\ntime\ta\n0\t1\n", "n.sto");
+  EXPECT_TRUE(none.notices.empty());
+  EXPECT_EQ(none.rows(), 1u);
+  // a count that is not a number is only metadata to OpenSim 4: ignored
+  const sm::Storage text = sm::readStorageString("version=3\nnRows=many\nendheader\ntime\ta\n0\t1\n", "t.sto");
+  EXPECT_EQ(text.rows(), 1u);
+}
+
+TEST(StorageOpenSim4, StillRejectsWhatOpenSimRejects) {
+  // ragged row (OpenSim: RowLengthMismatch), non-numeric and non-finite cells
+  expectParseError(kTableHeader + "time\ta\tb\n0\t1\t2\n0.1\t1\n", {"bad.sto:11:", "expected 3 values", "got 2"});
+  expectParseError(kTableHeader + "time\ta\tb\n0\t1\t2\n0.1\t1\t2\t3\n", {"bad.sto:11:", "got 4"});
+  expectParseError(kTableHeader + "time\ta\tb\n0\t1\tx\n", {"bad.sto:10:", "'b'", "expected a number", "'x'"});
+  expectParseError(kTableHeader + "time\ta\tb\n0\t1\tnan\n", {"bad.sto:10:", "finite"});
+  expectParseError(kTableHeader + "time\ta\tb\n0\t1\t2\n0\t1\t2\n", {"bad.sto:11:", "strictly increasing"});
+  expectParseError(kTableHeader + "frame\ta\tb\n0\t1\t2\n", {"bad.sto:9:", "expected 'time'"});
+  // tables of vectors (OpenSim: DataType=Vec3 etc.) are not tables of numbers
+  expectParseError("DataType=Vec3\nversion=3\nendheader\ntime\tm\n0\t~[1,2,3]\n", {"bad.sto:1:", "DataType=Vec3", "double"});
+  // the older dialects keep their checks (OpenSim's legacy reader reads exactly nRows x nColumns)
+  expectParseError("x\nversion=1\nnRows=1\nnColumns=4\nendheader\ntime\ta\tb\n0\t1\t2\n", {"bad.sto:6:", "4 columns"});
+}
+
+TEST(StorageOpenSim4, BundledArm26FilesHaveNoNotices) {
+  for (const auto& e : fs::recursive_directory_iterator(kData)) {
+    const std::string ext = e.path().extension().string();
+    if (ext != ".sto" && ext != ".mot") continue;
+    SCOPED_TRACE(e.path().string());
+    EXPECT_TRUE(sm::readStorage(e.path().string()).notices.empty());
+  }
 }

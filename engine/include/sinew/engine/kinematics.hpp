@@ -44,6 +44,10 @@ struct KinematicsOptions {
   /// Low-pass cutoff [Hz]; nullopt = no padding and no filter (raw samples are
   /// splined). 6 Hz is the arm26 setups' value.
   std::optional<double> lowpass_hz = 6.0;
+  /// Use a motion's speed columns (/jointset/<joint>/<coord>/speed, as in a
+  /// states file) as q̇ instead of differentiating q, when lowpass_hz is
+  /// nullopt; see CoordinateTrajectories.
+  bool use_speed_columns = true;
 };
 
 // ---------------------------------------------------------------------------
@@ -92,9 +96,24 @@ class QuinticSpline {
 // ---------------------------------------------------------------------------
 
 /// Coordinate trajectories q(t), q̇(t), q̈(t) from a motion Storage.
+///
+/// Columns: coordinate `c` is the column labelled `c`, else its OpenSim 4
+/// state path `/jointset/<joint>/c/value` (or a shorter tail such as
+/// `<joint>/c/value`, `c/value`), as OpenSim's formCompleteStorages /
+/// TableUtilities::findStateLabelIndex find them. Other columns
+/// (`/forceset/<muscle>/activation`, `.../fiber_length`, ...) are ignored.
+/// Speeds: if the motion also has `/jointset/<joint>/c/speed` (a states file,
+/// e.g. from `sinew simulate` or OpenSim) and no low-pass filter is asked for
+/// (lowpass_hz = nullopt), that column is used as q̇ and its spline's
+/// derivative as q̈, instead of differentiating q — as OpenSim's AnalyzeTool
+/// does with a states_file, which it never filters. With a filter, q is
+/// filtered and differentiated and speed columns are unused, as OpenSim does
+/// with a coordinates_file (filtered speeds would be inconsistent with q, and
+/// reflection padding distorts them at the ends). Coordinates without a speed
+/// column are differentiated in either case.
 class CoordinateTrajectories {
  public:
-  /// `coordinates`: column names to use, in the order q is returned;
+  /// `coordinates`: coordinate names to use, in the order q is returned;
   /// `rotational[i]`: whether column i is an angle (converted if `in_degrees`);
   /// `in_degrees`: whether the motion's angles are in degrees (the caller
   /// decides: header flag or override). Throws KinematicsError naming the file
@@ -107,6 +126,8 @@ class CoordinateTrajectories {
   int size() const;                                  ///< number of coordinates
   const std::vector<std::string>& names() const;     ///< coordinate names (dim size())
   std::optional<double> lowpassHz() const;           ///< cutoff actually used (nullopt = none)
+  /// Whether coordinate i's q̇ comes from the motion's speed column.
+  bool speedFromMotion(int i) const;
 
   /// Time range of the motion as read (not padded) [s].
   double startTime() const;
@@ -148,6 +169,7 @@ class CoordinateTrajectories {
   std::vector<std::vector<double>> values_;   // processed, per coordinate
   std::vector<QuinticSpline> splines_;
   std::vector<QuinticSpline> speed_splines_;  // through q̇(t_k), for evalSpeedSplineAcceleration
+  std::vector<bool> speed_from_motion_;       // per coordinate: speed_splines_ fit the motion's speed column
 };
 
 }  // namespace sinew::engine

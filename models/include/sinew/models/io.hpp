@@ -36,7 +36,10 @@ struct Motion {
   Storage table;
   bool in_degrees = true;
   /// Set when neither the caller nor the header decided the unit and the file
-  /// extension did: "<file> has no inDegrees header; reading angles as ...".
+  /// extension did: "<file> has no inDegrees header; reading angles as ...",
+  /// and when the table has notices (Storage::notices, e.g. an OpenSim 4 table
+  /// whose nColumns disagrees with its label row): all in one line, "; "-joined,
+  /// the table's first.
   std::optional<std::string> notice;
 };
 

@@ -17,6 +17,10 @@ struct Storage {
   std::vector<std::pair<std::string, std::string>> header;  // other key=value lines, in order
   std::vector<std::string> comments;  // free-text header lines (not key=value, not SIMM block keys)
   std::string source_file;           // where it was read from (for error messages); may be empty
+  // Things the reader tolerated that the user should hear about, each naming
+  // the file (e.g. an OpenSim 4 table whose nColumns/nRows disagree with the
+  // data). Callers print them; readMotion() passes them on in Motion::notice.
+  std::vector<std::string> notices;
 
   int columnIndex(const std::string& label) const;  // -1 if absent
   std::vector<double> column(const std::string& label) const;  // throws if absent
@@ -24,7 +28,13 @@ struct Storage {
 };
 
 // Reads either header dialect (SIMM-style nRows/nColumns/datacolumns/range, or
-// version=1 with inDegrees). Throws ParseError naming file and line.
+// version=1 with inDegrees), and OpenSim 4 table files (version=3,
+// DataType=double, OpenSimVersion=..., state-path labels such as
+// /jointset/<joint>/<coord>/value). Throws ParseError naming file and line
+// (ragged row, non-numeric or non-finite cell, non-increasing time, ...). For
+// version >= 2 files nRows/nColumns are not checked (as OpenSim's
+// STOFileAdapter); a disagreement adds one entry to `notices`. For older files
+// it is an error.
 Storage readStorage(const std::string& path);
 Storage readStorageString(const std::string& text, const std::string& source_name);
 
