@@ -249,7 +249,7 @@ FittedMomentArms fittedMomentArms(const ObstacleSetRun& run) {
 // <model>_calibrated.osim in the out directory; returns its path.
 fs::path writeCalibratedModel(ObstacleSetRun& run, const FittedMomentArms& fitted) {
   const std::string stem = run.model.name.empty() ? "model" : run.model.name;
-  const fs::path osim = fs::path(run.opt.out_dir) / (stem + "_calibrated.osim");
+  fs::path osim = fs::path(run.opt.out_dir) / (stem + "_calibrated.osim");
   run.report["written_quadrants"] = writeCalibratedOsimChoosingSides(run.opt.model_file, run.calibrated,
                                                                      run.chain.bodyNames(), run.targets, fitted, osim);
   run.report["calibrated_osim"] = osim.string();

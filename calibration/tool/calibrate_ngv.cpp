@@ -267,7 +267,7 @@ void calibrateNgvMuscle(NgvRun& run, std::size_t mi) {
 // <model>_calibrated.osim in the out directory; returns its path.
 fs::path writeNgvCalibratedModel(const NgvRun& run, json& report) {
   const std::string stem = run.model.name.empty() ? "model" : run.model.name;
-  const fs::path osim = fs::path(run.opt.out_dir) / (stem + "_calibrated.osim");
+  fs::path osim = fs::path(run.opt.out_dir) / (stem + "_calibrated.osim");
   writeNgvCalibratedOsim(run.opt.model_file, run.calibrated, osim.string());
   report["calibrated_osim"] = osim.string();
   return osim;
