@@ -29,14 +29,8 @@ using sinew::dataPath;
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-int run(int argc, char** argv) {
-  CLI::App app("Inverse dynamics, muscle analysis, static optimization (Ipopt) and joint reactions "
-               "with NGV muscle wrapping.\nsummary.json / --json keys: model, motion, frames, lowpass_hz, "
-               "in_degrees, static_optimization (ran, failed_frames), path_failures, max_path_error, "
-               "max_newton_iterations, peak_reactions {joint: max |F| [N]}, wrap_assignments, warnings, "
-               "timing_s {kinematics, paths, inverse_dynamics, static_optimization, ipopt, reactions, "
-               "total, wall} (--json only, not in summary.json), files, out",
-               argv[0]);
+// Option values of `sinew id` (defaults as shown by --help).
+struct IdArgs {
   std::string model_file = dataPath("arm26/arm26.osim");
   std::string motion_file = dataPath("arm26/arm26_InverseKinematics.mot");
   std::string reserves_file, lowpass = "6", in_degrees, out_dir = "sinew_id_results", format = "sto";
@@ -44,88 +38,39 @@ int run(int argc, char** argv) {
   std::optional<double> start, end;
   double exponent = 2;
   bool as_json = false, no_so = false;
-  app.add_option("--model", model_file, "OpenSim model (.osim)")->capture_default_str();
-  app.add_option("--motion", motion_file, "coordinates (.mot/.sto)")->capture_default_str();
-  app.add_option("--reserves", reserves_file, "reserve CoordinateActuators (e.g. arm26_Reserve_Actuators.xml)");
-  app.add_option("--start", start, "first time [s]");
-  app.add_option("--end", end, "last time [s]");
-  app.add_option("--lowpass", lowpass, "low-pass cutoff for coordinates [Hz] or 'none'")->capture_default_str();
-  app.add_option("--in-degrees", in_degrees, "yes|no: override the motion's angle unit")
-      ->check(CLI::IsMember({"yes", "no"}));
-  app.add_option("--out", out_dir, "output directory")->capture_default_str();
-  app.add_option("--format", format, "sto|csv")->check(CLI::IsMember({"sto", "csv"}))->capture_default_str();
-  app.add_option("--criterion", criterion, "physiological|nonphysiological")
-      ->check(CLI::IsMember({"physiological", "nonphysiological"}))->capture_default_str();
-  app.add_option("--passive", passive, "on|off: passive fibre force in SO (default off, as OpenSim SO)")->check(CLI::IsMember({"on", "off"}));
-  app.add_option("--exponent", exponent, "SO activation exponent p (>= 1)")->capture_default_str();
-  app.add_flag("--no-so", no_so, "skip static optimization (reactions with zero muscle force)");
-  app.add_option("--joints", joints, "reaction joints: all or j1,j2,...")->capture_default_str();
-  app.add_option("--reactions-on", on, "child|parent")->check(CLI::IsMember({"child", "parent"}));
-  app.add_option("--reactions-in", in, "ground|child|parent")->check(CLI::IsMember({"ground", "child", "parent"}));
-  app.add_flag("--json", as_json, "print the summary as JSON on stdout");
   bool opensim_cylinders = false;
-  app.add_flag("--opensim-cylinders", opensim_cylinders,
-               "WrapCylinder as OpenSim: one-sided by its quadrant, finite by its length (default: quadrant = start "
-               "hint, infinite; smooth lengths)");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  }
-  const auto wall0 = std::chrono::steady_clock::now();
-  auto note = [&](const std::string& s) { std::fprintf(as_json ? stderr : stdout, "%s\n", s.c_str()); };
+};
 
+// Progress notes: stderr with --json (stdout is the JSON), else stdout.
+void note(const IdArgs& a, const std::string& s) { std::fprintf(a.as_json ? stderr : stdout, "%s\n", s.c_str()); }
+
+sinew::engine::PipelineOptions pipelineOptions(const IdArgs& a) {
   sinew::engine::PipelineOptions opt;
-  opt.lowpass_hz = parseLowpass(lowpass);
-  opt.start_time = start;
-  opt.end_time = end;
-  opt.physiological = criterion == "physiological";
-  opt.passive = passive == "on";
-  opt.exponent = exponent;
-  opt.run_static_optimization = !no_so;
-  opt.opensim_cylinders = opensim_cylinders;
-  if (!(exponent >= 1)) throw sinew::app::UsageError("--exponent: expected p >= 1");
+  opt.lowpass_hz = parseLowpass(a.lowpass);
+  opt.start_time = a.start;
+  opt.end_time = a.end;
+  opt.physiological = a.criterion == "physiological";
+  opt.passive = a.passive == "on";
+  opt.exponent = a.exponent;
+  opt.run_static_optimization = !a.no_so;
+  opt.opensim_cylinders = a.opensim_cylinders;
+  if (!(a.exponent >= 1)) throw sinew::app::UsageError("--exponent: expected p >= 1");
   opt.reactions.clear();
-  const auto on_v = on == "child" ? sinew::engine::ReactionBody::Child : sinew::engine::ReactionBody::Parent;
-  const auto in_v = in == "ground"  ? sinew::engine::ReactionFrame::Ground
-                    : in == "child" ? sinew::engine::ReactionFrame::Child
-                                    : sinew::engine::ReactionFrame::Parent;
+  const auto on_v = a.on == "child" ? sinew::engine::ReactionBody::Child : sinew::engine::ReactionBody::Parent;
+  const auto in_v = a.in == "ground"  ? sinew::engine::ReactionFrame::Ground
+                    : a.in == "child" ? sinew::engine::ReactionFrame::Child
+                                      : sinew::engine::ReactionFrame::Parent;
+  const std::string& joints = a.joints;
   for (size_t p = 0; p <= joints.size();) {
     const size_t q = std::min(joints.find(',', p), joints.size());
     if (q > p) opt.reactions.push_back({joints.substr(p, q - p), on_v, in_v});
     p = q + 1;
   }
+  return opt;
+}
 
-  const sinew::models::Model model = sinew::models::readOsim(model_file);
-  if (!reserves_file.empty()) opt.reserves = sinew::models::readActuators(reserves_file, model);
-  // Degrees rule (models/io.hpp): --in-degrees, else the header's flag, else .mot = degrees, .sto = radians.
-  const sinew::models::Motion m =
-      sinew::models::readMotion(motion_file, in_degrees.empty() ? std::nullopt : std::optional<bool>(in_degrees == "yes"));
-  const sinew::models::Storage& motion = m.table;
-  const bool degrees = m.in_degrees;
-  if (m.notice) note("notice: " + *m.notice);
-
-  note(std::string("wrap cylinders: ") +
-       (opensim_cylinders ? "OpenSim's one-sided quadrant and finite length (--opensim-cylinders)"
-                          : "quadrant as a start hint, infinite (default; --opensim-cylinders for OpenSim's rule)"));
-  const auto r = sinew::engine::runPipeline(model, motion, degrees, opt);
-
-  // Summary.
-  json s;
-  s["model"] = model_file;
-  s["motion"] = motion_file;
-  s["frames"] = r.frames;
-  s["lowpass_hz"] = r.lowpass_hz ? json(*r.lowpass_hz) : json("none");
-  s["in_degrees"] = degrees;
-  s["opensim_cylinders"] = opensim_cylinders;
-  s["static_optimization"] = {{"ran", r.so_ran},
-                              {"criterion", criterion},
-                              {"failed_frames", r.so_failure_times},
-                              {"failure_messages", r.so_failure_messages}};
-  if (!r.so_ran) s["static_optimization"]["note"] = "not run: reactions computed with zero muscle force";
-  s["path_failures"] = r.path_failure_times;
-  s["max_path_error"] = r.max_path_error;
-  s["max_newton_iterations"] = r.max_newton_iterations;
+// Largest |F| [N] per reaction joint (labels <joint>_fx, _fy, _fz, ... in groups of 9).
+json peakReactions(const sinew::engine::PipelineResult& r) {
   json peaks = json::object();
   for (size_t c = 0; c + 2 < r.reactions.labels.size(); c += 9) {
     double peak = 0;
@@ -134,12 +79,32 @@ int run(int argc, char** argv) {
     const std::string& l = r.reactions.labels[c];
     peaks[l.substr(0, l.size() - 3)] = peak;
   }
+  return peaks;
+}
+
+// summary.json / --json, without timing_s.wall and files.
+json summaryJson(const IdArgs& a, const sinew::engine::PipelineResult& r, bool degrees, const json& peaks) {
+  json s;
+  s["model"] = a.model_file;
+  s["motion"] = a.motion_file;
+  s["frames"] = r.frames;
+  s["lowpass_hz"] = r.lowpass_hz ? json(*r.lowpass_hz) : json("none");
+  s["in_degrees"] = degrees;
+  s["opensim_cylinders"] = a.opensim_cylinders;
+  s["static_optimization"] = {{"ran", r.so_ran},
+                              {"criterion", a.criterion},
+                              {"failed_frames", r.so_failure_times},
+                              {"failure_messages", r.so_failure_messages}};
+  if (!r.so_ran) s["static_optimization"]["note"] = "not run: reactions computed with zero muscle force";
+  s["path_failures"] = r.path_failure_times;
+  s["max_path_error"] = r.max_path_error;
+  s["max_newton_iterations"] = r.max_newton_iterations;
   s["peak_reactions"] = peaks;
   json wa = json::array();
-  for (const auto& a : r.assignments) wa.push_back(a.describe());
+  for (const auto& as : r.assignments) wa.push_back(as.describe());
   s["wrap_assignments"] = wa;
   s["warnings"] = r.warnings;
-  s["out"] = out_dir;
+  s["out"] = a.out_dir;
   s["timing_s"] = {{"kinematics", r.timing.kinematics},
                    {"paths", r.timing.paths},
                    {"inverse_dynamics", r.timing.inverse_dynamics},
@@ -147,21 +112,13 @@ int run(int argc, char** argv) {
                    {"ipopt", r.timing.ipopt},
                    {"reactions", r.timing.reactions},
                    {"total", r.timing.total}};
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  s["timing_s"]["wall"] = wall;
-  // Timings differ from run to run: stdout (--json) only, so result files are
-  // byte-identical for identical inputs (docs/reliability.md).
-  json file_summary = s;
-  file_summary.erase("timing_s");
-  const auto files = sinew::engine::writePipelineOutputs(r, out_dir, format == "csv", file_summary.dump(2));
-  s["files"] = files;
+  return s;
+}
 
-  if (as_json) {
-    std::printf("%s\n", s.dump(2).c_str());
-    return r.so_failure_times.empty() && r.path_failure_times.empty() ? 0 : 3;
-  }
-  std::printf("sinew id: %s + %s\n", model_file.c_str(), motion_file.c_str());
-  for (const auto& a : r.assignments) std::printf("  wrap: %s\n", a.describe().c_str());
+void printTextSummary(const IdArgs& a, const sinew::engine::PipelineResult& r, const json& peaks, double wall,
+                      const std::vector<std::string>& files) {
+  std::printf("sinew id: %s + %s\n", a.model_file.c_str(), a.motion_file.c_str());
+  for (const auto& as : r.assignments) std::printf("  wrap: %s\n", as.describe().c_str());
   for (const auto& w : r.warnings) std::printf("  warning: %s\n", w.c_str());
   std::printf("  frames: %d (%.7g .. %.7g s), low-pass %s\n", r.frames,
               r.inverse_dynamics.time.empty() ? 0.0 : r.inverse_dynamics.time.front(),
@@ -170,7 +127,7 @@ int run(int argc, char** argv) {
   std::printf("  wrapping: %zu frame(s) with a non-converged path, max |eps| %.2e, max %d Newton iterations\n",
               r.path_failure_times.size(), r.max_path_error, r.max_newton_iterations);
   if (r.so_ran)
-    std::printf("  static optimization (%s): %zu failed frame(s)\n", criterion.c_str(), r.so_failure_times.size());
+    std::printf("  static optimization (%s): %zu failed frame(s)\n", a.criterion.c_str(), r.so_failure_times.size());
   else
     std::printf("  static optimization: not run; reactions use zero muscle force\n");
   for (size_t k = 0; k < r.so_failure_times.size(); ++k)
@@ -180,8 +137,80 @@ int run(int argc, char** argv) {
   std::printf("  time: %.1f ms pipeline (paths %.1f, ID %.1f, SO %.1f [Ipopt %.1f], reactions %.1f), %.1f ms wall\n",
               1e3 * r.timing.total, 1e3 * r.timing.paths, 1e3 * r.timing.inverse_dynamics,
               1e3 * r.timing.static_optimization, 1e3 * r.timing.ipopt, 1e3 * r.timing.reactions, 1e3 * wall);
-  std::printf("  wrote %zu files to %s\n", files.size(), out_dir.c_str());
+  std::printf("  wrote %zu files to %s\n", files.size(), a.out_dir.c_str());
+}
+
+// Everything after option parsing: read, run the pipeline, write, report.
+int runId(const IdArgs& a) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  sinew::engine::PipelineOptions opt = pipelineOptions(a);
+  const sinew::models::Model model = sinew::models::readOsim(a.model_file);
+  if (!a.reserves_file.empty()) opt.reserves = sinew::models::readActuators(a.reserves_file, model);
+  // Degrees rule (models/io.hpp): --in-degrees, else the header's flag, else .mot = degrees, .sto = radians.
+  const sinew::models::Motion m = sinew::models::readMotion(
+      a.motion_file, a.in_degrees.empty() ? std::nullopt : std::optional<bool>(a.in_degrees == "yes"));
+  const sinew::models::Storage& motion = m.table;
+  const bool degrees = m.in_degrees;
+  if (m.notice) note(a, "notice: " + *m.notice);
+
+  note(a, std::string("wrap cylinders: ") +
+              (a.opensim_cylinders ? "OpenSim's one-sided quadrant and finite length (--opensim-cylinders)"
+                                   : "quadrant as a start hint, infinite (default; --opensim-cylinders for OpenSim's rule)"));
+  const auto r = sinew::engine::runPipeline(model, motion, degrees, opt);
+
+  const json peaks = peakReactions(r);
+  json s = summaryJson(a, r, degrees, peaks);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  s["timing_s"]["wall"] = wall;
+  // Timings differ from run to run: stdout (--json) only, so result files are
+  // byte-identical for identical inputs (docs/reliability.md).
+  json file_summary = s;
+  file_summary.erase("timing_s");
+  const auto files = sinew::engine::writePipelineOutputs(r, a.out_dir, a.format == "csv", file_summary.dump(2));
+  s["files"] = files;
+
+  if (a.as_json) std::printf("%s\n", s.dump(2).c_str());
+  else printTextSummary(a, r, peaks, wall, files);
   return r.so_failure_times.empty() && r.path_failure_times.empty() ? 0 : 3;
+}
+
+int run(int argc, char** argv) {
+  CLI::App app("Inverse dynamics, muscle analysis, static optimization (Ipopt) and joint reactions "
+               "with NGV muscle wrapping.\nsummary.json / --json keys: model, motion, frames, lowpass_hz, "
+               "in_degrees, static_optimization (ran, failed_frames), path_failures, max_path_error, "
+               "max_newton_iterations, peak_reactions {joint: max |F| [N]}, wrap_assignments, warnings, "
+               "timing_s {kinematics, paths, inverse_dynamics, static_optimization, ipopt, reactions, "
+               "total, wall} (--json only, not in summary.json), files, out",
+               argv[0]);
+  IdArgs a;
+  app.add_option("--model", a.model_file, "OpenSim model (.osim)")->capture_default_str();
+  app.add_option("--motion", a.motion_file, "coordinates (.mot/.sto)")->capture_default_str();
+  app.add_option("--reserves", a.reserves_file, "reserve CoordinateActuators (e.g. arm26_Reserve_Actuators.xml)");
+  app.add_option("--start", a.start, "first time [s]");
+  app.add_option("--end", a.end, "last time [s]");
+  app.add_option("--lowpass", a.lowpass, "low-pass cutoff for coordinates [Hz] or 'none'")->capture_default_str();
+  app.add_option("--in-degrees", a.in_degrees, "yes|no: override the motion's angle unit")
+      ->check(CLI::IsMember({"yes", "no"}));
+  app.add_option("--out", a.out_dir, "output directory")->capture_default_str();
+  app.add_option("--format", a.format, "sto|csv")->check(CLI::IsMember({"sto", "csv"}))->capture_default_str();
+  app.add_option("--criterion", a.criterion, "physiological|nonphysiological")
+      ->check(CLI::IsMember({"physiological", "nonphysiological"}))->capture_default_str();
+  app.add_option("--passive", a.passive, "on|off: passive fibre force in SO (default off, as OpenSim SO)")->check(CLI::IsMember({"on", "off"}));
+  app.add_option("--exponent", a.exponent, "SO activation exponent p (>= 1)")->capture_default_str();
+  app.add_flag("--no-so", a.no_so, "skip static optimization (reactions with zero muscle force)");
+  app.add_option("--joints", a.joints, "reaction joints: all or j1,j2,...")->capture_default_str();
+  app.add_option("--reactions-on", a.on, "child|parent")->check(CLI::IsMember({"child", "parent"}));
+  app.add_option("--reactions-in", a.in, "ground|child|parent")->check(CLI::IsMember({"ground", "child", "parent"}));
+  app.add_flag("--json", a.as_json, "print the summary as JSON on stdout");
+  app.add_flag("--opensim-cylinders", a.opensim_cylinders,
+               "WrapCylinder as OpenSim: one-sided by its quadrant, finite by its length (default: quadrant = start "
+               "hint, infinite; smooth lengths)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  return runId(a);
 }
 
 const bool registered = sinew::app::registerCommand(

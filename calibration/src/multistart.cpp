@@ -53,165 +53,214 @@ Eigen::VectorXd randomInitialPoint(const MusclePath& mp, const Chain& chain, std
   return p;
 }
 
-MultiStartResult calibrateMultiStart(const MuscleProblem& prob, const MultiStartOptions& opt) {
-  const MusclePath& mp = *prob.path;
-  const auto t0 = std::chrono::steady_clock::now();
-  MultiStartResult out;
-  const int total = opt.starts > 0 ? opt.starts : 14 * mp.dim;
-  out.starts_available = total;
-  const double per = static_cast<double>(std::max<size_t>(1, prob.poses.size() * mp.coordinates.size()));
-  std::vector<SolveResult> results(static_cast<size_t>(total));
+namespace {
 
-  auto runRange = [&](int from, int to, const SolveOptions& so, const std::vector<Eigen::VectorXd>* from_points) {
-    std::atomic<int> next{from};
-    auto worker = [&]() {
-      for (int s = next++; s < to; s = next++) {
-        const Eigen::VectorXd p0 =
-            from_points ? (*from_points)[static_cast<size_t>(s - from)] : randomInitialPoint(mp, *prob.chain, opt.seed, s);
-        results[static_cast<size_t>(s)] = solveFrom(prob, p0, so);
-      }
-    };
-    const int nthreads = std::max(1, std::min(opt.jobs, to - from));
-    std::vector<std::thread> pool;
-    for (int t = 1; t < nthreads; ++t) pool.emplace_back(worker);
-    worker();
-    for (auto& t : pool) t.join();
-  };
-  // Best so far over separable blocks (separableBlocks): each block takes its
-  // parameters from the start with the lowest non-smooth J_b. The combination is
-  // evaluated as a whole and kept only if it beats the best single start.
-  const std::vector<SeparableBlock> blocks = separableBlocks(mp, *prob.chain);
-  auto blockCost = [&](const SolveResult& r, const SeparableBlock& b) {
-    double c = 0;
-    for (int col : b.columns) c += r.column_cost_nonsmooth[col];
-    return c;
-  };
-  SolveResult best_r;
-  bool have_best = false;
-  int best_single = -1;
-  std::vector<int> best_from;
-  const Smoothing hard = [&] {
-    Smoothing h = prob.smoothing;
-    h.smooth = false;
-    return h;
-  }();
-  auto recombine = [&](int count) {
-    int single = -1;
-    for (int s = 0; s < count; ++s)
-      if (single < 0 || results[s].cost_nonsmooth < results[single].cost_nonsmooth) single = s;
-    if (single < 0) return;
-    best_single = single;
-    best_r = results[single];
-    best_from.assign(blocks.size(), single);
-    have_best = true;
-    if (blocks.size() < 2) return;
-    SolveResult comb = results[single];
-    std::vector<int> from(blocks.size(), single);
-    for (size_t b = 0; b < blocks.size(); ++b) {
-      for (int s = 0; s < count; ++s)
-        if (blockCost(results[s], blocks[b]) < blockCost(results[from[b]], blocks[b])) from[b] = s;
-      for (int i : blocks[b].params) comb.p[i] = results[from[b]].p[i];
-      comb.hit_iteration_limit = comb.hit_iteration_limit || results[from[b]].hit_iteration_limit;
-      comb.iterations = std::max(comb.iterations, results[from[b]].iterations);
-    }
-    if (from == best_from) return;
-    comb.column_cost_nonsmooth = columnCosts(prob, comb.p, hard);
-    comb.cost_nonsmooth = comb.column_cost_nonsmooth.sum();
-    if (!(comb.cost_nonsmooth < best_r.cost_nonsmooth)) return;
-    comb.cost = costJ(prob, comb.p, prob.smoothing);
-    best_r = std::move(comb);
-    best_from = from;
-  };
-  auto bestNorm = [&]() { return have_best ? best_r.cost_nonsmooth / per : std::numeric_limits<double>::infinity(); };
-  int ran = 0;
-  auto stageTo = [&](int to) {
-    to = std::min(to, total);
-    if (to <= ran) return;
-    runRange(ran, to, opt.solve, nullptr);
-    for (int s = ran; s < to; ++s) out.cpu_time_s += results[s].time_s;
-    ran = to;
-    recombine(ran);
-  };
-  const double k = opt.threshold;
-  stageTo(kFirstStage);
-  if (bestNorm() < k) out.stage = 1;
-  if (!out.stage) {
-    stageTo(kSecondStage);
-    if (bestNorm() < k) out.stage = 2;
+// State of one multi-start: the results of every start run so far and the best
+// point, which combines separable blocks (separableBlocks): each block takes its
+// parameters from the start with the lowest non-smooth J_b. The combination is
+// evaluated as a whole and kept only if it beats the best single start.
+class MultiStart {
+ public:
+  MultiStart(const MuscleProblem& prob, const MultiStartOptions& opt)
+      : prob_(prob), opt_(opt), mp_(*prob.path), total_(opt.starts > 0 ? opt.starts : 14 * mp_.dim) {
+    out_.starts_available = total_;
+    per_ = static_cast<double>(std::max<size_t>(1, prob.poses.size() * mp_.coordinates.size()));
+    results_.resize(static_cast<size_t>(total_));
+    blocks_ = separableBlocks(mp_, *prob.chain);
+    hard_ = prob.smoothing;
+    hard_.smooth = false;
   }
-  if (!out.stage) {
-    // Stage 3 (until < 100k), with our stall stop: no relative improvement of
-    // opt.stall_improvement over opt.stall_batches batches ends it (targets that no
-    // path of the structure fits, e.g. two geodesic branches, never reach 100k).
-    std::vector<double> after;  // best J/(N m) after each stage-3 batch
-    while (bestNorm() >= 100 * k && ran < total) {
-      stageTo(ran + std::max(opt.batch, opt.jobs));
-      after.push_back(bestNorm());
-      const size_t nb = static_cast<size_t>(std::max(0, opt.stall_batches));
-      const bool flat = after.size() > nb && after.back() > (1 - opt.stall_improvement) * after[after.size() - 1 - nb];
-      if (nb > 0 && flat) {
-        out.stalled = true;
-        break;
-      }
-    }
-    if (bestNorm() < 100 * k) out.stage = 3;
+
+  double bestNorm() const {
+    return have_best_ ? best_r_.cost_nonsmooth / per_ : std::numeric_limits<double>::infinity();
   }
-  if (bestNorm() >= k) {
-    // The 14 lowest costs that stopped at the iteration limit, continued (Chen2025 §II-C);
-    // with separable blocks the 14 lowest J_b of each block (a start good in one
-    // block can be poor in another), so up to 14 per block.
-    std::vector<int> limited;
-    for (int s = 0; s < ran; ++s)
-      if (results[s].hit_iteration_limit && std::isfinite(results[s].cost)) limited.push_back(s);
-    std::vector<int> lim;
-    for (const SeparableBlock& b : blocks) {
-      std::vector<int> order = limited;
-      std::stable_sort(order.begin(), order.end(),
-                       [&](int x, int y) { return blockCost(results[x], b) < blockCost(results[y], b); });
-      if (order.size() > static_cast<size_t>(kRefineCount)) order.resize(kRefineCount);
-      for (int s : order)
-        if (std::find(lim.begin(), lim.end(), s) == lim.end()) lim.push_back(s);
+
+  // Stages 1 and 2 (42 and 84 starts), then stage 3 until J/(N m) < 100k.
+  void runStages() {
+    const double k = opt_.threshold;
+    stageTo(kFirstStage);
+    if (bestNorm() < k) out_.stage = 1;
+    if (!out_.stage) {
+      stageTo(kSecondStage);
+      if (bestNorm() < k) out_.stage = 2;
     }
+    if (!out_.stage) runStage3();
+  }
+
+  // The 14 lowest costs that stopped at the iteration limit, continued (Chen2025 §II-C);
+  // with separable blocks the 14 lowest J_b of each block (a start good in one
+  // block can be poor in another), so up to 14 per block.
+  void continueIterationLimited() {
+    const std::vector<int> lim = iterationLimitedToContinue();
     if (!lim.empty()) {
       std::vector<Eigen::VectorXd> pts;
-      for (int s : lim) pts.push_back(results[s].p);
-      SolveOptions so = opt.solve;
-      so.max_iterations = opt.final_max_iterations;
-      results.resize(static_cast<size_t>(ran) + lim.size());
-      runRange(ran, ran + static_cast<int>(lim.size()), so, &pts);
-      for (size_t i = 0; i < lim.size(); ++i) out.cpu_time_s += results[static_cast<size_t>(ran) + i].time_s;
-      recombine(static_cast<int>(results.size()));
-      if (bestNorm() < k) out.stage = 4;
+      for (int s : lim) pts.push_back(results_[s].p);
+      SolveOptions so = opt_.solve;
+      so.max_iterations = opt_.final_max_iterations;
+      results_.resize(static_cast<size_t>(ran_) + lim.size());
+      runRange(ran_, ran_ + static_cast<int>(lim.size()), so, &pts);
+      for (size_t i = 0; i < lim.size(); ++i) out_.cpu_time_s += results_[static_cast<size_t>(ran_) + i].time_s;
+      recombine(static_cast<int>(results_.size()));
+      if (bestNorm() < opt_.threshold) out_.stage = 4;
     }
-    if (!out.stage) out.stage = 5;
+    if (!out_.stage) out_.stage = 5;
   }
+
   // Polish the best point with the longer iteration limit (the multi-start's
   // early exit accepts J/(N m) < k; the validation target needs the local optimum),
   // with sharper soft steps in turn (smoothing continuation: the smooth model's
   // optimum moves towards the non-smooth one that Eq. (17) validates).
-  {
-    SolveOptions so = opt.solve;
-    so.max_iterations = opt.final_max_iterations;
-    SolveResult cur = best_r;
-    for (double factor : opt.polish_gain_factors) {
-      MuscleProblem sharper = prob;
+  void polishBest() {
+    SolveOptions so = opt_.solve;
+    so.max_iterations = opt_.final_max_iterations;
+    SolveResult cur = best_r_;
+    for (double factor : opt_.polish_gain_factors) {
+      MuscleProblem sharper = prob_;
       sharper.smoothing.step_gain *= factor;
       SolveResult polished = solveFrom(sharper, cur.p, so);
-      out.cpu_time_s += polished.time_s;
+      out_.cpu_time_s += polished.time_s;
       if (!(polished.cost_nonsmooth <= cur.cost_nonsmooth)) continue;
       polished.history.insert(polished.history.begin(), cur.history.begin(), cur.history.end());
       cur = std::move(polished);
     }
-    best_r = std::move(cur);
+    best_r_ = std::move(cur);
   }
-  out.starts_run = ran;
-  out.best_start = best_single < ran ? best_single : -1;
-  for (int s : best_from) out.block_starts.push_back(s < ran ? s : -1);
-  out.best = best_r;
-  out.normalized_cost = bestNorm();
-  for (int s = 0; s < ran; ++s) out.start_costs.push_back(results[s].cost);
-  out.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return out;
+
+  MultiStartResult finish(std::chrono::steady_clock::time_point t0) {
+    out_.starts_run = ran_;
+    out_.best_start = best_single_ < ran_ ? best_single_ : -1;
+    for (int s : best_from_) out_.block_starts.push_back(s < ran_ ? s : -1);
+    out_.best = best_r_;
+    out_.normalized_cost = bestNorm();
+    for (int s = 0; s < ran_; ++s) out_.start_costs.push_back(results_[s].cost);
+    out_.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return out_;
+  }
+
+ private:
+  // Starts from..to-1 on opt.jobs threads, from random points or from_points.
+  void runRange(int from, int to, const SolveOptions& so, const std::vector<Eigen::VectorXd>* from_points) {
+    std::atomic<int> next{from};
+    auto worker = [&]() {
+      for (int s = next++; s < to; s = next++) {
+        const Eigen::VectorXd p0 = from_points ? (*from_points)[static_cast<size_t>(s - from)]
+                                               : randomInitialPoint(mp_, *prob_.chain, opt_.seed, s);
+        results_[static_cast<size_t>(s)] = solveFrom(prob_, p0, so);
+      }
+    };
+    const int nthreads = std::max(1, std::min(opt_.jobs, to - from));
+    std::vector<std::thread> pool;
+    for (int t = 1; t < nthreads; ++t) pool.emplace_back(worker);
+    worker();
+    for (auto& t : pool) t.join();
+  }
+
+  double blockCost(const SolveResult& r, const SeparableBlock& b) const {
+    double c = 0;
+    for (int col : b.columns) c += r.column_cost_nonsmooth[col];
+    return c;
+  }
+
+  // Best so far over the first `count` results.
+  void recombine(int count) {
+    int single = -1;
+    for (int s = 0; s < count; ++s)
+      if (single < 0 || results_[s].cost_nonsmooth < results_[single].cost_nonsmooth) single = s;
+    if (single < 0) return;
+    best_single_ = single;
+    best_r_ = results_[single];
+    best_from_.assign(blocks_.size(), single);
+    have_best_ = true;
+    if (blocks_.size() < 2) return;
+    SolveResult comb = results_[single];
+    std::vector<int> from(blocks_.size(), single);
+    for (size_t b = 0; b < blocks_.size(); ++b) {
+      for (int s = 0; s < count; ++s)
+        if (blockCost(results_[s], blocks_[b]) < blockCost(results_[from[b]], blocks_[b])) from[b] = s;
+      for (int i : blocks_[b].params) comb.p[i] = results_[from[b]].p[i];
+      comb.hit_iteration_limit = comb.hit_iteration_limit || results_[from[b]].hit_iteration_limit;
+      comb.iterations = std::max(comb.iterations, results_[from[b]].iterations);
+    }
+    if (from == best_from_) return;
+    comb.column_cost_nonsmooth = columnCosts(prob_, comb.p, hard_);
+    comb.cost_nonsmooth = comb.column_cost_nonsmooth.sum();
+    if (!(comb.cost_nonsmooth < best_r_.cost_nonsmooth)) return;
+    comb.cost = costJ(prob_, comb.p, prob_.smoothing);
+    best_r_ = std::move(comb);
+    best_from_ = from;
+  }
+
+  // Random starts up to `to` (at most total), then the best so far.
+  void stageTo(int to) {
+    to = std::min(to, total_);
+    if (to <= ran_) return;
+    runRange(ran_, to, opt_.solve, nullptr);
+    for (int s = ran_; s < to; ++s) out_.cpu_time_s += results_[s].time_s;
+    ran_ = to;
+    recombine(ran_);
+  }
+
+  // Stage 3 (until < 100k), with our stall stop: no relative improvement of
+  // opt.stall_improvement over opt.stall_batches batches ends it (targets that no
+  // path of the structure fits, e.g. two geodesic branches, never reach 100k).
+  void runStage3() {
+    const double k = opt_.threshold;
+    std::vector<double> after;  // best J/(N m) after each stage-3 batch
+    while (bestNorm() >= 100 * k && ran_ < total_) {
+      stageTo(ran_ + std::max(opt_.batch, opt_.jobs));
+      after.push_back(bestNorm());
+      const size_t nb = static_cast<size_t>(std::max(0, opt_.stall_batches));
+      const bool flat = after.size() > nb && after.back() > (1 - opt_.stall_improvement) * after[after.size() - 1 - nb];
+      if (nb > 0 && flat) {
+        out_.stalled = true;
+        break;
+      }
+    }
+    if (bestNorm() < 100 * k) out_.stage = 3;
+  }
+
+  // Starts that hit the iteration limit with a finite cost, up to 14 per block.
+  std::vector<int> iterationLimitedToContinue() const {
+    std::vector<int> limited;
+    for (int s = 0; s < ran_; ++s)
+      if (results_[s].hit_iteration_limit && std::isfinite(results_[s].cost)) limited.push_back(s);
+    std::vector<int> lim;
+    for (const SeparableBlock& b : blocks_) {
+      std::vector<int> order = limited;
+      std::stable_sort(order.begin(), order.end(),
+                       [&](int x, int y) { return blockCost(results_[x], b) < blockCost(results_[y], b); });
+      if (order.size() > static_cast<size_t>(kRefineCount)) order.resize(kRefineCount);
+      for (int s : order)
+        if (std::find(lim.begin(), lim.end(), s) == lim.end()) lim.push_back(s);
+    }
+    return lim;
+  }
+
+  const MuscleProblem& prob_;
+  const MultiStartOptions& opt_;
+  const MusclePath& mp_;
+  const int total_;
+  MultiStartResult out_;
+  double per_ = 1;  ///< J normalisation: N poses times m coordinates
+  std::vector<SolveResult> results_;
+  std::vector<SeparableBlock> blocks_;
+  Smoothing hard_;  ///< prob.smoothing without smoothing (the non-smooth J)
+  SolveResult best_r_;
+  bool have_best_ = false;
+  int best_single_ = -1;
+  std::vector<int> best_from_;
+  int ran_ = 0;
+};
+
+}  // namespace
+
+MultiStartResult calibrateMultiStart(const MuscleProblem& prob, const MultiStartOptions& opt) {
+  const auto t0 = std::chrono::steady_clock::now();
+  MultiStart ms(prob, opt);
+  ms.runStages();
+  if (ms.bestNorm() >= opt.threshold) ms.continueIterationLimited();
+  ms.polishBest();
+  return ms.finish(t0);
 }
 
 }  // namespace sinew::calibration

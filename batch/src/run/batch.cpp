@@ -165,11 +165,7 @@ void removeLeftovers(const fs::path& out, const std::vector<pid_t>* pids) {
   }
 }
 
-}  // namespace
-
-BatchSummary runBatch(const std::vector<BatchTrial>& trials, const BatchOptions& options) {
-  const auto t0 = std::chrono::steady_clock::now();
-  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+fs::path createOutputDir(const BatchOptions& options) {
   if (options.out_dir.empty()) throw BatchError("batch: no output directory given");
   const fs::path out(options.out_dir);
   try {
@@ -177,102 +173,107 @@ BatchSummary runBatch(const std::vector<BatchTrial>& trials, const BatchOptions&
   } catch (const fs::filesystem_error& e) {
     throw BatchError("batch: cannot create output directory '" + out.string() + "': " + e.what());
   }
+  return out;
+}
+
+void requireUniqueIds(const std::vector<BatchTrial>& trials) {
   std::set<std::string> ids;
   for (const auto& t : trials)
     if (!ids.insert(t.id).second) throw BatchError("batch: duplicate trial id '" + t.id + "'");
-  if (options.remove_leftovers) removeLeftovers(out, nullptr);
+}
 
-  // Shared, immutable model descriptions: one per distinct model file, read up
-  // front (before any worker is forked, so workers share them copy-on-write).
-  std::map<std::string, std::shared_ptr<const models::Model>> models_by_file;
-  std::map<std::string, std::string> model_errors;
+// Shared, immutable model descriptions: one per distinct model file, read up
+// front (before any worker is forked, so workers share them copy-on-write).
+struct ModelCache {
+  std::map<std::string, std::shared_ptr<const models::Model>> by_file;
+  std::map<std::string, std::string> errors;
+};
+
+ModelCache readModels(const std::vector<BatchTrial>& trials) {
+  ModelCache mc;
   for (const auto& t : trials) {
-    if (models_by_file.count(t.model) || model_errors.count(t.model)) continue;
+    if (mc.by_file.count(t.model) || mc.errors.count(t.model)) continue;
     try {
-      models_by_file[t.model] = std::make_shared<const models::Model>(models::readOsim(t.model));
+      mc.by_file[t.model] = std::make_shared<const models::Model>(models::readOsim(t.model));
     } catch (const std::exception& e) {
-      model_errors[t.model] = e.what();
+      mc.errors[t.model] = e.what();
     }
   }
+  return mc;
+}
 
-  BatchSummary summary;
-  summary.trials.resize(trials.size());
-  int done = 0;
-  auto finish = [&](size_t i, TrialResult res) {
-    summary.trials[i] = std::move(res);
-    ++done;
-    if (summary.trials[i].status == TrialResult::Status::Failed) ++summary.failed;
-    if (summary.trials[i].status == TrialResult::Status::Skipped) ++summary.skipped;
-    if (options.progress)
-      options.progress(done, static_cast<int>(trials.size()), summary.failed, summary.skipped, elapsed());
-  };
-  auto failed = [&](size_t i, const std::string& what) {
-    TrialResult r;
-    r.trial = trials[i];
-    r.status = TrialResult::Status::Failed;
-    r.error = what;
-    return r;
-  };
+// One batch after its output directory and models are ready: per-trial results
+// as they finish (with the progress callback), then the summary files.
+class BatchRun {
+ public:
+  BatchRun(const std::vector<BatchTrial>& trials, const BatchOptions& options, const fs::path& out,
+           std::chrono::steady_clock::time_point t0, ModelCache models)
+      : trials_(trials), options_(options), out_(out), t0_(t0), models_(std::move(models)), stop_(options.stop) {
+    summary_.trials.resize(trials.size());
+  }
 
   // Decide per trial in the parent: model error, unchanged (skip) or to run.
-  std::vector<size_t> todo;
-  for (size_t i = 0; i < trials.size(); ++i) {
-    const BatchTrial& t = trials[i];
-    try {
-      const auto me = model_errors.find(t.model);
-      if (me != model_errors.end()) throw BatchError(me->second);
-      const fs::path dir = out / t.id;
-      if (!options.force && trialComplete(dir, trialInputHash(t))) {
-        TrialResult r;
-        r.trial = t;
-        r.status = TrialResult::Status::Skipped;
-        readMetrics((dir / "batch_metrics.json").string(), r);
-        finish(i, std::move(r));
-      } else {
-        todo.push_back(i);
+  std::vector<size_t> planTrials() {
+    std::vector<size_t> todo;
+    for (size_t i = 0; i < trials_.size(); ++i) {
+      const BatchTrial& t = trials_[i];
+      try {
+        const auto me = models_.errors.find(t.model);
+        if (me != models_.errors.end()) throw BatchError(me->second);
+        const fs::path dir = out_ / t.id;
+        if (!options_.force && trialComplete(dir, trialInputHash(t))) {
+          TrialResult r;
+          r.trial = t;
+          r.status = TrialResult::Status::Skipped;
+          readMetrics((dir / "batch_metrics.json").string(), r);
+          finish(i, std::move(r));
+        } else {
+          todo.push_back(i);
+        }
+      } catch (const std::exception& e) {
+        finish(i, failed(i, e.what()));
       }
-    } catch (const std::exception& e) {
-      finish(i, failed(i, e.what()));
     }
+    return todo;
   }
-  const volatile std::sig_atomic_t* stop = options.stop;
-  auto stopped = [&] { return stop && *stop; };
 
-  if (options.in_process) {
-    // Sequential in this process (MPI ranks, debugging); stops between trials.
+  // Sequential in this process (MPI ranks, debugging); stops between trials.
+  void runInProcess(const std::vector<size_t>& todo) {
     for (size_t i : todo) {
       if (stopped()) break;
       const auto w0 = std::chrono::steady_clock::now();
       TrialResult r;
       try {
-        r = runOne(trials[i], *models_by_file.at(trials[i].model), out, true);
+        r = runOne(trials_[i], *models_.by_file.at(trials_[i].model), out_, true);
       } catch (const std::exception& e) {
         r = failed(i, e.what());
       }
       r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
       finish(i, std::move(r));
     }
-  } else if (!todo.empty()) {
-    // Persistent worker processes (MUMPS is not thread-safe; see batch_workers.hpp).
-    const int jobs = std::max(1, std::min<int>(options.jobs, static_cast<int>(todo.size())));
+  }
+
+  // Persistent worker processes (MUMPS is not thread-safe; see batch_workers.hpp).
+  void runInWorkers(const std::vector<size_t>& todo) {
+    const int jobs = std::max(1, std::min<int>(options_.jobs, static_cast<int>(todo.size())));
     detail::WorkerPool pool(jobs, [&](size_t i) {
-      runOne(trials[i], *models_by_file.at(trials[i].model), out, true);
+      runOne(trials_[i], *models_.by_file.at(trials_[i].model), out_, true);
     });
     size_t next = 0;
     while (next < todo.size() || pool.busyWorkers() > 0) {
       while (next < todo.size() && pool.idleWorkers() > 0 && !stopped()) pool.submit(todo[next++]);
       detail::WorkerReport rep;
-      if (!pool.next(rep, stop)) {
+      if (!pool.next(rep, stop_)) {
         // Interrupted: running trials are discarded (their temporary dirs removed).
         const std::vector<pid_t> busy = pool.killAll();
-        removeLeftovers(out, &busy);
+        removeLeftovers(out_, &busy);
         break;
       }
       TrialResult r;
       if (rep.ok) {
         try {
-          r.trial = trials[rep.index];
-          readMetrics((out / trials[rep.index].id / "batch_metrics.json").string(), r);
+          r.trial = trials_[rep.index];
+          readMetrics((out_ / trials_[rep.index].id / "batch_metrics.json").string(), r);
         } catch (const std::exception& e) {
           r = failed(rep.index, e.what());
         }
@@ -284,18 +285,66 @@ BatchSummary runBatch(const std::vector<BatchTrial>& trials, const BatchOptions&
       finish(rep.index, std::move(r));
     }
   }
-  summary.wall_s = elapsed();
-  if (stopped() && done < static_cast<int>(trials.size())) {
-    summary.interrupted = static_cast<int>(*stop);
-    for (size_t i = 0; i < trials.size(); ++i)
-      if (summary.trials[i].trial.id.empty()) summary.trials[i] = failed(i, "not run (interrupted)");
-    return summary;  // summary files and report are left as they were
+
+  // Summary files and report, unless interrupted (then they are left as they were).
+  BatchSummary complete() {
+    summary_.wall_s = elapsed();
+    if (stopped() && done_ < static_cast<int>(trials_.size())) {
+      summary_.interrupted = static_cast<int>(*stop_);
+      for (size_t i = 0; i < trials_.size(); ++i)
+        if (summary_.trials[i].trial.id.empty()) summary_.trials[i] = failed(i, "not run (interrupted)");
+      return std::move(summary_);
+    }
+    if (options_.write_summary) {
+      writeBatchSummary(summary_, out_.string());
+      if (options_.report) report::writeBatchReport(out_.string());
+    }
+    return std::move(summary_);
   }
-  if (options.write_summary) {
-    writeBatchSummary(summary, out.string());
-    if (options.report) report::writeBatchReport(out.string());
+
+ private:
+  double elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count(); }
+  bool stopped() const { return stop_ && *stop_; }
+
+  void finish(size_t i, TrialResult res) {
+    summary_.trials[i] = std::move(res);
+    ++done_;
+    if (summary_.trials[i].status == TrialResult::Status::Failed) ++summary_.failed;
+    if (summary_.trials[i].status == TrialResult::Status::Skipped) ++summary_.skipped;
+    if (options_.progress)
+      options_.progress(done_, static_cast<int>(trials_.size()), summary_.failed, summary_.skipped, elapsed());
   }
-  return summary;
+
+  TrialResult failed(size_t i, const std::string& what) const {
+    TrialResult r;
+    r.trial = trials_[i];
+    r.status = TrialResult::Status::Failed;
+    r.error = what;
+    return r;
+  }
+
+  const std::vector<BatchTrial>& trials_;
+  const BatchOptions& options_;
+  const fs::path out_;
+  const std::chrono::steady_clock::time_point t0_;
+  const ModelCache models_;
+  const volatile std::sig_atomic_t* stop_;
+  BatchSummary summary_;
+  int done_ = 0;
+};
+
+}  // namespace
+
+BatchSummary runBatch(const std::vector<BatchTrial>& trials, const BatchOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const fs::path out = createOutputDir(options);
+  requireUniqueIds(trials);
+  if (options.remove_leftovers) removeLeftovers(out, nullptr);
+  BatchRun run(trials, options, out, t0, readModels(trials));
+  const std::vector<size_t> todo = run.planTrials();
+  if (options.in_process) run.runInProcess(todo);
+  else if (!todo.empty()) run.runInWorkers(todo);
+  return run.complete();
 }
 
 

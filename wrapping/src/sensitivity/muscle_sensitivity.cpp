@@ -194,26 +194,31 @@ std::vector<Isometry3d> MuscleSensitivityEvaluator::bodyPoses(const Eigen::Vecto
   return X;
 }
 
-MuscleSensitivity MuscleSensitivityEvaluator::evaluate(const Eigen::VectorXd& q,
-                                                       const std::vector<MuscleParameter>& params) {
+namespace {
+
+using Field = std::vector<std::vector<RigidVelocity>>;  // [coordinate][body]
+
+void checkEvaluateArgs(const MuscleDescription& d, const Eigen::VectorXd& q,
+                       const std::vector<MuscleParameter>& params) {
   using K = MuscleParameter::Kind;
-  const int nq = d_.num_coordinates, np = int(params.size()), nb = int(d_.bodies.size());
+  const int nq = d.num_coordinates;
   if (q.size() != nq)
-    throw WrappingError("muscle '" + d_.muscle + "': q has " + std::to_string(q.size()) +
+    throw WrappingError("muscle '" + d.muscle + "': q has " + std::to_string(q.size()) +
                                 " entries, expected " + std::to_string(nq));
   for (const MuscleParameter& p : params) {
-    const int limit = p.kind == K::PointLocation ? int(d_.points.size()) : int(d_.obstacles.size());
+    const int limit = p.kind == K::PointLocation ? int(d.points.size()) : int(d.obstacles.size());
     if (p.index < 0 || p.index >= limit || p.component < 0 || p.component > 2)
-      throw WrappingError("muscle '" + d_.muscle + "': parameter '" + p.name + "' has a bad index");
+      throw WrappingError("muscle '" + d.muscle + "': parameter '" + p.name + "' has a bad index");
   }
-  const std::vector<Isometry3d> X = bodyPoses(q);
+}
 
-  // Velocity field of every body per unit qdot_j: the subtree below coordinate j's
-  // joint turns about (or slides along) the joint axis.
-  std::vector<std::vector<RigidVelocity>> field(static_cast<std::size_t>(nq),
-                                                std::vector<RigidVelocity>(static_cast<std::size_t>(nb)));
+// Velocity field of every body per unit qdot_j: the subtree below coordinate j's
+// joint turns about (or slides along) the joint axis.
+Field coordinateVelocityFields(const MuscleDescription& d, const std::vector<Isometry3d>& X) {
+  const int nq = d.num_coordinates, nb = int(d.bodies.size());
+  Field field(static_cast<std::size_t>(nq), std::vector<RigidVelocity>(static_cast<std::size_t>(nb)));
   for (int b = 1; b < nb; ++b) {
-    const TreeBody& tb = d_.bodies[std::size_t(b)];
+    const TreeBody& tb = d.bodies[std::size_t(b)];
     if (tb.coordinate < 0) continue;
     const Isometry3d X_GF = X[std::size_t(tb.parent)] * tb.X_PF;
     const Vector3d axis_G = X_GF.linear() * tb.axis_F;
@@ -226,13 +231,126 @@ MuscleSensitivity MuscleSensitivityEvaluator::evaluate(const Eigen::VectorXd& q,
     }
     for (int c = b; c < nb; ++c) {  // descendants of b (parents precede children)
       int a = c;
-      while (a > b) a = d_.bodies[std::size_t(a)].parent;
+      while (a > b) a = d.bodies[std::size_t(a)].parent;
       if (a != b) continue;
       RigidVelocity& g = field[std::size_t(tb.coordinate)][std::size_t(c)];
       g.w += f.w;
       g.v_ref += f.v_ref + f.w.cross(g.p_ref - f.p_ref);
     }
   }
+  return field;
+}
+
+// NGV problem of segment k (points k, k+1); `used` gets the obstacle indices in it.
+PathProblem segmentProblem(const MuscleDescription& d, const std::vector<Isometry3d>& X, std::size_t k,
+                           std::vector<int>& used, MuscleSensitivity& out) {
+  const MusclePoint &A = d.points[k], &B = d.points[k + 1];
+  PathProblem pb;
+  pb.origin_G = X[std::size_t(A.body)] * A.p_B;
+  pb.insertion_G = X[std::size_t(B.body)] * B.p_B;
+  for (int oi : d.segment_obstacles[k]) {
+    const MuscleObstacle& mo = d.obstacles[std::size_t(oi)];
+    Obstacle o;
+    o.surface = mo.surface;
+    o.X_GS = X[std::size_t(mo.body)] * obstaclePose_B(mo);
+    o.name = mo.name;
+    if (mo.hint_S) o.hint_G = o.X_GS * *mo.hint_S;
+    const Isometry3d X_SG = o.X_GS.inverse();
+    // As the engine: an end point inside the obstacle skips it for this frame.
+    if (o.surface->signedDistance(X_SG * pb.origin_G) <= 0 || o.surface->signedDistance(X_SG * pb.insertion_G) <= 0) {
+      out.message += "segment " + std::to_string(k + 1) + ": end point inside '" + mo.name + "', skipped; ";
+      continue;
+    }
+    pb.obstacles.push_back(o);
+    used.push_back(oi);
+  }
+  return pb;
+}
+
+// After setDescription: the warm start's contact points back onto the (new) surfaces.
+void reprojectWarmStart(const PathProblem& pb, WarmStart& warm) {
+  if (!(warm.valid && warm.geodesics.size() == pb.obstacles.size())) return;
+  for (std::size_t l = 0; l < pb.obstacles.size(); ++l) {
+    if (!warm.in_contact[l]) continue;
+    const Surface& srf = *pb.obstacles[l].surface;
+    GeodesicParams& g = warm.geodesics[l];
+    g.p_S = srf.projectToSurface(g.p_S);
+    const Vector3d N = srf.normal(g.p_S);
+    g.t_S = (g.t_S - g.t_S.dot(N) * N).normalized();
+  }
+}
+
+// Velocities of segment k's end points and obstacles per unit qdot_j.
+std::vector<CoordinateRates> segmentRates(const MuscleDescription& d, const Field& field, std::size_t k,
+                                          const std::vector<int>& used) {
+  const int nq = d.num_coordinates;
+  const MusclePoint &A = d.points[k], &B = d.points[k + 1];
+  std::vector<CoordinateRates> rates(static_cast<std::size_t>(nq));
+  for (int j = 0; j < nq; ++j) {
+    rates[std::size_t(j)].origin = field[std::size_t(j)][std::size_t(A.body)];
+    rates[std::size_t(j)].insertion = field[std::size_t(j)][std::size_t(B.body)];
+    for (int oi : used)
+      rates[std::size_t(j)].obstacles.push_back(field[std::size_t(j)][std::size_t(d.obstacles[std::size_t(oi)].body)]);
+  }
+  return rates;
+}
+
+// The parameters that touch segment k, as path parameters; `from` gets their indices in params.
+std::vector<PathParameter> segmentParameters(const MuscleDescription& d, const std::vector<Isometry3d>& X,
+                                             const std::vector<MuscleParameter>& params, std::size_t k,
+                                             const std::vector<int>& used, std::vector<int>& from) {
+  using K = MuscleParameter::Kind;
+  std::vector<PathParameter> sp;
+  for (int p = 0; p < int(params.size()); ++p) {
+    const MuscleParameter& mp = params[std::size_t(p)];
+    if (mp.kind == K::PointLocation) {
+      const Matrix3d& R = X[std::size_t(d.points[std::size_t(mp.index)].body)].linear();
+      if (std::size_t(mp.index) == k) sp.push_back(PathParameter::origin(R.col(mp.component), mp.name));
+      else if (std::size_t(mp.index) == k + 1) sp.push_back(PathParameter::insertion(R.col(mp.component), mp.name));
+      else continue;
+      from.push_back(p);
+      continue;
+    }
+    const auto it = std::find(used.begin(), used.end(), mp.index);
+    if (it == used.end()) continue;
+    const int l = int(it - used.begin());
+    const MuscleObstacle& mo = d.obstacles[std::size_t(mp.index)];
+    const Matrix3d& R = X[std::size_t(mo.body)].linear();
+    if (mp.kind == K::ObstacleTranslation) sp.push_back(PathParameter::translation(l, R.col(mp.component), mp.name));
+    if (mp.kind == K::ObstacleEulerXYZ)
+      sp.push_back(PathParameter::rotation(l, R * eulerAxis_B(mo.euler_xyz, mp.component), mp.name));
+    if (mp.kind == K::ObstacleDimension) sp.push_back(PathParameter::dimension(l, mp.component, mp.name));
+    from.push_back(p);
+  }
+  return sp;
+}
+
+// Sums segment k's sensitivities into the muscle's.
+void addSegment(std::size_t k, const PathSensitivity& s, const std::vector<int>& from, const std::vector<int>& used,
+                const WarmStart& warm, MuscleSensitivity& out) {
+  if (!s.ok) {
+    out.ok = false;
+    out.message += "segment " + std::to_string(k + 1) + ": " + s.message + "; ";
+  }
+  out.length += s.length;
+  out.moment_arm += s.moment_arm;
+  out.path_error = std::max(out.path_error, s.path_error);
+  for (std::size_t c = 0; c < from.size(); ++c) {
+    out.dlength[from[c]] += s.dlength[Eigen::Index(c)];
+    out.dmoment_arm.col(from[c]) += s.dmoment_arm.col(Eigen::Index(c));
+  }
+  for (std::size_t l = 0; l < used.size(); ++l)
+    out.in_contact[std::size_t(used[l])] = warm.in_contact.size() > l && warm.in_contact[l];
+}
+
+}  // namespace
+
+MuscleSensitivity MuscleSensitivityEvaluator::evaluate(const Eigen::VectorXd& q,
+                                                       const std::vector<MuscleParameter>& params) {
+  const int nq = d_.num_coordinates, np = int(params.size());
+  checkEvaluateArgs(d_, q, params);
+  const std::vector<Isometry3d> X = bodyPoses(q);
+  const Field field = coordinateVelocityFields(d_, X);
 
   MuscleSensitivity out;
   out.moment_arm = Eigen::VectorXd::Zero(nq);
@@ -240,87 +358,20 @@ MuscleSensitivity MuscleSensitivityEvaluator::evaluate(const Eigen::VectorXd& q,
   out.dmoment_arm = Eigen::MatrixXd::Zero(nq, np);
   out.in_contact.assign(d_.obstacles.size(), false);
   for (std::size_t k = 0; k + 1 < d_.points.size(); ++k) {
-    const MusclePoint &A = d_.points[k], &B = d_.points[k + 1];
-    PathProblem pb;
-    pb.origin_G = X[std::size_t(A.body)] * A.p_B;
-    pb.insertion_G = X[std::size_t(B.body)] * B.p_B;
     std::vector<int> used;  // obstacle indices in this segment's problem
-    for (int oi : d_.segment_obstacles[k]) {
-      const MuscleObstacle& mo = d_.obstacles[std::size_t(oi)];
-      Obstacle o;
-      o.surface = mo.surface;
-      o.X_GS = X[std::size_t(mo.body)] * obstaclePose_B(mo);
-      o.name = mo.name;
-      if (mo.hint_S) o.hint_G = o.X_GS * *mo.hint_S;
-      const Isometry3d X_SG = o.X_GS.inverse();
-      // As the engine: an end point inside the obstacle skips it for this frame.
-      if (o.surface->signedDistance(X_SG * pb.origin_G) <= 0 || o.surface->signedDistance(X_SG * pb.insertion_G) <= 0) {
-        out.message += "segment " + std::to_string(k + 1) + ": end point inside '" + mo.name + "', skipped; ";
-        continue;
-      }
-      pb.obstacles.push_back(o);
-      used.push_back(oi);
-    }
+    const PathProblem pb = segmentProblem(d_, X, k, used, out);
     WarmStart& warm = warm_[k];
-    if (reproject_ && warm.valid && warm.geodesics.size() == pb.obstacles.size())
-      for (std::size_t l = 0; l < pb.obstacles.size(); ++l) {
-        if (!warm.in_contact[l]) continue;
-        const Surface& srf = *pb.obstacles[l].surface;
-        GeodesicParams& g = warm.geodesics[l];
-        g.p_S = srf.projectToSurface(g.p_S);
-        const Vector3d N = srf.normal(g.p_S);
-        g.t_S = (g.t_S - g.t_S.dot(N) * N).normalized();
-      }
+    if (reproject_) reprojectWarmStart(pb, warm);
     const PathSolution sol = solvePath(pb, warm, options_);
     if (sol.status != SolveStatus::Converged) {
       out.ok = false;
       out.message += "segment " + std::to_string(k + 1) + ": " + toString(sol.status) + " " + sol.message + "; ";
     }
-    // Coordinates and the parameters that touch this segment.
-    std::vector<CoordinateRates> rates(static_cast<std::size_t>(nq));
-    for (int j = 0; j < nq; ++j) {
-      rates[std::size_t(j)].origin = field[std::size_t(j)][std::size_t(A.body)];
-      rates[std::size_t(j)].insertion = field[std::size_t(j)][std::size_t(B.body)];
-      for (int oi : used)
-        rates[std::size_t(j)].obstacles.push_back(field[std::size_t(j)][std::size_t(d_.obstacles[std::size_t(oi)].body)]);
-    }
-    std::vector<PathParameter> sp;
+    const std::vector<CoordinateRates> rates = segmentRates(d_, field, k, used);
     std::vector<int> from;
-    for (int p = 0; p < np; ++p) {
-      const MuscleParameter& mp = params[std::size_t(p)];
-      if (mp.kind == K::PointLocation) {
-        const Matrix3d& R = X[std::size_t(d_.points[std::size_t(mp.index)].body)].linear();
-        if (std::size_t(mp.index) == k) sp.push_back(PathParameter::origin(R.col(mp.component), mp.name));
-        else if (std::size_t(mp.index) == k + 1) sp.push_back(PathParameter::insertion(R.col(mp.component), mp.name));
-        else continue;
-        from.push_back(p);
-        continue;
-      }
-      const auto it = std::find(used.begin(), used.end(), mp.index);
-      if (it == used.end()) continue;
-      const int l = int(it - used.begin());
-      const MuscleObstacle& mo = d_.obstacles[std::size_t(mp.index)];
-      const Matrix3d& R = X[std::size_t(mo.body)].linear();
-      if (mp.kind == K::ObstacleTranslation) sp.push_back(PathParameter::translation(l, R.col(mp.component), mp.name));
-      if (mp.kind == K::ObstacleEulerXYZ)
-        sp.push_back(PathParameter::rotation(l, R * eulerAxis_B(mo.euler_xyz, mp.component), mp.name));
-      if (mp.kind == K::ObstacleDimension) sp.push_back(PathParameter::dimension(l, mp.component, mp.name));
-      from.push_back(p);
-    }
+    const std::vector<PathParameter> sp = segmentParameters(d_, X, params, k, used, from);
     const PathSensitivity s = calcPathSensitivity(pb, warm, rates, sp);
-    if (!s.ok) {
-      out.ok = false;
-      out.message += "segment " + std::to_string(k + 1) + ": " + s.message + "; ";
-    }
-    out.length += s.length;
-    out.moment_arm += s.moment_arm;
-    out.path_error = std::max(out.path_error, s.path_error);
-    for (std::size_t c = 0; c < from.size(); ++c) {
-      out.dlength[from[c]] += s.dlength[Eigen::Index(c)];
-      out.dmoment_arm.col(from[c]) += s.dmoment_arm.col(Eigen::Index(c));
-    }
-    for (std::size_t l = 0; l < used.size(); ++l)
-      out.in_contact[std::size_t(used[l])] = warm.in_contact.size() > l && warm.in_contact[l];
+    addSegment(k, s, from, used, warm, out);
   }
   reproject_ = false;
   return out;
