@@ -34,6 +34,12 @@ if [ "${1:-}" != "--no-simbody" ]; then
          batch/src/*/*.cpp batch/src/run/mpi/*.cpp report/src/*.cpp calibration/src/*.cpp calibration/tool/*.cpp
          bench/src/*.cpp apps/*.cpp)
 fi
+# clang-tidy exits non-zero on a finding; the log decides (under pipefail a
+# `... | grep && exit 1` would let a failing clang-tidy hide its findings).
 printf '%s\n' "${files[@]}" | xargs -P "$JOBS" -n 4 clang-tidy -p "$ROOT/build-tidy" --quiet 2>/dev/null \
-  | tee "$ROOT/build-tidy/clang-tidy.log" | grep -E "(error|warning):" && { echo "clang-tidy: findings (build-tidy/clang-tidy.log)"; exit 1; }
+  > "$ROOT/build-tidy/clang-tidy.log" || true
+if grep -E "(error|warning):" "$ROOT/build-tidy/clang-tidy.log"; then
+  echo "clang-tidy: findings (build-tidy/clang-tidy.log)"
+  exit 1
+fi
 echo "clang-tidy: clean on ${#files[@]} files ($((SECONDS - t0)) s)"
