@@ -39,7 +39,17 @@ struct IdArgs {
   double exponent = 2;
   bool as_json = false, no_so = false;
   bool opensim_cylinders = false;
+  bool lowpass_given = false;  ///< --lowpass on the command line (else a states file is not filtered)
 };
+
+// A states file (OpenSim 4 state paths with /speed columns) is used as OpenSim's
+// AnalyzeTool uses a states_file: unfiltered, with its own speeds. Only when the
+// user did not ask for a filter.
+bool hasSpeedColumns(const sinew::models::Storage& motion) {
+  for (const auto& l : motion.labels)
+    if (l.size() > 6 && l.compare(l.size() - 6, 6, "/speed") == 0) return true;
+  return false;
+}
 
 // Progress notes: stderr with --json (stdout is the JSON), else stdout.
 void note(const IdArgs& a, const std::string& s) { std::fprintf(a.as_json ? stderr : stdout, "%s\n", s.c_str()); }
@@ -152,6 +162,11 @@ int runId(const IdArgs& a) {
   const sinew::models::Storage& motion = m.table;
   const bool degrees = m.in_degrees;
   if (m.notice) note(a, "notice: " + *m.notice);
+  if (!a.lowpass_given && hasSpeedColumns(motion)) {
+    opt.lowpass_hz.reset();
+    note(a, "notice: " + a.motion_file + " is a states file (/speed columns): used unfiltered with its own speeds, "
+            "as OpenSim's tools use a states file (--lowpass N filters q and differentiates it instead)");
+  }
 
   note(a, std::string("wrap cylinders: ") +
               (a.opensim_cylinders ? "OpenSim's one-sided quadrant and finite length (--opensim-cylinders)"
@@ -210,6 +225,7 @@ int run(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
+  a.lowpass_given = app.count("--lowpass") > 0;
   return runId(a);
 }
 

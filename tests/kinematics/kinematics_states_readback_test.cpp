@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -94,5 +96,22 @@ TEST(StatesReadback, SinewIdReadsTheStatesFile) {
   const sinew::models::Storage id = sinew::models::readStorage((out / "inverse_dynamics.sto").string());
   EXPECT_EQ(id.rows(), states.rows());  // one frame per state row (no filter, no padding)
   EXPECT_GE(id.columnIndex("r_elbow_flex_moment"), 0);
+
+  // Without --lowpass a states file is used as OpenSim's tools use one: unfiltered,
+  // its own speeds; said in a notice, and the same results as --lowpass none.
+  const fs::path dflt = fs::path(simulatedStates()).parent_path() / "id_default";
+  const std::string log = dflt.string() + ".log";
+  const std::string cmd2 = std::string("\"") + SINEW_CLI + "\" id --model \"" + kData + "arm26.osim\" --motion \"" +
+                           simulatedStates() + "\" --out \"" + dflt.string() + "\" > \"" + log + "\" 2>&1";
+  ASSERT_EQ(std::system(cmd2.c_str()), 0) << cmd2;
+  std::ifstream lf(log);
+  const std::string text((std::istreambuf_iterator<char>(lf)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("is a states file (/speed columns): used unfiltered"), std::string::npos) << text;
+  auto bytes = [](const fs::path& f) {
+    std::ifstream in(f, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  EXPECT_EQ(bytes(dflt / "inverse_dynamics.sto"), bytes(out / "inverse_dynamics.sto"));
+  EXPECT_NE(bytes(dflt / "summary.json").find("\"lowpass_hz\": \"none\""), std::string::npos);
   fs::remove_all(fs::path(simulatedStates()).parent_path());
 }
