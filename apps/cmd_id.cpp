@@ -33,7 +33,7 @@ using nlohmann::json;
 struct IdArgs {
   std::string model_file = dataPath("arm26/arm26.osim");
   std::string motion_file = dataPath("arm26/arm26_InverseKinematics.mot");
-  std::string reserves_file, lowpass = "6", in_degrees, out_dir = "sinew_id_results", format = "sto";
+  std::string reserves_file, external_loads_file, lowpass = "6", in_degrees, out_dir = "sinew_id_results", format = "sto";
   std::string criterion = "physiological", passive = "off", on = "child", in = "ground", joints = "all";
   std::optional<double> start, end;
   double exponent = 2;
@@ -97,6 +97,7 @@ json summaryJson(const IdArgs& a, const sinew::engine::PipelineResult& r, bool d
   json s;
   s["model"] = a.model_file;
   s["motion"] = a.motion_file;
+  s["external_loads"] = a.external_loads_file.empty() ? json(nullptr) : json(a.external_loads_file);
   s["frames"] = r.frames;
   s["lowpass_hz"] = r.lowpass_hz ? json(*r.lowpass_hz) : json("none");
   s["in_degrees"] = degrees;
@@ -154,8 +155,18 @@ void printTextSummary(const IdArgs& a, const sinew::engine::PipelineResult& r, c
 int runId(const IdArgs& a) {
   const auto wall0 = std::chrono::steady_clock::now();
   sinew::engine::PipelineOptions opt = pipelineOptions(a);
-  const sinew::models::Model model = sinew::models::readOsim(a.model_file);
-  if (!a.reserves_file.empty()) opt.reserves = sinew::models::readActuators(a.reserves_file, model);
+  sinew::models::Model model = sinew::models::readOsim(a.model_file);
+  if (!a.reserves_file.empty()) {  // CoordinateActuators -> reserves; Point/TorqueActuators join the model's
+    sinew::models::ActuatorFile af = sinew::models::readActuatorFile(a.reserves_file, model);
+    opt.reserves = std::move(af.coordinate);
+    model.body_actuators.insert(model.body_actuators.end(), af.body.begin(), af.body.end());
+  }
+  if (!a.external_loads_file.empty()) {
+    opt.external_loads = sinew::models::readExternalLoads(a.external_loads_file);
+    sinew::models::checkExternalLoads(*opt.external_loads, model);
+    note(a, "external loads: " + std::to_string(opt.external_loads->forces.size()) + " force(s) from " +
+                a.external_loads_file);
+  }
   // Degrees rule (models/io.hpp): --in-degrees, else the header's flag, else .mot = degrees, .sto = radians.
   const sinew::models::Motion m = sinew::models::readMotion(
       a.motion_file, a.in_degrees.empty() ? std::nullopt : std::optional<bool>(a.in_degrees == "yes"));
@@ -201,6 +212,8 @@ int run(int argc, char** argv) {
   app.add_option("--model", a.model_file, "OpenSim model (.osim)")->capture_default_str();
   app.add_option("--motion", a.motion_file, "coordinates (.mot/.sto)")->capture_default_str();
   app.add_option("--reserves", a.reserves_file, "reserve CoordinateActuators (e.g. arm26_Reserve_Actuators.xml)");
+  app.add_option("--external-loads", a.external_loads_file,
+                 "OpenSim ExternalLoads XML (ground reactions; its datafile relative to the XML)");
   app.add_option("--start", a.start, "first time [s]");
   app.add_option("--end", a.end, "last time [s]");
   app.add_option("--lowpass", a.lowpass, "low-pass cutoff for coordinates [Hz] or 'none'")->capture_default_str();

@@ -60,6 +60,21 @@ void printSummary(const sm::Model& m) {
                   c.rotational ? "deg" : "m", c.default_value * s, c.clamped ? ", clamped" : "",
                   c.locked ? ", locked" : "");
     }
+    for (const sm::Coordinate& c : j.coordinates) {
+      const double s = c.rotational ? kRadToDeg : 1.0;
+      std::string slots;
+      static const char* kSlot[6] = {"rotation1", "rotation2", "rotation3", "translation1", "translation2", "translation3"};
+      for (int k = 0; k < 6; ++k) {
+        const sm::TransformAxis& ax = j.spatial[size_t(k)];
+        if (ax.coordinate != c.name) continue;
+        slots += (slots.empty() ? "" : ", ") + std::string(kSlot[k]) + " " + vec(ax.axis) +
+                 (ax.function ? " " + ax.function->typeName() : "");
+      }
+      std::printf("               coordinate %s (%s), range [%s, %s] %s, default %g%s%s; %s\n", c.name.c_str(),
+                  c.rotational ? "rotational" : "translational", limit(c.range_min, s).c_str(),
+                  limit(c.range_max, s).c_str(), c.rotational ? "deg" : "m", c.default_value * s,
+                  c.clamped ? ", clamped" : "", c.locked ? ", locked" : "", slots.c_str());
+    }
   }
 
   std::printf("\nmuscles:\n");

@@ -31,6 +31,67 @@ SimTK::Transform offsetTransform(const models::OffsetFrame& f) {
   return SimTK::Transform(bodyFixedXYZ(f.orientation), toVec3(f.translation));
 }
 
+// A models::Function of at most one coordinate as a SimTK::Function (what
+// MobilizedBody::FunctionBased evaluates, with first and second derivatives).
+class FunctionAdapter final : public SimTK::Function {
+ public:
+  FunctionAdapter(models::FunctionPtr f, int nargs) : f_(std::move(f)), nargs_(nargs) {}
+  double calcValue(const SimTK::Vector& x) const override { return f_ ? f_->value(nargs_ ? x[0] : 0.0) : 0.0; }
+  double calcDerivative(const SimTK::Array_<int>& components, const SimTK::Vector& x) const override {
+    const int order = static_cast<int>(components.size());
+    if (!f_ || nargs_ == 0 || order < 1 || order > 2) return 0.0;
+    return f_->derivative(x[0], order);
+  }
+  int getArgumentSize() const override { return nargs_; }
+  int getMaxDerivativeOrder() const override { return 2; }
+
+ private:
+  models::FunctionPtr f_;
+  int nargs_;
+};
+
+bool moves(const models::TransformAxis& a) {
+  return !a.coordinate.empty() || (a.function && !(a.function->isConstant() && a.function->value(0.0) == 0.0));
+}
+
+// Simbody needs each triple of axes (rotations, translations) linearly
+// independent. Axes of slots that do not move carry no motion, so they are
+// replaced (in order) by unit vectors completing the moving ones, as OpenSim's
+// SpatialTransform::constructIndependentAxes does. Throws if moving axes are dependent.
+std::array<SimTK::Vec3, 3> independentAxes(const std::array<models::TransformAxis, 6>& sp, int first,
+                                           const std::string& jwhere) {
+  std::array<SimTK::Vec3, 3> ax;
+  std::vector<SimTK::Vec3> basis;  // orthonormalised moving axes so far
+  auto orthoAdd = [&](const SimTK::Vec3& v) {
+    SimTK::Vec3 w = v;
+    for (const auto& b : basis) w -= (~w * b) * b;
+    const double n = w.norm();
+    if (n < 1e-6) return false;
+    basis.push_back(w / n);
+    return true;
+  };
+  for (int k = 0; k < 3; ++k) {
+    const auto& a = sp[size_t(first + k)];
+    ax[size_t(k)] = toVec3(a.axis);
+    if (moves(a) && !orthoAdd(ax[size_t(k)].normalize()))
+      throw ModelError(jwhere + ": the moving " + std::string(first == 0 ? "rotation" : "translation") +
+                       " axes are linearly dependent (axis " + std::to_string(k + 1) + ")");
+  }
+  for (int k = 0; k < 3; ++k) {
+    const auto& a = sp[size_t(first + k)];
+    if (moves(a)) continue;
+    SimTK::Vec3 cand = ax[size_t(k)].norm() > 1e-12 ? ax[size_t(k)].normalize() : SimTK::Vec3(1, 0, 0);
+    const SimTK::Vec3 units[4] = {cand, SimTK::Vec3(1, 0, 0), SimTK::Vec3(0, 1, 0), SimTK::Vec3(0, 0, 1)};
+    for (const auto& u : units) {
+      if (orthoAdd(u)) {
+        ax[size_t(k)] = u;
+        break;
+      }
+    }
+  }
+  return ax;
+}
+
 }  // namespace
 
 SimTK::Rotation bodyFixedXYZ(const models::Vec3& a) {
@@ -104,6 +165,24 @@ Assembly::Assembly(const models::Model& model)
         idx = mb.getMobilizedBodyIndex();
         break;
       }
+      case models::JointType::Custom: {
+        info.X_PF = info.X_P_offset;
+        info.X_BM = info.X_B_offset;
+        idx = addFunctionBased(j, jwhere, parent, rigid, info);
+        break;
+      }
+    }
+    if (j.type == models::JointType::Custom) {
+      info.mobod = idx;
+      if (static_cast<int>(idx) != static_cast<int>(body_names_.size()))
+        throw ModelError(jwhere + ": internal body numbering mismatch");
+      body_names_.push_back(child);
+      body_index_[child] = idx;
+      info.coordinate = static_cast<int>(coordinates_.size());
+      info.num_coordinates = static_cast<int>(j.coordinates.size());
+      for (size_t k = 0; k < j.coordinates.size(); ++k) addCoordinate(j.coordinates[k], jwhere, j.name, idx, int(k));
+      joints_.push_back(info);
+      continue;
     }
     if (j.type != models::JointType::Weld && !j.coordinate)
       throw ModelError(jwhere + ": a Pin/Slider joint needs a coordinate");
@@ -116,25 +195,60 @@ Assembly::Assembly(const models::Model& model)
     body_index_[child] = idx;
 
     if (j.coordinate) {
-      const auto& c = *j.coordinate;
-      if (findCoordinate(c.name) >= 0)
-        throw ModelError(jwhere + ": coordinate '" + c.name + "' is defined twice");
-      CoordinateInfo ci;
-      ci.name = c.name;
-      ci.joint = j.name;
-      ci.mobod = idx;
-      ci.rotational = c.rotational;
-      ci.default_value = c.default_value;
-      ci.range_min = c.range_min;
-      ci.range_max = c.range_max;
       info.coordinate = static_cast<int>(coordinates_.size());
-      coordinates_.push_back(ci);
+      info.num_coordinates = 1;
+      addCoordinate(*j.coordinate, jwhere, j.name, idx, 0);
     }
     joints_.push_back(info);
   }
   for (const auto& b : model_.bodies)
     if (!body_index_.count(b.name))
       throw ModelError(file + ": body '" + b.name + "' has no joint connecting it to ground");
+}
+
+void Assembly::addCoordinate(const models::Coordinate& c, const std::string& jwhere, const std::string& joint,
+                             SimTK::MobilizedBodyIndex mobod, int mobility) {
+  if (findCoordinate(c.name) >= 0) throw ModelError(jwhere + ": coordinate '" + c.name + "' is defined twice");
+  CoordinateInfo ci;
+  ci.name = c.name;
+  ci.joint = joint;
+  ci.mobod = mobod;
+  ci.mobility = mobility;
+  ci.rotational = c.rotational;
+  ci.default_value = c.default_value;
+  ci.range_min = c.range_min;
+  ci.range_max = c.range_max;
+  coordinates_.push_back(ci);
+}
+
+SimTK::MobilizedBodyIndex Assembly::addFunctionBased(const models::Joint& j, const std::string& jwhere,
+                                                     SimTK::MobilizedBody& parent, const SimTK::Body::Rigid& rigid,
+                                                     const JointInfo& info) {
+  const int n = static_cast<int>(j.coordinates.size());
+  if (n < 1 || n > 6)
+    throw ModelError(jwhere + ": a CustomJoint needs 1 to 6 coordinates, got " + std::to_string(n));
+  SimTK::Array_<const SimTK::Function*> functions;
+  SimTK::Array_<SimTK::Array_<int>> coord_indices;
+  SimTK::Array_<SimTK::Vec3> axes;
+  const std::array<SimTK::Vec3, 3> rot = independentAxes(j.spatial, 0, jwhere);
+  const std::array<SimTK::Vec3, 3> trans = independentAxes(j.spatial, 3, jwhere);
+  for (int k = 0; k < 6; ++k) {
+    const models::TransformAxis& a = j.spatial[size_t(k)];
+    SimTK::Array_<int> idx;
+    if (!a.coordinate.empty()) {
+      int m = -1;
+      for (int c = 0; c < n; ++c)
+        if (j.coordinates[size_t(c)].name == a.coordinate) m = c;
+      if (m < 0) throw ModelError(jwhere + ": TransformAxis " + std::to_string(k + 1) + " names coordinate '" +
+                                  a.coordinate + "' that the joint does not have");
+      idx.push_back(m);
+    }
+    functions.push_back(new FunctionAdapter(a.function, static_cast<int>(idx.size())));  // owned by the mobilizer
+    coord_indices.push_back(idx);
+    axes.push_back(k < 3 ? rot[size_t(k)] : trans[size_t(k - 3)]);
+  }
+  SimTK::MobilizedBody::FunctionBased mb(parent, info.X_PF, rigid, info.X_BM, n, functions, coord_indices, axes);
+  return mb.getMobilizedBodyIndex();
 }
 
 void Assembly::finalize() {
@@ -144,8 +258,8 @@ void Assembly::finalize() {
   system_.realizeModel(s);
   for (auto& c : coordinates_) {
     const SimTK::MobilizedBody& mb = matter_.getMobilizedBody(c.mobod);
-    c.q_index = mb.getFirstQIndex(s);
-    c.u_index = mb.getFirstUIndex(s);
+    c.q_index = mb.getFirstQIndex(s) + c.mobility;
+    c.u_index = mb.getFirstUIndex(s) + c.mobility;
     s.updQ()[c.q_index] = c.default_value;
   }
   s.updU() = 0;

@@ -16,8 +16,14 @@ class MuscleForceElement final : public SimTK::Force::Custom::Implementation {
  public:
   explicit MuscleForceElement(Engine* engine) : engine_(engine) {}
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
-                 SimTK::Vector_<SimTK::Vec3>& /*particleForces*/, SimTK::Vector& /*mobilityForces*/) const override {
-    engine_->addMuscleForces(s, bodyForces);
+                 SimTK::Vector_<SimTK::Vec3>& /*particleForces*/, SimTK::Vector& mobilityForces) const override {
+    engine_->addMuscleForces(s, bodyForces);  // ensures the paths of `s` when a tension is nonzero
+    // MovingPathPoints: the work of their motion in their bodies, as mobility
+    // forces on their coordinates (OpenSim GeometryPath::produceForces).
+    const Eigen::VectorXd& T = engine_->muscleTensions();
+    for (int i = 0; i < engine_->numMuscles(); ++i)
+      if (T[i] != 0 && engine_->paths()[static_cast<size_t>(i)].hasVariablePoints())
+        applyMuscleMobilityForces(engine_->matter(), s, engine_->pathState(i), T[i], mobilityForces);
   }
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
 
@@ -115,6 +121,7 @@ void Engine::setFrame(double time, const Eigen::VectorXd& q, const Eigen::Vector
     state_.updU()[c.u_index] = u[j];
   }
   assembly_->system().realize(state_, SimTK::Stage::Velocity);
+  applyExternalLoads(time);
   solvePaths(state_);
   if (with_kinematics) {
     for (int i = 0; i < nm_; ++i) speeds_[i] = calcLengtheningSpeed(matter(), state_, path_states_[i]);
@@ -122,7 +129,22 @@ void Engine::setFrame(double time, const Eigen::VectorXd& q, const Eigen::Vector
   }
   tensions_.setZero();
   if (mobility_forces_.cwiseAbs().maxCoeff() != 0) setMobilityForces(Eigen::VectorXd::Zero(nc_));
+  if (body_actuator_forces_ && !external_) discrete_->clearAllBodyForces(state_);  // else reset by applyExternalLoads
+  body_actuator_forces_ = false;
   state_.invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);
+}
+
+void Engine::setExternalLoads(const models::ExternalLoads& loads) {
+  external_ = std::make_unique<ExternalLoadForces>(*assembly_, loads);
+  external_forces_.resize(matter().getNumBodies());
+  external_forces_.setToZero();
+}
+
+void Engine::applyExternalLoads(double time) {
+  if (!external_) return;
+  external_forces_.setToZero();
+  external_->addBodyForces(state_, time, external_forces_);
+  discrete_->setAllBodyForces(state_, external_forces_);  // a discrete variable: invalidates Dynamics
 }
 
 void Engine::setMobilityForces(const Eigen::VectorXd& tau) {
@@ -143,7 +165,10 @@ void Engine::calcForwardAccelerations(Eigen::VectorXd& udot) {
 
 void Engine::calcMomentArms() {
   // r_j = -dL/dq_j: Eq. (81) evaluated with u = unit vector j (qdot = u for
-  // Pin and Slider mobilizers), at the stations of the current solve.
+  // Pin and Slider mobilizers), at the stations of the current solve; a
+  // MovingPathPoint's motion in its body is part of its station velocity
+  // (calcLengtheningSpeed), a ConditionalPathPoint out of its range is not in
+  // the solved path.
   const SimTK::Vector u_saved = state_.getU();
   for (int j = 0; j < nc_; ++j) {
     SimTK::Vector& U = state_.updU();  // updU() each time: it marks u as changed
@@ -163,8 +188,15 @@ void Engine::calcInverseDynamics(const Eigen::VectorXd& udot, Eigen::VectorXd& t
   sb_udot_ = 0;
   for (int j = 0; j < nc_; ++j) sb_udot_[assembly_->coordinates()[j].u_index] = udot[j];
   const auto& gravity = assembly_->gravity().getBodyForces(state_);
-  // tau = M udot + C - g (gravity as applied body forces; no muscles, no other forces).
-  matter().calcResidualForceIgnoringConstraints(state_, SimTK::Vector(), gravity, sb_udot_, sb_tau_);
+  // tau = M udot + C - g - J^T F_ext (gravity and external loads as applied body
+  // forces; no muscles, no other forces).
+  if (external_) {
+    sb_body_forces_ = gravity;
+    sb_body_forces_ += external_forces_;
+    matter().calcResidualForceIgnoringConstraints(state_, SimTK::Vector(), sb_body_forces_, sb_udot_, sb_tau_);
+  } else {
+    matter().calcResidualForceIgnoringConstraints(state_, SimTK::Vector(), gravity, sb_udot_, sb_tau_);
+  }
   tau.resize(nc_);
   for (int j = 0; j < nc_; ++j) tau[j] = sb_tau_[assembly_->coordinates()[j].u_index];
 }
@@ -184,6 +216,60 @@ void Engine::addMuscleForces(const SimTK::State& s, SimTK::Vector_<SimTK::Spatia
   if (nm_ == 0 || tensions_.cwiseAbs().maxCoeff() == 0) return;
   ensurePaths(s);
   for (int i = 0; i < nm_; ++i) applyMuscleTension(matter(), s, path_states_[i], tensions_[i], bodyForces);
+}
+
+// ---------------------------------------------------------------------------
+// Body actuators (OpenSim PointActuator::computeForce, TorqueActuator::computeForce)
+// ---------------------------------------------------------------------------
+
+namespace {
+
+SimTK::Vec3 vec3(const models::Vec3& v) { return {v[0], v[1], v[2]}; }
+
+// Adds actuator `a` at actuation `f` to the ground-frame body forces F.
+void addBodyActuator(const Assembly& as, const SimTK::State& s, const models::BodyActuator& a, double f,
+                     SimTK::Vector_<SimTK::SpatialVec>& F) {
+  const std::string what = std::string(a.kind == models::BodyActuator::Kind::Point ? "PointActuator" : "TorqueActuator") +
+                           " '" + a.name + "'";
+  const SimTK::MobilizedBody& body = as.matter().getMobilizedBody(as.bodyIndex(a.body, what));
+  SimTK::Vec3 dir = vec3(a.direction).normalize() * f;
+  if (!a.force_is_global) dir = body.getBodyRotation(s) * dir;  // body frame -> ground
+  if (a.kind == models::BodyActuator::Kind::Point) {
+    SimTK::Vec3 p = vec3(a.point);
+    if (a.point_is_global) p = body.findStationAtGroundPoint(s, p);
+    body.applyForceToBodyPoint(s, p, dir, F);
+  } else {
+    body.applyBodyTorque(s, dir, F);
+    if (!a.body_b.empty())
+      as.matter().getMobilizedBody(as.bodyIndex(a.body_b, what)).applyBodyTorque(s, -dir, F);
+  }
+}
+
+}  // namespace
+
+Eigen::VectorXd Engine::bodyActuatorGeneralizedForce(const models::BodyActuator& a) const {
+  SimTK::Vector_<SimTK::SpatialVec> F(matter().getNumBodies(), SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
+  addBodyActuator(*assembly_, state_, a, 1.0, F);
+  SimTK::Vector f;
+  matter().multiplyBySystemJacobianTranspose(state_, F, f);
+  Eigen::VectorXd out(nc_);
+  for (int j = 0; j < nc_; ++j) out[j] = f[assembly_->coordinates()[j].u_index];
+  return out;
+}
+
+void Engine::setBodyActuatorForces(const std::vector<models::BodyActuator>& acts, const Eigen::VectorXd& actuation) {
+  if (actuation.size() != static_cast<Eigen::Index>(acts.size()))
+    throw InputError("Engine::setBodyActuatorForces: expected " + std::to_string(acts.size()) + " actuations, got " +
+                     std::to_string(actuation.size()));
+  SimTK::Vector_<SimTK::SpatialVec> F(matter().getNumBodies(), SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
+  if (external_) F += external_forces_;
+  for (size_t k = 0; k < acts.size(); ++k) {
+    if (!std::isfinite(actuation[k]))
+      throw InputError("Engine::setBodyActuatorForces: non-finite actuation for '" + acts[k].name + "'");
+    addBodyActuator(*assembly_, state_, acts[k], actuation[k], F);
+  }
+  discrete_->setAllBodyForces(state_, F);  // a discrete variable: invalidates Dynamics
+  body_actuator_forces_ = true;
 }
 
 }  // namespace sinew::engine

@@ -121,9 +121,20 @@ CoordinateTrajectories::CoordinateTrajectories(const models::Storage& motion,
   const bool take_speeds = options.use_speed_columns && !lowpass_hz_;
   std::vector<std::vector<double>> cols;
   std::vector<std::optional<std::vector<double>>> speeds(coordinates.size());
+  // A motion with none of the coordinates is the wrong file: an error, not defaults.
+  bool any_found = false;
+  for (const std::string& name : coordinates) any_found |= coordinateColumn(motion, source_, name, "value") >= 0;
   for (size_t i = 0; i < coordinates.size(); ++i) {
     const std::string& name = coordinates[i];
     const int c = coordinateColumn(motion, source_, name, "value");
+    if (c < 0 && i < options.default_values.size() && any_found) {
+      // OpenSim's InverseDynamicsTool: "coordinate file does not contain
+      // coordinate ... Assuming default value" (a constant function).
+      const double d = options.default_values[i];
+      cols.emplace_back(n, in_degrees && rotational[i] ? d * 180.0 / M_PI : d);
+      missing_.push_back(name);
+      continue;
+    }
     if (c < 0) {
       std::ostringstream msg;
       msg << source_ << ": no column for coordinate '" << name << "' (expected '" << name

@@ -216,6 +216,47 @@ void nearestSegment(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::St
   }
 }
 
+// The coordinate of a conditional / moving point: index into the assembly's
+// coordinates; ModelError naming the point when the model has none of that name.
+const CoordinateInfo& pointCoordinate(const Assembly& assembly, const std::string& name, const std::string& who) {
+  const int c = assembly.findCoordinate(name);
+  if (c < 0) throw ModelError(who + ": unknown coordinate '" + name + "'");
+  return assembly.coordinates()[static_cast<size_t>(c)];
+}
+
+// Condition and location functions of path point `pp`; a function without a
+// coordinate is constant (its value at 0, as OpenSim). `st` (the point's station)
+// receives the location at the default pose `s`.
+PathPointMotion pointMotion(const Assembly& assembly, const SimTK::State& s, const models::PathPoint& pp,
+                            const std::string& who, Station& st) {
+  PathPointMotion pm;
+  if (pp.isConditional()) {
+    const CoordinateInfo& c = pointCoordinate(assembly, pp.condition_coordinate, who);
+    if (!(pp.condition_min <= pp.condition_max))
+      throw ModelError(who + ": conditional range " + std::to_string(pp.condition_min) + " " +
+                       std::to_string(pp.condition_max) + " (expected min <= max)");
+    pm.condition_q = c.q_index;
+    pm.condition_min = pp.condition_min;
+    pm.condition_max = pp.condition_max;
+  }
+  for (size_t k = 0; k < 3; ++k) {
+    const models::FunctionPtr& f = pp.location_functions[k];
+    if (!f) continue;
+    if (pp.location_coordinates[k].empty()) {
+      st.p_B[static_cast<int>(k)] = f->value(0.0);
+      continue;
+    }
+    const CoordinateInfo& c = pointCoordinate(assembly, pp.location_coordinates[k], who);
+    pm.functions[k] = f;
+    pm.q_index[k] = c.q_index;
+    pm.u_index[k] = c.u_index;
+    pm.q_min[k] = c.range_min;
+    pm.q_max[k] = c.range_max;
+    st.p_B[static_cast<int>(k)] = f->value(std::clamp(s.getQ()[c.q_index], c.range_min, c.range_max));
+  }
+  return pm;
+}
+
 }  // namespace
 
 std::vector<MusclePathDef> buildMusclePaths(const Assembly& assembly, const SimTK::State& s,
@@ -234,10 +275,15 @@ std::vector<MusclePathDef> buildMusclePaths(const Assembly& assembly, const SimT
                        std::to_string(m.path.size()));
     for (size_t i = 0; i < m.path.size(); ++i) {
       const auto& pp = m.path[i];
+      const std::string pwhere = "path point " + std::to_string(i + 1) + " ('" + pp.name + "') of " + mwhere;
       Station st;
-      st.body = assembly.bodyIndex(pp.body, "path point " + std::to_string(i + 1) + " ('" + pp.name + "') of " + mwhere);
+      st.body = assembly.bodyIndex(pp.body, pwhere);
       st.p_B = toVec3(pp.location);
       def.points.push_back(st);
+      if (pp.isConditional() || pp.isMoving()) {
+        if (def.motion.empty()) def.motion.resize(m.path.size());
+        def.motion[i] = pointMotion(assembly, s, pp, file + ": " + pwhere, def.points.back());
+      }
     }
     const int n_seg = static_cast<int>(def.points.size()) - 1;
     def.segments.resize(n_seg);
@@ -433,19 +479,18 @@ bool leaveOutOffCylinder(const MusclePathDef& def, const SegmentDef& seg, const 
   return left_out;
 }
 
-// One NGV problem for wrapped segment k (origin pA); obstacles move with their
+// One NGV problem for wrapped segment `seg` (origin pA, insertion pB; k: its first
+// full segment, which indexes the warm start); obstacles move with their
 // bodies. Attempts: the first solve (then resolveOneSided), and once more each time
 // a finite cylinder is left out. Leaves the obstacles of the final problem in
 // ps.used_obstacles (empty: none in the path, the segment is straight).
 wrapping::PathSolution solveSegment(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s,
-                                    const MusclePathDef& def, size_t k, const SimTK::Vec3& pA,
-                                    MusclePathState& ps, PathSolverFn solver,
-                                    const wrapping::SolverOptions& options) {
-  const SegmentDef& seg = def.segments[k];
-  const Station& B = def.points[seg.first_point + 1];
+                                    const MusclePathDef& def, const SegmentDef& seg, size_t k,
+                                    const SimTK::Vec3& pA, const SimTK::Vec3& pB, MusclePathState& ps,
+                                    PathSolverFn solver, const wrapping::SolverOptions& options) {
   wrapping::PathProblem& prob = ps.problems[k];
   prob.origin_G = toEigen(pA);
-  prob.insertion_G = toEigen(stationG(matter, s, B));
+  prob.insertion_G = toEigen(pB);
   std::vector<size_t>& used = ps.used_obstacles;
   // kUnknown: no solve recorded (e.g. a warm start given by the caller): kept.
   static const std::vector<size_t> kUnknown{std::numeric_limits<size_t>::max()};
@@ -472,8 +517,7 @@ wrapping::PathSolution solveSegment(const SimTK::SimbodyMatterSubsystem& matter,
 // interior stations P_i, Q_i (owned by obstacle bodies; the edge P_i -> Q_i is a
 // geodesic) appended after the segment's first point.
 void recordSegment(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s, const MusclePathDef& def,
-                   size_t k, const wrapping::PathSolution& sol, MusclePathState& ps) {
-  const SegmentDef& seg = def.segments[k];
+                   const SegmentDef& seg, size_t k, const wrapping::PathSolution& sol, MusclePathState& ps) {
   const std::vector<size_t>& used = ps.used_obstacles;
   for (size_t i = 0; i < seg.obstacles.size(); ++i) ps.in_contact[seg.obstacles[i]] = false;
   if (used.empty()) return;
@@ -502,6 +546,39 @@ void recordSegment(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::Sta
   }
 }
 
+// OpenSim ConditionalPathPoint::isActive: the closed range widened by 1e-5.
+constexpr double kConditionTolerance = 1e-5;
+
+// Per frame, for a path with coordinate-dependent points: ps.points (each point's
+// station, moving points at p_B[k] = f_k(clamp(q_k)) with dp_B_dq[k] = f_k'(q_k),
+// 0 while clamped), ps.present / ps.present_points (conditional points present
+// while their coordinate lies in the range). No allocation once sized.
+void updatePoints(const MusclePathDef& def, const SimTK::State& s, MusclePathState& ps) {
+  const SimTK::Vector& q = s.getQ();
+  ps.points = def.points;
+  ps.present.assign(def.points.size(), 1);
+  ps.present_points.clear();
+  for (size_t i = 0; i < def.points.size(); ++i) {
+    const PathPointMotion& pm = def.motion[i];
+    if (pm.isConditional()) {
+      const double v = q[pm.condition_q];
+      ps.present[i] = v >= pm.condition_min - kConditionTolerance && v <= pm.condition_max + kConditionTolerance;
+    }
+    if (ps.present[i]) ps.present_points.push_back(static_cast<int>(i));
+    if (!pm.isMoving()) continue;
+    Station& st = ps.points[i];
+    for (size_t k = 0; k < 3; ++k) {
+      if (!pm.functions[k]) continue;
+      const int c = static_cast<int>(k);
+      const double qk = q[pm.q_index[k]];
+      const double qc = std::clamp(qk, pm.q_min[k], pm.q_max[k]);
+      st.p_B[c] = pm.functions[k]->value(qc);
+      st.dp_B_dq[c] = qk == qc ? pm.functions[k]->derivative(qc, 1) : 0.0;
+      st.u_index[k] = pm.u_index[k];
+    }
+  }
+}
+
 // Scholz2015 Eq. (74): straight parts plus geodesics.
 double pathLength(const MusclePathState& ps) {
   double L = ps.geodesic_length;
@@ -520,19 +597,79 @@ void solveMusclePath(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::S
   wrapping::SolverOptions path_options = options;
   path_options.check_crossing = false;
   resetPathState(def, ps);
-  for (size_t k = 0; k < def.segments.size(); ++k) {
-    const SegmentDef& seg = def.segments[k];
-    const Station& A = def.points[seg.first_point];
+  const std::vector<Station>& pts = def.hasVariablePoints() ? ps.points : def.points;
+  if (def.hasVariablePoints()) {
+    updatePoints(def, s, ps);
+  } else {
+    ps.present_points.resize(def.points.size());
+    for (size_t i = 0; i < def.points.size(); ++i) ps.present_points[i] = static_cast<int>(i);
+  }
+  const std::vector<int>& P = ps.present_points;
+  if (P.size() < 2) {
+    // Every conditional point but at most one left the path: no length.
+    for (const int i : P) pushStation(ps, pts[i], stationG(matter, s, pts[i]), false);
+    ps.message += "fewer than 2 path points in the path at this configuration; ";
+    ps.length = 0;
+    return;
+  }
+  const int n_seg = static_cast<int>(def.segments.size());
+  for (size_t j = 0; j + 1 < P.size(); ++j) {
+    // Present points a -> b carry the obstacles of full segments first .. last
+    // (see the header comment); k = first indexes the warm start.
+    const int a = P[j], b = P[j + 1];
+    const int first = j == 0 ? 0 : a;
+    const int last = j + 2 == P.size() ? n_seg - 1 : b - 1;
+    const SegmentDef* seg = &def.segments[first];
+    if (last > first) {
+      ps.merged.first_point = a;
+      ps.merged.obstacles.clear();
+      for (int k = first; k <= last; ++k)
+        ps.merged.obstacles.insert(ps.merged.obstacles.end(), def.segments[k].obstacles.begin(),
+                                   def.segments[k].obstacles.end());
+      seg = &ps.merged;
+    }
+    const Station& A = pts[a];
     const SimTK::Vec3 pA = stationG(matter, s, A);
     pushStation(ps, A, pA, true);
-    if (seg.obstacles.empty() || !solver) continue;
-    const wrapping::PathSolution sol = solveSegment(matter, s, def, k, pA, ps, solver, path_options);
-    recordSegment(matter, s, def, k, sol, ps);
+    if (seg->obstacles.empty() || !solver) continue;
+    const SimTK::Vec3 pB = stationG(matter, s, pts[b]);
+    const wrapping::PathSolution sol =
+        solveSegment(matter, s, def, *seg, static_cast<size_t>(first), pA, pB, ps, solver, path_options);
+    recordSegment(matter, s, def, *seg, static_cast<size_t>(first), sol, ps);
   }
-  const Station& I = def.points.back();
+  const Station& I = pts[P.back()];
   pushStation(ps, I, stationG(matter, s, I), false);
   ps.length = pathLength(ps);
 }
+
+namespace {
+
+// Ground velocity of a station: the body's motion, plus a moving point's own
+// motion in the body, R_GB (dp_B/dq_k qdot_k e_k) (qdot = u for the coordinate).
+SimTK::Vec3 stationVelocity(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s, const Station& st) {
+  const SimTK::MobilizedBody& mb = matter.getMobilizedBody(st.body);
+  SimTK::Vec3 v = mb.findStationVelocityInGround(s, st.p_B);
+  if (st.moves()) {
+    const SimTK::Vector& u = s.getU();
+    SimTK::Vec3 w(0);
+    for (int k = 0; k < 3; ++k)
+      if (st.u_index[k] >= 0) w[k] = st.dp_B_dq[k] * u[st.u_index[k]];
+    v += mb.getBodyRotation(s) * w;
+  }
+  return v;
+}
+
+// Adds T_e . (R_GB dp_B/dq_k) * sign to the mobility force of each coordinate
+// station `st` moves with.
+void addMovingPointForce(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s, const Station& st,
+                         const SimTK::Vec3& f, SimTK::Vector& mobility) {
+  if (!st.moves()) return;
+  const SimTK::Rotation& R_GB = matter.getMobilizedBody(st.body).getBodyRotation(s);
+  for (int k = 0; k < 3; ++k)
+    if (st.u_index[k] >= 0) mobility[st.u_index[k]] += st.dp_B_dq[k] * (~R_GB.col(k) * f);
+}
+
+}  // namespace
 
 double calcLengtheningSpeed(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s,
                             const MusclePathState& ps) {
@@ -544,11 +681,7 @@ double calcLengtheningSpeed(const SimTK::SimbodyMatterSubsystem& matter, const S
     const double len = d.norm();
     if (len < kMinSegmentLength) continue;
     const SimTK::Vec3 e = d / len;
-    const SimTK::Vec3 vA =
-        matter.getMobilizedBody(ps.stations[k].body).findStationVelocityInGround(s, ps.stations[k].p_B);
-    const SimTK::Vec3 vB = matter.getMobilizedBody(ps.stations[k + 1].body)
-                               .findStationVelocityInGround(s, ps.stations[k + 1].p_B);
-    Ldot += ~e * (vB - vA);
+    Ldot += ~e * (stationVelocity(matter, s, ps.stations[k + 1]) - stationVelocity(matter, s, ps.stations[k]));
   }
   return Ldot;
 }
@@ -567,6 +700,24 @@ void applyMuscleTension(const SimTK::SimbodyMatterSubsystem& matter, const SimTK
     if (A.body == B.body) continue;  // equal and opposite on one body: no net load
     matter.getMobilizedBody(A.body).applyForceToBodyPoint(s, A.p_B, f, F);
     matter.getMobilizedBody(B.body).applyForceToBodyPoint(s, B.p_B, -f, F);
+  }
+}
+
+void applyMuscleMobilityForces(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s,
+                               const MusclePathState& ps, double T, SimTK::Vector& mobility) {
+  if (T == 0) return;
+  for (size_t k = 0; k + 1 < ps.p_G.size(); ++k) {
+    if (!ps.straight[k]) continue;
+    const Station& A = ps.stations[k];
+    const Station& B = ps.stations[k + 1];
+    if (!A.moves() && !B.moves()) continue;
+    const SimTK::Vec3 d = ps.p_G[k + 1] - ps.p_G[k];
+    const double len = d.norm();
+    if (len < kMinSegmentLength) continue;
+    const SimTK::Vec3 f = (T / len) * d;  // T e, pulling A towards B
+    // Virtual work: tau_k = -T dL/dq_k, dL/dq_k = e . (dB/dq_k - dA/dq_k).
+    addMovingPointForce(matter, s, A, f, mobility);
+    addMovingPointForce(matter, s, B, -f, mobility);
   }
 }
 

@@ -68,6 +68,14 @@ wrapping::MuscleDescription describeNgvMuscle(const models::Model& model, const 
     return it->second;
   };
   if (m->path.size() < 2) throw ModelError(who + ": a path needs at least 2 points");
+  // The NGV description (wrapping::MuscleDescription) has fixed points only.
+  for (std::size_t i = 0; i < m->path.size(); ++i) {
+    const models::PathPoint& p = m->path[i];
+    if (p.isConditional() || p.isMoving())
+      throw ModelError(who + ": path point " + std::to_string(i + 1) + " ('" + p.name + "') is a " +
+                       (p.isConditional() ? "ConditionalPathPoint" : "MovingPathPoint") +
+                       ": coordinate-dependent path points are not supported by the NGV calibration description");
+  }
   for (std::size_t i = 0; i < m->path.size(); ++i)
     d.points.push_back({bodyOf(m->path[i].body, "path point " + std::to_string(i + 1)), vec(m->path[i].location)});
   const int n_seg = int(d.points.size()) - 1;
@@ -139,6 +147,11 @@ void applyNgvMuscle(const wrapping::MuscleDescription& d, const std::string& nam
   if (m->path.size() != d.points.size())
     throw ModelError(who + ": description has " + std::to_string(d.points.size()) + " points, model " +
                      std::to_string(m->path.size()));
+  for (std::size_t i = 0; i < d.points.size(); ++i)
+    if (m->path[i].isConditional() || m->path[i].isMoving())
+      throw ModelError(who + ": path point " + std::to_string(i + 1) + " ('" + m->path[i].name +
+                       "') is coordinate-dependent (ConditionalPathPoint / MovingPathPoint): not supported by the "
+                       "NGV calibration description");
   for (std::size_t i = 0; i < d.points.size(); ++i) m->path[i].location = arr(d.points[i].p_B);
   for (const wrapping::MuscleObstacle& o : d.obstacles) {
     models::WrapObject* w = nullptr;

@@ -14,6 +14,7 @@
 #include <sinew/engine/static_optimization.hpp>
 #include <sinew/muscles/thelen2003.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -72,6 +73,7 @@ CoordinateTrajectories trajectories(const Engine& e, const models::Storage& moti
   for (const auto& c : e.assembly().coordinates()) rotational.push_back(c.rotational);
   KinematicsOptions kopt;
   kopt.lowpass_hz = opt.lowpass_hz;
+  for (const auto& c : e.assembly().coordinates()) kopt.default_values.push_back(c.default_value);
   return CoordinateTrajectories(motion, e.coordinateNames(), rotational, in_degrees, kopt);
 }
 
@@ -137,7 +139,73 @@ std::vector<muscles::ThelenParams> thelenParams(const models::Model& model) {
   return params;
 }
 
-// Names, activation bounds, reserves and exponent; nf frames, filled by pass 1.
+// The model's body actuators (PointActuator / TorqueActuator) that apply force:
+// SO reserves with a per-frame generalized-force column (in this order) and body
+// forces in the reactions.
+std::vector<models::BodyActuator> activeBodyActuators(const models::Model& model) {
+  std::vector<models::BodyActuator> out;
+  for (const auto& a : model.body_actuators)
+    if (a.applies_force) out.push_back(a);
+  return out;
+}
+
+// OpenSim StaticOptimizationTarget: acceleration constraints only for the coordinates
+// that are not constrained (locked or a coupler's dependent). Returns the equation
+// rows (empty when every coordinate is unconstrained).
+std::vector<int> unconstrainedRows(const models::Model& model, const std::vector<std::string>& names) {
+  std::vector<bool> constrained(names.size(), false);
+  auto index = [&](const std::string& n) {
+    for (size_t j = 0; j < names.size(); ++j)
+      if (names[j] == n) return static_cast<int>(j);
+    return -1;
+  };
+  bool any = false;
+  for (const models::Coordinate* c : model.coordinates())
+    if (c->locked && index(c->name) >= 0) constrained[index(c->name)] = any = true;
+  for (const auto& cp : model.couplers)
+    if (index(cp.dependent) >= 0) constrained[index(cp.dependent)] = any = true;
+  std::vector<int> rows;
+  if (!any) return rows;
+  for (size_t j = 0; j < names.size(); ++j)
+    if (!constrained[j]) rows.push_back(static_cast<int>(j));
+  return rows;
+}
+
+// Per frame: each coupler q_d = f(q_i) folds row d into row i with factor f'(q_i)
+// (generalized forces on the constraint manifold). Chains (q_i itself dependent)
+// are ordered outermost dependent first, so its row reaches the final independent.
+std::vector<SOFrame::Fold> couplerFolds(const models::Model& model, const std::vector<std::string>& names,
+                                        const Eigen::VectorXd& q) {
+  auto index = [&](const std::string& n) {
+    for (size_t j = 0; j < names.size(); ++j)
+      if (names[j] == n) return static_cast<int>(j);
+    return -1;
+  };
+  struct Item { int depth; SOFrame::Fold fold; };
+  std::vector<Item> items;
+  for (const auto& cp : model.couplers) {
+    const int d = index(cp.dependent), i = index(cp.independent);
+    if (d < 0 || i < 0 || !cp.function) continue;
+    int depth = 0;  // how many couplers lie below this one's independent coordinate
+    std::string cur = cp.independent;
+    for (size_t guard = 0; guard < model.couplers.size(); ++guard) {
+      const models::CoordinateCoupler* below = nullptr;
+      for (const auto& c2 : model.couplers)
+        if (c2.dependent == cur) below = &c2;
+      if (!below) break;
+      ++depth;
+      cur = below->independent;
+    }
+    items.push_back({depth, {d, i, cp.function->derivative(q[i], 1)}});
+  }
+  std::stable_sort(items.begin(), items.end(), [](const Item& a, const Item& b) { return a.depth > b.depth; });
+  std::vector<SOFrame::Fold> folds;
+  for (const auto& it : items) folds.push_back(it.fold);
+  return folds;
+}
+
+// Names, activation bounds, reserves (coordinate reserves, then the body actuators),
+// equation rows and exponent; nf frames, filled by pass 1.
 SOProblem soProblem(const models::Model& model, const Engine& e, const std::vector<Reserve>& reserves,
                     const PipelineOptions& opt, size_t nf) {
   const int nm = e.numMuscles();
@@ -151,6 +219,17 @@ SOProblem soProblem(const models::Model& model, const Engine& e, const std::vect
     so.a_max[i] = model.muscles[i].max_control;
   }
   so.reserves = reserves;
+  int column = 0;
+  for (const auto& a : activeBodyActuators(model)) {
+    Reserve r;
+    r.name = a.name;
+    r.column = column++;
+    r.optimal_force = a.optimal_force;
+    r.min_control = a.min_control;
+    r.max_control = a.max_control;
+    so.reserves.push_back(r);
+  }
+  so.equation_rows = unconstrainedRows(model, so.coordinate_names);
   so.exponent = opt.exponent;
   so.frames.resize(nf);
   return so;
@@ -231,11 +310,20 @@ FrameStates analyzeFrames(Engine& e, const CoordinateTrajectories& kin, const st
                 std::vector<Eigen::VectorXd>(nf)};
   FrameWork w{Eigen::VectorXd(nc), Eigen::VectorXd(nm), Eigen::VectorXd(nm),
               Eigen::VectorXd(r.wrapping_diagnostics.labels.size())};
+  const std::vector<models::BodyActuator> body_actuators = activeBodyActuators(e.model());
   for (size_t k = 0; k < nf; ++k) {
     const double t = times[k];
     kin.eval(t, x.q[k], x.qd[k], x.qdd[k]);
     pathsAndInverseDynamics(e, t, x.q[k], x.qd[k], x.qdd[k], w.tau, r);
     muscleAnalysis(e, params, opt, t, w, so.frames[k], r);
+    // Body actuators' generalized forces per unit actuation, couplers' row folds.
+    if (!body_actuators.empty()) {
+      so.frames[k].actuator_columns.resize(nc, static_cast<Eigen::Index>(body_actuators.size()));
+      for (size_t b = 0; b < body_actuators.size(); ++b)
+        so.frames[k].actuator_columns.col(static_cast<Eigen::Index>(b)) =
+            e.bodyActuatorGeneralizedForce(body_actuators[b]);
+    }
+    if (!e.model().couplers.empty()) so.frames[k].folds = couplerFolds(e.model(), so.coordinate_names, x.q[k]);
   }
   return x;
 }
@@ -244,14 +332,17 @@ FrameStates analyzeFrames(Engine& e, const CoordinateTrajectories& kin, const st
 // Static optimization over all frames
 // ---------------------------------------------------------------------------
 
-// Solves `so` (when asked and there are muscles) into the SO tables; returns the
-// muscle forces per frame (zero where SO did not run or a frame failed).
+// Solves `so` (when asked and there are muscles) into the SO tables; returns per
+// frame the muscle forces (nm) followed by the body actuators' actuations
+// optimal_force·u (the column reserves, in column order); zero where SO did not
+// run or a frame failed.
 std::vector<Eigen::VectorXd> staticOptimization(const Engine& e, const SOProblem& so,
                                                 const std::vector<Reserve>& reserves, const PipelineOptions& opt,
                                                 PipelineResult& r) {
   const size_t nf = so.frames.size();
   const int nm = e.numMuscles();
-  std::vector<Eigen::VectorXd> muscle_force(nf, Eigen::VectorXd::Zero(nm));
+  const int nb = so.numColumnReserves();
+  std::vector<Eigen::VectorXd> muscle_force(nf, Eigen::VectorXd::Zero(nm + nb));
   if (!(opt.run_static_optimization && nm > 0)) return muscle_force;
   auto ts = Clock::now();
   const SOResult res = solveStaticOptimization(so);
@@ -259,7 +350,8 @@ std::vector<Eigen::VectorXd> staticOptimization(const Engine& e, const SOProblem
   r.timing.ipopt = res.ipopt_seconds;
   r.so_ran = true;
   std::vector<std::string> labels = e.muscleNames();
-  for (const auto& rs : reserves) labels.push_back(rs.name);
+  (void)reserves;  // so.reserves: these, then the body actuators
+  for (const auto& rs : so.reserves) labels.push_back(rs.name);
   r.so_activation = table("Static Optimization", labels, nf, opt.lowpass_hz);
   r.so_force = table("Static Optimization", labels, nf, opt.lowpass_hz);
   Eigen::VectorXd act(labels.size()), frc(labels.size());
@@ -274,7 +366,9 @@ std::vector<Eigen::VectorXd> staticOptimization(const Engine& e, const SOProblem
     frc << fr.force, fr.reserve_force;
     addRow(r.so_activation, fr.time, act);
     addRow(r.so_force, fr.time, frc);
-    muscle_force[k] = fr.force;
+    muscle_force[k].head(nm) = fr.force;
+    for (size_t j = 0; j < so.reserves.size(); ++j)
+      if (so.reserves[j].column >= 0) muscle_force[k][nm + so.reserves[j].column] = fr.reserve_force[j];
   }
   return muscle_force;
 }
@@ -283,8 +377,10 @@ std::vector<Eigen::VectorXd> staticOptimization(const Engine& e, const SOProblem
 // Pass 2: joint reactions
 // ---------------------------------------------------------------------------
 
-// Joint reactions with the muscle forces; the rest of the ID forces (reserves and
-// any residual, tau - R f) are applied as mobility forces and reported apart.
+// Joint reactions with the muscle forces and the body actuators' forces (as body
+// forces); the rest of the ID forces (coordinate reserves and any residual,
+// tau - R f - sum_b column_b·actuation_b, on every coordinate) are applied as
+// mobility forces and reported apart.
 void jointReactions(Engine& e, const std::vector<ResolvedReaction>& reactions, const std::vector<double>& times,
                     const FrameStates& x, const SOProblem& so, const std::vector<Eigen::VectorXd>& muscle_force,
                     const PipelineOptions& opt, PipelineResult& r) {
@@ -292,10 +388,18 @@ void jointReactions(Engine& e, const std::vector<ResolvedReaction>& reactions, c
   auto tr = Clock::now();
   r.reactions = table("Joint Reaction Loads", reactionLabels(reactions), nf, opt.lowpass_hz);
   Eigen::VectorXd loads, residual(e.numCoordinates());
+  const std::vector<models::BodyActuator> body_actuators = activeBodyActuators(e.model());
+  const int nm = e.numMuscles(), nb = static_cast<int>(body_actuators.size());
   for (size_t k = 0; k < nf; ++k) {
     e.setFrame(times[k], x.q[k], x.qd[k], /*with_kinematics=*/false);  // R of this frame is in so.frames[k]
-    e.setMuscleTensions(muscle_force[k]);
-    residual = so.frames[k].tau - so.frames[k].R * muscle_force[k];
+    const Eigen::VectorXd f = muscle_force[k].head(nm);
+    e.setMuscleTensions(f);
+    residual = so.frames[k].tau - so.frames[k].R * f;
+    if (nb > 0) {
+      const Eigen::VectorXd actuation = muscle_force[k].tail(nb);
+      residual -= so.frames[k].actuator_columns * actuation;
+      e.setBodyActuatorForces(body_actuators, actuation);
+    }
     e.setMobilityForces(residual);
     calcJointReactions(e, reactions, loads);
     addRow(r.reactions, times[k], loads);
@@ -314,14 +418,27 @@ PipelineResult runPipeline(const models::Model& model, const models::Storage& mo
 
   // Engine set-up; requested reactions and reserves are checked before any computation.
   Engine e(model, engineOptions(opt));
+  if (opt.external_loads) e.setExternalLoads(*opt.external_loads);
   recordEngineSetUp(model, e, r);
   const std::vector<ResolvedReaction> reactions = resolveReactions(e, opt.reactions);
   // Reserves must act on model coordinates (throws SOInputError, an InputError, naming them).
-  const std::vector<Reserve> reserves = resolveReserves(opt.reserves, e.coordinateNames(), false);
+  // The model's own CoordinateActuators take part first, as in OpenSim's SO
+  // (use_model_force_set), then the --reserves file's.
+  std::vector<models::CoordinateActuator> actuators;
+  for (const auto& a : model.actuators)
+    if (a.applies_force) actuators.push_back(a);
+  actuators.insert(actuators.end(), opt.reserves.begin(), opt.reserves.end());
+  const std::vector<Reserve> reserves = resolveReserves(actuators, e.coordinateNames(), false);
 
   // Kinematics (throws KinematicsError naming the motion file and column).
   auto t0 = Clock::now();
   const CoordinateTrajectories kin = trajectories(e, motion, in_degrees, opt);
+  if (!kin.missingCoordinates().empty()) {
+    std::string names;
+    for (const auto& n : kin.missingCoordinates()) names += (names.empty() ? "" : ", ") + n;
+    r.warnings.push_back("the motion has no column for coordinate(s) " + names +
+                         ": held at their default values, as OpenSim's inverse dynamics tool does");
+  }
   const std::vector<double> times = frameTimes(kin, motion, opt);
   const size_t nf = times.size();
   r.frames = static_cast<int>(nf);

@@ -71,6 +71,15 @@ Eigen::VectorXd startingPoint(const SOProblem& pb, int k, bool warm) {
   return x;
 }
 
+// Rows of (2) after the frame's folds, restricted to the equation rows (all when empty).
+Eigen::MatrixXd foldAndSelect(const SOProblem& pb, const SOFrame& fr, Eigen::MatrixXd M) {
+  for (const SOFrame::Fold& f : fr.folds) M.row(f.to) += f.factor * M.row(f.from);
+  if (pb.equation_rows.empty()) return M;
+  Eigen::MatrixXd out(pb.equation_rows.size(), M.cols());
+  for (size_t j = 0; j < pb.equation_rows.size(); ++j) out.row(j) = M.row(pb.equation_rows[j]);
+  return out;
+}
+
 // Per-frame quantities from the final x of frame k (violation from x, not from Ipopt).
 SOFrameResult frameResult(const SOProblem& pb, int k, Eigen::VectorXd xk, int status, int iterations,
                           const SOOptions& opt) {
@@ -91,10 +100,19 @@ SOFrameResult frameResult(const SOProblem& pb, int k, Eigen::VectorXd xk, int st
   for (int r = 0; r < nr; ++r) res.reserve_force[r] = pb.reserves[r].optimal_force * res.reserve_control[r];
 
   // Eq. (2) residual.
-  res.residual = fr.R * res.force - fr.tau;
-  for (int r = 0; r < nr; ++r) res.residual[pb.reserves[r].coordinate] += res.reserve_force[r];
   int worst = 0;
-  res.constraint_violation = res.residual.size() ? res.residual.cwiseAbs().maxCoeff(&worst) : 0.0;
+  if (pb.isPlain()) {
+    res.residual = fr.R * res.force - fr.tau;
+    for (int r = 0; r < nr; ++r) res.residual[pb.reserves[r].coordinate] += res.reserve_force[r];
+    res.constraint_residual = res.residual;
+    res.constraint_violation = res.residual.size() ? res.residual.cwiseAbs().maxCoeff(&worst) : 0.0;
+  } else {
+    res.residual = fr.R * res.force - fr.tau + pb.reserveGeneralizedForce(fr, res.reserve_force);
+    res.constraint_residual = foldAndSelect(pb, fr, res.residual);
+    res.constraint_violation =
+        res.constraint_residual.size() ? res.constraint_residual.cwiseAbs().maxCoeff(&worst) : 0.0;
+    if (!pb.equation_rows.empty() && res.constraint_residual.size()) worst = pb.equation_rows[worst];
+  }
 
   const double p = pb.exponent;
   res.cost = 0;
@@ -193,7 +211,7 @@ void SOProblem::validate() const {
     fail("coordinate_names has " + std::to_string(coordinate_names.size()) + " entries, frames have " +
          std::to_string(nc) + " coordinates");
   for (const Reserve& r : reserves) {
-    if (r.coordinate < 0 || r.coordinate >= nc)
+    if (r.column < 0 && (r.coordinate < 0 || r.coordinate >= nc))
       fail("reserve '" + r.name + "' acts on coordinate index " + std::to_string(r.coordinate) +
            ", expected 0.." + std::to_string(nc - 1));
     if (!std::isfinite(r.optimal_force) || r.optimal_force <= 0)
@@ -201,9 +219,29 @@ void SOProblem::validate() const {
     if (std::isnan(r.min_control) || std::isnan(r.max_control) || r.min_control > r.max_control)
       fail("reserve '" + r.name + "': min_control must be <= max_control");
   }
+  const int ncol = numColumnReserves();
+  std::vector<bool> column_used(ncol, false);
+  for (const Reserve& r : reserves) {
+    if (r.column < 0) continue;
+    if (r.column >= ncol || column_used[r.column])
+      fail("reserve '" + r.name + "': column " + std::to_string(r.column) + " must be unique and in 0.." +
+           std::to_string(ncol - 1));
+    column_used[r.column] = true;
+  }
+  for (size_t j = 0; j < equation_rows.size(); ++j)
+    if (equation_rows[j] < 0 || equation_rows[j] >= nc || (j > 0 && equation_rows[j] <= equation_rows[j - 1]))
+      fail("equation_rows must be increasing coordinate indices in 0.." + std::to_string(nc - 1));
   for (size_t k = 0; k < frames.size(); ++k) {
     const SOFrame& f = frames[k];
     const std::string where = "frame " + std::to_string(k) + " (t = " + std::to_string(f.time) + " s): ";
+    if (ncol > 0 && (f.actuator_columns.rows() != nc || f.actuator_columns.cols() != ncol))
+      fail(where + "actuator_columns is " + std::to_string(f.actuator_columns.rows()) + "x" +
+           std::to_string(f.actuator_columns.cols()) + ", expected " + std::to_string(nc) + "x" + std::to_string(ncol));
+    if (ncol > 0 && !allFinite(f.actuator_columns)) fail(where + "actuator_columns contain NaN or infinity");
+    for (const SOFrame::Fold& fo : f.folds)
+      if (fo.from < 0 || fo.from >= nc || fo.to < 0 || fo.to >= nc || fo.from == fo.to || !std::isfinite(fo.factor))
+        fail(where + "fold " + coordinateName(fo.from) + " -> " + coordinateName(fo.to) +
+             " needs two different coordinate rows and a finite factor");
     if (f.tau.size() != nc) fail(where + "tau has " + std::to_string(f.tau.size()) + " entries, expected " + std::to_string(nc));
     if (f.R.rows() != nc || f.R.cols() != nm)
       fail(where + "moment-arm matrix is " + std::to_string(f.R.rows()) + "x" + std::to_string(f.R.cols()) +
@@ -231,7 +269,57 @@ bool SOOptions::isValid(std::string* why) const {
   return true;
 }
 
+int SOProblem::numColumnReserves() const {
+  int n = 0;
+  for (const Reserve& r : reserves) n += r.column >= 0 ? 1 : 0;
+  return n;
+}
+
+bool SOProblem::isPlain() const {
+  if (!equation_rows.empty() || numColumnReserves() > 0) return false;
+  for (const SOFrame& f : frames)
+    if (!f.folds.empty()) return false;
+  return true;
+}
+
+Eigen::VectorXd SOProblem::reserveGeneralizedForce(const SOFrame& fr, const Eigen::VectorXd& reserve_force) const {
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(fr.tau.size());
+  for (size_t r = 0; r < reserves.size(); ++r) {
+    if (reserves[r].column >= 0)
+      g += fr.actuator_columns.col(reserves[r].column) * reserve_force[r];
+    else
+      g[reserves[r].coordinate] += reserve_force[r];
+  }
+  return g;
+}
+
+void SOProblem::constraintSystem(const SOFrame& fr, Eigen::MatrixXd& A, Eigen::VectorXd& b) const {
+  const int nm = numMuscles();
+  const int nr = static_cast<int>(reserves.size());
+  const int nc = static_cast<int>(fr.tau.size());
+  A = Eigen::MatrixXd::Zero(nc, nm + nr);
+  A.leftCols(nm) = fr.R * fr.f_active.asDiagonal();
+  for (int r = 0; r < nr; ++r) {
+    if (reserves[r].column >= 0)
+      A.col(nm + r) = reserves[r].optimal_force * fr.actuator_columns.col(reserves[r].column);
+    else
+      A(reserves[r].coordinate, nm + r) = reserves[r].optimal_force;
+  }
+  b = fr.tau;
+  if (fr.f_passive.size() == nm) b -= fr.R * fr.f_passive;
+  A = foldAndSelect(*this, fr, A);
+  b = foldAndSelect(*this, fr, b);
+}
+
 Eigen::VectorXd minimumNormSolution(const SOProblem& pb, const SOFrame& fr) {
+  if (!pb.isPlain()) {
+    Eigen::MatrixXd A;
+    Eigen::VectorXd b;
+    pb.constraintSystem(fr, A, b);
+    const Eigen::MatrixXd AAt = A * A.transpose();
+    const Eigen::VectorXd y = AAt.completeOrthogonalDecomposition().solve(b);
+    return A.transpose() * y;
+  }
   const int nm = pb.numMuscles();
   const int nr = static_cast<int>(pb.reserves.size());
   const int nc = static_cast<int>(fr.tau.size());

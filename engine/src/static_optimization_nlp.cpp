@@ -46,12 +46,30 @@ BlockSONlp::BlockSONlp(const SOProblem& problem, std::vector<int> frames, Eigen:
       nr_(static_cast<int>(problem.reserves.size())),
       nc_(problem.numCoordinates()),
       nv_(nm_ + nr_),
-      x_(std::move(x0)) {}
+      x_(std::move(x0)) {
+  plain_ = problem.isPlain();
+  if (plain_) return;
+  const int K = static_cast<int>(frames_.size());
+  A_.resize(K);
+  b_.resize(K);
+  row_offset_.assign(K + 1, 0);
+  for (int k = 0; k < K; ++k) {
+    problem.constraintSystem(problem.frames[frames_[k]], A_[k], b_[k]);
+    row_offset_[k + 1] = row_offset_[k] + static_cast<int>(A_[k].rows());
+  }
+}
 
 bool BlockSONlp::get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
                               Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) {
   const int K = static_cast<int>(frames_.size());
   n = K * nv_;
+  if (!plain_) {
+    m = row_offset_[K];
+    nnz_jac_g = m * nv_;  // dense per-frame blocks
+    nnz_h_lag = K * nv_;
+    index_style = C_STYLE;
+    return true;
+  }
   m = K * nc_;
   nnz_jac_g = K * (nc_ * nm_ + nr_);  // dense moment-arm block + one entry per reserve
   nnz_h_lag = K * nv_;                // diagonal
@@ -72,6 +90,10 @@ bool BlockSONlp::get_bounds_info(Ipopt::Index, Ipopt::Number* x_l, Ipopt::Number
     for (int r = 0; r < nr_; ++r) {
       xl[nm_ + r] = finiteOrIpoptInf(problem_.reserves[r].min_control);
       xu[nm_ + r] = finiteOrIpoptInf(problem_.reserves[r].max_control);
+    }
+    if (!plain_) {
+      for (Eigen::Index j = 0; j < b_[k].size(); ++j) g_l[row_offset_[k] + j] = g_u[row_offset_[k] + j] = b_[k][j];
+      continue;
     }
     // Eq. (2) with the passive part moved to the right side: A x = tau - R f_passive.
     Eigen::VectorXd rhs = fr.tau;
@@ -118,6 +140,13 @@ bool BlockSONlp::eval_grad_f(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::
 
 bool BlockSONlp::eval_g(Ipopt::Index, const Ipopt::Number* x, bool, Ipopt::Index, Ipopt::Number* g) {
   CallbackTimer timer(callback_seconds_);
+  if (!plain_) {
+    for (size_t k = 0; k < frames_.size(); ++k) {
+      Eigen::Map<Eigen::VectorXd>(g + row_offset_[k], A_[k].rows()) =
+          A_[k] * Eigen::Map<const Eigen::VectorXd>(x + k * nv_, nv_);
+    }
+    return true;
+  }
   for (size_t k = 0; k < frames_.size(); ++k) {
     const SOFrame& fr = problem_.frames[frames_[k]];
     const Ipopt::Number* xk = x + k * nv_;
@@ -136,6 +165,22 @@ bool BlockSONlp::eval_jac_g(Ipopt::Index, const Ipopt::Number*, bool, Ipopt::Ind
                             Ipopt::Index* iRow, Ipopt::Index* jCol, Ipopt::Number* values) {
   CallbackTimer timer(callback_seconds_);
   int e = 0;
+  if (!plain_) {
+    for (size_t k = 0; k < frames_.size(); ++k) {
+      const Eigen::MatrixXd& A = A_[k];
+      for (Eigen::Index j = 0; j < A.rows(); ++j) {
+        for (int i = 0; i < nv_; ++i, ++e) {
+          if (values) {
+            values[e] = A(j, i);
+          } else {
+            iRow[e] = row_offset_[k] + static_cast<int>(j);
+            jCol[e] = static_cast<int>(k) * nv_ + i;
+          }
+        }
+      }
+    }
+    return true;
+  }
   for (size_t k = 0; k < frames_.size(); ++k) {
     const int row0 = static_cast<int>(k) * nc_;
     const int col0 = static_cast<int>(k) * nv_;

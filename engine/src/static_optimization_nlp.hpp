@@ -5,6 +5,10 @@
 // Constraint (2) is linear in x: g_k = A_k x_k with A_k = [R_k diag(f_active,k), reserve
 // columns] and right side tau_k - R_k f_passive,k, so the Jacobian is constant and
 // the Hessian is diagonal (constant when p = 2).
+// When the problem is not plain (SOProblem::isPlain: body-actuator columns, folds or
+// equation rows), each frame's constraint system A_k x_k = b_k
+// (SOProblem::constraintSystem) is precomputed and its Jacobian block is dense
+// (rows_k × nv); frame k's constraints then start at row_offset_[k].
 #pragma once
 
 #include <vector>
@@ -46,6 +50,10 @@ class BlockSONlp : public Ipopt::TNLP {
   const SOProblem& problem_;
   std::vector<int> frames_;
   int nm_, nr_, nc_, nv_;
+  bool plain_ = true;
+  std::vector<Eigen::MatrixXd> A_;  // not plain: per local frame
+  std::vector<Eigen::VectorXd> b_;
+  std::vector<int> row_offset_;     // not plain: K + 1 entries
   Eigen::VectorXd x_;
   double callback_seconds_ = 0;
 };

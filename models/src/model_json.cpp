@@ -93,10 +93,20 @@ json toJson(const Model& model) {
               {"parent_frame", frameJson(jt.parent_frame)},
               {"child_frame", frameJson(jt.child_frame)},
               {"coordinate", jt.coordinate ? json(jt.coordinate->name) : json(nullptr)}};
-    if (jt.type != JointType::Weld) o["axis"] = jt.axis;
+    if (jt.type != JointType::Weld && jt.type != JointType::Custom) o["axis"] = jt.axis;
+    if (jt.type == JointType::Custom) {
+      json names = json::array(), axes = json::array();
+      for (const Coordinate& c : jt.coordinates) names.push_back(c.name);
+      for (const TransformAxis& ax : jt.spatial)
+        axes.push_back({{"coordinate", ax.coordinate.empty() ? json(nullptr) : json(ax.coordinate)},
+                        {"axis", ax.axis},
+                        {"function", ax.function ? json(ax.function->typeName()) : json("Constant")}});
+      o["coordinates"] = names;
+      o["spatial_transform"] = axes;
+    }
     joints.push_back(o);
-    if (jt.coordinate) {
-      const Coordinate& c = *jt.coordinate;
+    for (const Coordinate* cp : jt.allCoordinates()) {
+      const Coordinate& c = *cp;
       coords.push_back({{"name", c.name},
                         {"joint", jt.name},
                         {"motion_type", c.rotational ? "rotational" : "translational"},

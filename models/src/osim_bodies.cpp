@@ -8,14 +8,15 @@
 //    offset frames get the names OpenSim 4 gives them on conversion
 //    ("<body>_offset").
 // Supported joints: WeldJoint, PinJoint (about Z), SliderJoint (along X) and
-// CustomJoint whose SpatialTransform drives exactly one axis with the identity
-// function of one coordinate, every other axis being constant 0.
+// CustomJoint (up to six TransformAxes, each a function of at most one of the
+// joint's coordinates; Joint::spatial).
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
 #include <sstream>
 
+#include "osim_function.hpp"
 #include "osim_reader.hpp"
 
 namespace sinew::models::detail {
@@ -97,79 +98,61 @@ void checkMotionType(const XmlContext& ctx, const pugi::xml_node& coord_el, bool
   if (t != expected) ctx.fail(mt, "expected motion_type " + expected + " for this joint axis, got '" + t + "'");
 }
 
-// The function element of a TransformAxis: 4.0 writes it directly
-// (<LinearFunction name="function">), older files wrap it in <function>.
-pugi::xml_node transformFunction(const pugi::xml_node& axis_el) {
-  if (const pugi::xml_node f = axis_el.child("function")) {
-    for (pugi::xml_node c = f.first_child(); c; c = c.next_sibling()) {
-      if (c.type() == pugi::node_element) return c;
-    }
-    return pugi::xml_node();
-  }
-  for (pugi::xml_node c = axis_el.first_child(); c; c = c.next_sibling()) {
-    if (c.type() != pugi::node_element) continue;
-    const std::string n = c.name();
-    if (n != "coordinates" && n != "axis") return c;
-  }
-  return pugi::xml_node();
-}
-
-struct DrivenAxis {
-  std::string slot;        // rotation1 ... translation3
-  std::string coordinate;
-  Vec3 axis{0, 0, 1};
+// One TransformAxis as read: slot index 0..5 (rotation1..3, translation1..3).
+struct AxisDraft {
+  TransformAxis axis;
   pugi::xml_node el;
+  bool present = false;
 };
 
-// Reads a CustomJoint SpatialTransform; returns the driven axis, if any.
-std::optional<DrivenAxis> readSpatialTransform(const XmlContext& ctx, const pugi::xml_node& st) {
-  static const std::set<std::string> kSlots = {"rotation1",    "rotation2",    "rotation3",
-                                               "translation1", "translation2", "translation3"};
-  std::optional<DrivenAxis> driven;
+bool isIdentity(const FunctionPtr& f) {
+  return f && f->typeName() == "LinearFunction" && f->value(0.0) == 0.0 && f->value(1.0) == 1.0;
+}
+
+bool isZeroConstant(const FunctionPtr& f) { return !f || (f->isConstant() && f->value(0.0) == 0.0); }
+
+// Reads a CustomJoint SpatialTransform: all six slots (absent slots are
+// constant 0). Axes of slots that move are normalised (OpenSim normalises them).
+std::array<AxisDraft, 6> readSpatialTransform(const XmlContext& ctx, const pugi::xml_node& st) {
+  static const char* kSlots[6] = {"rotation1", "rotation2", "rotation3", "translation1", "translation2", "translation3"};
+  std::array<AxisDraft, 6> out;
+  for (int k = 0; k < 6; ++k) out[size_t(k)].axis.axis = {k % 3 == 0 ? 1.0 : 0.0, k % 3 == 1 ? 1.0 : 0.0, k % 3 == 2 ? 1.0 : 0.0};
   for (pugi::xml_node ax = st.child("TransformAxis"); ax; ax = ax.next_sibling("TransformAxis")) {
     const std::string slot = ax.attribute("name").value();
-    if (!kSlots.count(slot)) ctx.fail(ax, "expected TransformAxis name rotation1..3 or translation1..3, got '" + slot + "'");
+    const auto* it = std::find_if(std::begin(kSlots), std::end(kSlots), [&](const char* n) { return slot == n; });
+    if (it == std::end(kSlots)) ctx.fail(ax, "expected TransformAxis name rotation1..3 or translation1..3, got '" + slot + "'");
+    AxisDraft& d = out[size_t(it - std::begin(kSlots))];
+    if (d.present) ctx.fail(ax, "TransformAxis '" + slot + "' is given twice");
+    d.present = true;
+    d.el = ax;
     const pugi::xml_node axis_el = ctx.require(ax, "axis");
-    const Vec3 axis = ctx.toVec3(axis_el);
+    d.axis.axis = ctx.toVec3(axis_el);
     const std::vector<std::string> coords = splitWords(ctx.childText(ax, "coordinates"));
-    const pugi::xml_node fn = transformFunction(ax);
-    const std::string fn_type = fn ? fn.name() : "";
     if (coords.size() > 1) {
       ctx.fail(ax, "TransformAxis driven by " + std::to_string(coords.size()) +
-                       " coordinates is unsupported (expected at most one)");
+                       " coordinates is unsupported (expected at most one: OpenSim's function types are of one variable)");
     }
+    const pugi::xml_node fn = functionChild(ax);
+    if (fn) d.axis.function = readFunction(ctx, fn);
     if (coords.size() == 1) {
-      if (fn) {
-        if (fn_type != "LinearFunction") {
-          ctx.fail(fn, "unsupported coordinate function <" + fn_type +
-                           "> (expected LinearFunction with coefficients 1 0, i.e. the identity)");
-        }
-        const pugi::xml_node co = ctx.require(fn, "coefficients");
-        const std::vector<double> k = ctx.toDoubles(co, 2);
-        if (k[0] != 1.0 || k[1] != 0.0) {
-          ctx.fail(co, "expected LinearFunction coefficients 1 0 (identity), got " + ctx.toText(co));
-        }
-      }
-      if (driven) {
-        ctx.fail(st, "CustomJoint with more than one driven TransformAxis (" + driven->slot + ", " + slot +
-                         ") is unsupported (expected one rotational or translational coordinate, other axes constant 0)");
-      }
-      // Only the driven axis must be unit: the constant-0 axes carry no motion
-      // (arm26's rotation3 axes are unit only to 2.6e-6).
-      requireUnitAxis(ctx, axis_el, axis);
-      driven = DrivenAxis{slot, coords[0], axis, ax};
-    } else if (fn) {
-      if (fn_type != "Constant") {
-        ctx.fail(fn, "expected <Constant> for a TransformAxis without coordinate, got <" + fn_type + ">");
-      }
-      const pugi::xml_node v = ctx.require(fn, "value");
-      if (ctx.toDouble(v) != 0.0) {
-        ctx.fail(v, "expected constant 0 (non-zero constant offsets in a SpatialTransform are unsupported), got " +
-                        ctx.toText(v));
-      }
+      d.axis.coordinate = coords[0];
+      if (!fn) d.axis.function = makeLinear(1.0, 0.0);  // OpenSim's default for a driven axis
+    } else if (d.axis.function && !d.axis.function->isConstant()) {
+      ctx.fail(fn, "expected <Constant> (or a MultiplierFunction of one) for a TransformAxis without coordinate, got <" +
+                       d.axis.function->typeName() + ">");
     }
   }
-  return driven;
+  return out;
+}
+
+// Custom joints: OpenSim normalises the axes of slots that move.
+void normaliseMovingAxis(const XmlContext& ctx, AxisDraft& d) {
+  if (d.axis.coordinate.empty() && isZeroConstant(d.axis.function)) return;
+  double n = 0;
+  for (double v : d.axis.axis) n += v * v;
+  n = std::sqrt(n);
+  if (!(n > 1e-12) || !std::isfinite(n)) ctx.fail(d.el.child("axis"), "expected a non-zero finite axis for a TransformAxis that moves");
+  for (double& v : d.axis.axis) v /= n;
 }
 
 // Coordinates listed by a joint: 4.0 <coordinates>, older <CoordinateSet>.
@@ -180,6 +163,66 @@ std::vector<pugi::xml_node> coordinateElements(const pugi::xml_node& joint_el) {
   }
   for (const pugi::xml_node& e : setObjects(joint_el.child("CoordinateSet"))) out.push_back(e);
   return out;
+}
+
+// A CustomJoint: one driven slot with the identity function and every other
+// slot constant 0 stays a Pin/Slider (exactly the mobilizer the engine had
+// before), no driven slot and no offset is a Weld, anything else is Custom.
+void readCustomJoint(XmlContext& ctx, const pugi::xml_node& el, const std::vector<pugi::xml_node>& coord_els,
+                     const std::vector<std::string>& coord_names, Joint& joint) {
+  const pugi::xml_node st = ctx.require(el, "SpatialTransform");
+  std::array<AxisDraft, 6> axes = readSpatialTransform(ctx, st);
+  int driven = 0, moving = 0, simple = -1;
+  for (int k = 0; k < 6; ++k) {
+    const TransformAxis& a = axes[size_t(k)].axis;
+    if (!a.coordinate.empty()) {
+      ++driven;
+      if (std::find(coord_names.begin(), coord_names.end(), a.coordinate) == coord_names.end()) {
+        ctx.fail(axes[size_t(k)].el.child("coordinates"), "unknown coordinate reference '" + a.coordinate +
+                                                              "' (expected one of the joint's coordinates: " +
+                                                              joinNames(coord_names) + ")");
+      }
+      if (isIdentity(a.function)) simple = k;
+    }
+    if (!a.coordinate.empty() || !isZeroConstant(a.function)) ++moving;
+  }
+  if (moving == 0 && coord_els.empty()) {
+    joint.type = JointType::Weld;
+    return;
+  }
+  if (driven == 1 && moving == 1 && simple >= 0 && coord_els.size() == 1) {
+    const bool rotational = simple < 3;
+    // Only the driven axis must be unit: the constant-0 axes carry no motion
+    // (arm26's rotation3 axes are unit only to 2.6e-6); used as given.
+    requireUnitAxis(ctx, axes[size_t(simple)].el.child("axis"), axes[size_t(simple)].axis.axis);
+    checkMotionType(ctx, coord_els[0], rotational);
+    Coordinate c = readCoordinate(ctx, coord_els[0]);
+    c.rotational = rotational;
+    joint.type = rotational ? JointType::Pin : JointType::Slider;
+    joint.axis = axes[size_t(simple)].axis.axis;
+    joint.coordinate = c;
+    return;
+  }
+  joint.type = JointType::Custom;
+  for (int k = 0; k < 6; ++k) {
+    normaliseMovingAxis(ctx, axes[size_t(k)]);
+    joint.spatial[size_t(k)] = axes[size_t(k)].axis;
+  }
+  for (const pugi::xml_node& ce : coord_els) {
+    Coordinate c = readCoordinate(ctx, ce);
+    // OpenSim: a coordinate driving any rotation is rotational (reported as
+    // <coord>_moment), one driving only translations is translational.
+    bool rot = false, used = false;
+    for (int k = 0; k < 6; ++k) {
+      if (axes[size_t(k)].axis.coordinate != c.name) continue;
+      used = true;
+      if (k < 3) rot = true;
+    }
+    if (!used) ctx.warn("CustomJoint '" + joint.name + "': coordinate '" + c.name + "' drives no TransformAxis");
+    c.rotational = used ? rot : true;
+    if (const pugi::xml_node mt = ce.child("motion_type"); mt && used) checkMotionType(ctx, ce, rot);
+    joint.coordinates.push_back(c);
+  }
 }
 
 // Fills type, axis and coordinate of `joint` from its XML (either layout).
@@ -218,27 +261,10 @@ void readJointKinematics(XmlContext& ctx, const pugi::xml_node& el, Joint& joint
     joint.axis = {1, 0, 0};
     setCoordinate(coord_els[0], false);
   } else if (type == "CustomJoint") {
-    const pugi::xml_node st = ctx.require(el, "SpatialTransform");
-    const std::optional<DrivenAxis> driven = readSpatialTransform(ctx, st);
-    if (!driven) {
-      requireCoordinates(0);
-      joint.type = JointType::Weld;
-    } else {
-      const auto it = std::find(coord_names.begin(), coord_names.end(), driven->coordinate);
-      if (it == coord_names.end()) {
-        ctx.fail(driven->el.child("coordinates"), "unknown coordinate reference '" + driven->coordinate +
-                                                      "' (expected one of the joint's coordinates: " +
-                                                      joinNames(coord_names) + ")");
-      }
-      requireCoordinates(1);
-      const bool rotational = driven->slot.rfind("rotation", 0) == 0;
-      joint.type = rotational ? JointType::Pin : JointType::Slider;
-      joint.axis = driven->axis;
-      setCoordinate(coord_els[0], rotational);
-    }
+    readCustomJoint(ctx, el, coord_els, coord_names, joint);
   } else {
     ctx.fail(el, "unsupported joint type <" + type +
-                     "> (supported: WeldJoint, PinJoint, SliderJoint, CustomJoint with one coordinate)");
+                     "> (supported: WeldJoint, PinJoint, SliderJoint, CustomJoint)");
   }
 }
 

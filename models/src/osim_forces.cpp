@@ -8,6 +8,7 @@
 #include <limits>
 #include <set>
 
+#include "osim_function.hpp"
 #include "osim_reader.hpp"
 
 namespace sinew::models::detail {
@@ -25,22 +26,93 @@ std::string knownNames(const std::vector<std::string>& names) {
   return out.empty() ? "(none)" : out;
 }
 
+// Coordinate named by a ConditionalPathPoint / MovingPathPoint: 4.0 socket path
+// ("/jointset/knee_r/knee_angle_r", "../knee_angle_r": the last component) or a
+// plain name (pre-4.0 <coordinate>, <x_coordinate>). Must be a coordinate of
+// the model (coordinates are read before forces); fails at `el` otherwise.
+std::string resolveCoordinate(const XmlContext& ctx, const pugi::xml_node& el, const Model& model) {
+  const std::string ref = ctx.toText(el);
+  const size_t slash = ref.find_last_of('/');
+  const std::string name = slash == std::string::npos ? ref : ref.substr(slash + 1);
+  std::vector<std::string> known;
+  for (const Coordinate* q : model.coordinates()) {
+    if (q->name == name && !name.empty()) return name;
+    known.push_back(q->name);
+  }
+  ctx.fail(el, "unknown coordinate reference '" + ref + "' (expected one of: " + knownNames(known) + ")");
+}
+
+// ConditionalPathPoint (1.x MuscleViaPoint): 4.0 <socket_coordinate>, 3.x
+// <coordinate>, 1.x <coordinates>; <range> min max (OpenSim: in the path while
+// min - 1e-5 <= q <= max + 1e-5, ConditionalPathPoint::isActive).
+void readCondition(XmlContext& ctx, const pugi::xml_node& el, const Model& model, PathPoint& p) {
+  const pugi::xml_node c = firstChildOf(el, {"socket_coordinate", "coordinate", "coordinates"});
+  if (!c) ctx.fail(el, "expected <socket_coordinate> (or <coordinate>) naming the coordinate of the conditional point");
+  p.condition_coordinate = resolveCoordinate(ctx, c, model);
+  const pugi::xml_node r = ctx.require(el, "range");
+  const std::vector<double> v = ctx.toDoubles(r, 2);
+  p.condition_min = v[0];
+  p.condition_max = v[1];
+  if (p.condition_min > p.condition_max) ctx.fail(r, "expected range min <= max, got " + ctx.toText(r));
+}
+
+// MovingPathPoint (1.x MovingMusclePoint): per component k the function of
+// <x_location> (1.x <XAttachment>) of the coordinate of <socket_x_coordinate>
+// (pre-4.0 <x_coordinate>). As OpenSim 4 (MovingPathPoint derives from
+// AbstractPathPoint, which has no location): a component without a function
+// is OpenSim's default Constant(0); a component whose function has no
+// coordinate is the function at 0 (MovingPathPoint::getLocation). A <location>
+// element (pre-4.0 files) is ignored: the functions define the location.
+void readMoving(XmlContext& ctx, const pugi::xml_node& el, const Model& model, PathPoint& p) {
+  static const char* const kLocation[3] = {"x_location", "y_location", "z_location"};
+  static const char* const kAttachment[3] = {"XAttachment", "YAttachment", "ZAttachment"};
+  static const char* const kSocket[3] = {"socket_x_coordinate", "socket_y_coordinate", "socket_z_coordinate"};
+  static const char* const kCoordinate[3] = {"x_coordinate", "y_coordinate", "z_coordinate"};
+  p.location = {0, 0, 0};
+  bool any = false;
+  for (size_t k = 0; k < 3; ++k) {
+    const pugi::xml_node holder = firstChildOf(el, {kLocation[k], kAttachment[k]});
+    if (!holder) continue;
+    const pugi::xml_node fn = functionChild(holder);
+    if (!fn) ctx.fail(holder, std::string("expected a function element (e.g. <SimmSpline>) in <") + holder.name() + ">");
+    FunctionPtr f = readFunction(ctx, fn);
+    any = true;
+    const pugi::xml_node c = firstChildOf(el, {kSocket[k], kCoordinate[k]});
+    if (c && !ctx.toText(c).empty()) {
+      p.location_coordinates[k] = resolveCoordinate(ctx, c, model);
+      p.location_functions[k] = std::move(f);
+    } else {
+      p.location[k] = f->value(0.0);  // no coordinate: OpenSim evaluates at 0
+    }
+  }
+  if (!any) ctx.fail(el, "expected <x_location>, <y_location> or <z_location> functions on the moving path point");
+  if (el.child("location")) {
+    ctx.warn("MovingPathPoint: <location> ignored (the x/y/z_location functions define the location, as in OpenSim 4)");
+  }
+}
+
 std::vector<PathPoint> readPathPoints(XmlContext& ctx, const pugi::xml_node& set, const std::string& muscle,
                                       const Model& model) {
   std::vector<PathPoint> points;
   for (const pugi::xml_node& el : setObjects(set)) {
     const std::string type = el.name();
-    if (type != "PathPoint" && type != "MusclePoint") {
+    const bool conditional = type == "ConditionalPathPoint" || type == "MuscleViaPoint";
+    const bool moving = type == "MovingPathPoint" || type == "MovingMusclePoint";
+    if (type != "PathPoint" && type != "MusclePoint" && !conditional && !moving) {
       ctx.fail(el, "unsupported path point type <" + type +
-                       "> (coordinate-dependent points such as ConditionalPathPoint and MovingPathPoint are not "
-                       "supported; expected PathPoint)");
+                       "> (expected PathPoint, ConditionalPathPoint or MovingPathPoint)");
     }
     PathPoint p;
     p.name = el.attribute("name").value();
     const pugi::xml_node frame = firstChildOf(el, {"socket_parent_frame", "body"});
     if (!frame) ctx.fail(el, "expected <socket_parent_frame> or <body> naming the path point's body");
     p.body = resolveBody(ctx, frame, ctx.toText(frame), model);
-    p.location = ctx.toVec3(ctx.require(el, "location"));
+    if (moving) {
+      readMoving(ctx, el, model, p);
+    } else {
+      p.location = ctx.toVec3(ctx.require(el, "location"));
+      if (conditional) readCondition(ctx, el, model, p);
+    }
     points.push_back(std::move(p));
   }
   if (points.size() < 2) {
@@ -278,6 +350,8 @@ CoordinateActuator readCoordinateActuator(XmlContext& ctx, const pugi::xml_node&
   return a;
 }
 
+BodyActuator readBodyActuator(XmlContext& ctx, const pugi::xml_node& el, const Model& model);  // osim_model.cpp
+
 void readForceSet(XmlContext& ctx, const pugi::xml_node& force_set, Model& model) {
   std::set<std::string> names;
   for (const pugi::xml_node& el : setObjects(force_set)) {
@@ -289,10 +363,13 @@ void readForceSet(XmlContext& ctx, const pugi::xml_node& force_set, Model& model
     } else if (type == "CoordinateActuator") {
       if (!names.insert(name).second) ctx.fail(el, "duplicate force name '" + name + "'");
       model.actuators.push_back(readCoordinateActuator(ctx, el, &model));
+    } else if (type == "PointActuator" || type == "TorqueActuator") {
+      if (!names.insert(name).second) ctx.fail(el, "duplicate force name '" + name + "'");
+      model.body_actuators.push_back(readBodyActuator(ctx, el, model));  // defined in osim_model.cpp
     } else {
       ctx.warn("ForceSet: ignored <" + type + "> '" + name +
                "' (unsupported force type: it applies no force in sinew; supported: Thelen2003Muscle, "
-               "Millard2012EquilibriumMuscle, CoordinateActuator)");
+               "Millard2012EquilibriumMuscle, CoordinateActuator, PointActuator, TorqueActuator)");
     }
   }
 }

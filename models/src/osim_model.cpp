@@ -100,10 +100,8 @@ void readMarkers(XmlContext& ctx, const pugi::xml_node& set, Model& model) {
   }
 }
 
-bool hasObjects(const pugi::xml_node& set) { return !detail::setObjects(set).empty(); }
-
 // Model-level elements: units must be SI; sets sinew does not model are
-// rejected (constraints change the dynamics) or warned about.
+// warned about.
 void checkModelLevel(XmlContext& ctx, const pugi::xml_node& m) {
   if (const pugi::xml_node u = m.child("length_units")) {
     const std::string v = detail::lowerCopy(ctx.toText(u));
@@ -112,9 +110,6 @@ void checkModelLevel(XmlContext& ctx, const pugi::xml_node& m) {
   if (const pugi::xml_node u = m.child("force_units")) {
     const std::string v = detail::lowerCopy(ctx.toText(u));
     if (v != "n" && v != "newtons" && v != "newton") ctx.fail(u, "expected force_units N, got '" + ctx.toText(u) + "'");
-  }
-  if (hasObjects(m.child("ConstraintSet"))) {
-    ctx.fail(detail::setObjects(m.child("ConstraintSet"))[0], "constraints are unsupported (expected an empty ConstraintSet)");
   }
   for (const char* set : {"ContactGeometrySet", "ControllerSet", "ProbeSet", "ComponentSet"}) {
     for (const pugi::xml_node& el : detail::setObjects(m.child(set))) {
@@ -158,10 +153,17 @@ const Muscle* Model::findMuscle(const std::string& n) const {
   return nullptr;
 }
 
+std::vector<const Coordinate*> Joint::allCoordinates() const {
+  std::vector<const Coordinate*> out;
+  if (coordinate) out.push_back(&*coordinate);
+  for (const auto& c : coordinates) out.push_back(&c);
+  return out;
+}
+
 std::vector<const Coordinate*> Model::coordinates() const {
   std::vector<const Coordinate*> out;
   for (const auto& j : joints) {
-    if (j.coordinate) out.push_back(&*j.coordinate);
+    for (const Coordinate* c : j.allCoordinates()) out.push_back(c);
   }
   return out;
 }
@@ -202,6 +204,7 @@ Model readOsimString(const std::string& xml, const std::string& source_name) {
 
   checkModelLevel(ctx, model_el);
   detail::readBodiesAndJoints(ctx, model_el, model);
+  detail::readConstraintSet(ctx, model_el.child("ConstraintSet"), model);
   detail::readForceSet(ctx, model_el.child("ForceSet"), model);
   readMarkers(ctx, model_el.child("MarkerSet"), model);
   model.warnings = ctx.takeWarnings();
@@ -210,12 +213,17 @@ Model readOsimString(const std::string& xml, const std::string& source_name) {
 
 Model readOsim(const std::string& path) { return readOsimString(readTextFile(path), path); }
 
+namespace detail {
+// One <PointActuator> or <TorqueActuator> (bodies checked against `model`);
+// defined below, also used by the model's ForceSet (osim_forces.cpp).
+BodyActuator readBodyActuator(XmlContext& ctx, const pugi::xml_node& el, const Model& model);
+}  // namespace detail
+
 namespace {
 
-std::vector<CoordinateActuator> readActuatorsImpl(const std::string& path, const Model* model) {
-  const std::string text = readTextFile(path);
-  const pugi::xml_document doc = parseXml(text, path);
-  XmlContext ctx(path, text);
+// The actuator set element of a separate actuator file (<OpenSimDocument><ForceSet>
+// or a bare <ActuatorSet>/<ForceSet> root).
+pugi::xml_node actuatorSet(XmlContext& ctx, const pugi::xml_document& doc) {
   pugi::xml_node set = doc.document_element();
   if (std::string(set.name()) == "OpenSimDocument") {
     set = detail::firstChildOf(set, {"ForceSet", "ActuatorSet"});
@@ -225,26 +233,109 @@ std::vector<CoordinateActuator> readActuatorsImpl(const std::string& path, const
   if (root != "ForceSet" && root != "ActuatorSet") {
     ctx.fail(set, "expected root <OpenSimDocument>, <ForceSet> or <ActuatorSet>, got <" + root + ">");
   }
+  return set;
+}
+
+bool isBodyActuatorType(const std::string& type) { return type == "PointActuator" || type == "TorqueActuator"; }
+
+// CoordinateActuators and (when `body` is given, which needs `model`) Point/TorqueActuators.
+std::vector<CoordinateActuator> readActuatorsImpl(const std::string& path, const Model* model,
+                                                  std::vector<BodyActuator>* body) {
+  const std::string text = readTextFile(path);
+  const pugi::xml_document doc = parseXml(text, path);
+  XmlContext ctx(path, text);
+  const pugi::xml_node set = actuatorSet(ctx, doc);
   std::vector<CoordinateActuator> out;
   std::set<std::string> names;
   for (const pugi::xml_node& el : detail::setObjects(set)) {
-    if (std::string(el.name()) != "CoordinateActuator") {
-      ctx.fail(el, std::string("unsupported actuator type <") + el.name() + "> (expected CoordinateActuator)");
+    const std::string type = el.name();
+    const std::string name = el.attribute("name").value();
+    if (type == "CoordinateActuator") {
+      out.push_back(detail::readCoordinateActuator(ctx, el, model));
+    } else if (body && isBodyActuatorType(type)) {
+      body->push_back(detail::readBodyActuator(ctx, el, *model));
+    } else if (isBodyActuatorType(type)) {
+      ctx.fail(el, "<" + type + "> '" + name +
+                       "' is a body actuator: read this file with models::readActuatorFile (readActuators takes "
+                       "CoordinateActuators only)");
+    } else {
+      ctx.fail(el, "unsupported actuator type <" + type + "> (expected CoordinateActuator" +
+                       std::string(body ? ", PointActuator or TorqueActuator)" : ")"));
     }
-    CoordinateActuator a = detail::readCoordinateActuator(ctx, el, model);
-    if (!names.insert(a.name).second) ctx.fail(el, "duplicate actuator name '" + a.name + "'");
-    out.push_back(std::move(a));
+    if (!names.insert(name).second) ctx.fail(el, "duplicate actuator name '" + name + "'");
   }
   return out;
 }
 
 }  // namespace
 
-std::vector<CoordinateActuator> readActuators(const std::string& path) { return readActuatorsImpl(path, nullptr); }
+std::vector<CoordinateActuator> readActuators(const std::string& path) {
+  return readActuatorsImpl(path, nullptr, nullptr);
+}
 
 std::vector<CoordinateActuator> readActuators(const std::string& path, const Model& model) {
-  return readActuatorsImpl(path, &model);
+  return readActuatorsImpl(path, &model, nullptr);
 }
+
+ActuatorFile readActuatorFile(const std::string& path, const Model& model) {
+  ActuatorFile f;
+  f.coordinate = readActuatorsImpl(path, &model, &f.body);
+  return f;
+}
+
+namespace detail {
+
+// OpenSim PointActuator (body, point, point_is_global, direction, force_is_global)
+// and TorqueActuator (bodyA, bodyB, axis, torque_is_global); both: optimal_force,
+// min/max_control, isDisabled/appliesForce. The direction is normalized, as
+// OpenSim's UnitVec3(direction) does.
+BodyActuator readBodyActuator(XmlContext& ctx, const pugi::xml_node& el, const Model& model) {
+  BodyActuator a;
+  const std::string type = el.name();
+  a.name = el.attribute("name").value();
+  if (a.name.empty()) ctx.fail(el, "expected a name attribute on the " + type);
+  std::set<std::string> handled{"optimal_force", "min_control", "max_control", "appliesForce", "isDisabled"};
+  const char* dir_tag = "direction";
+  if (type == "PointActuator") {
+    a.kind = BodyActuator::Kind::Point;
+    const pugi::xml_node b = ctx.require(el, "body");
+    a.body = resolveBody(ctx, b, ctx.toText(b), model);
+    a.point = ctx.childVec3(el, "point", {0, 0, 0});
+    a.point_is_global = ctx.childBool(el, "point_is_global", false);
+    a.force_is_global = ctx.childBool(el, "force_is_global", false);
+    handled.insert({"body", "point", "point_is_global", "direction", "force_is_global"});
+  } else if (type == "TorqueActuator") {
+    a.kind = BodyActuator::Kind::Torque;
+    dir_tag = "axis";
+    const pugi::xml_node b = ctx.require(el, "bodyA");
+    a.body = resolveBody(ctx, b, ctx.toText(b), model);
+    if (const pugi::xml_node bb = el.child("bodyB"); bb && !ctx.toText(bb).empty()) {
+      a.body_b = resolveBody(ctx, bb, ctx.toText(bb), model);
+      if (a.body_b == model.ground_name) a.body_b.clear();
+    }
+    a.force_is_global = ctx.childBool(el, "torque_is_global", true);
+    handled.insert({"bodyA", "bodyB", "axis", "torque_is_global"});
+  } else {
+    ctx.fail(el, "expected <PointActuator> or <TorqueActuator>, got <" + type + ">");
+  }
+  if (a.body == model.ground_name) ctx.fail(el, type + " '" + a.name + "' acts on the ground");
+  const Vec3 d = ctx.childVec3(el, dir_tag, {1, 0, 0});
+  const double n = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+  if (!(n > 0) || !std::isfinite(n))
+    ctx.fail(el.child(dir_tag) ? el.child(dir_tag) : el, std::string("expected a non-zero <") + dir_tag + ">");
+  a.direction = {d[0] / n, d[1] / n, d[2] / n};
+  a.optimal_force = ctx.childDouble(el, "optimal_force", 1.0);
+  if (el.child("optimal_force")) requireNonNegative(ctx, el.child("optimal_force"), a.optimal_force, true, "optimal_force");
+  a.min_control = std::max(-kUnbounded, ctx.childDouble(el, "min_control", -kUnbounded, true));
+  a.max_control = std::min(kUnbounded, ctx.childDouble(el, "max_control", kUnbounded, true));
+  if (a.max_control < a.min_control) ctx.fail(el, "expected max_control >= min_control");
+  if (const pugi::xml_node ap = el.child("appliesForce")) a.applies_force = ctx.toBool(ap);
+  if (const pugi::xml_node ds = el.child("isDisabled")) a.applies_force = !ctx.toBool(ds);
+  warnUnhandledChildren(ctx, el, handled, type + " '" + a.name + "'");
+  return a;
+}
+
+}  // namespace detail
 
 }  // namespace sinew::models
 
@@ -255,6 +346,7 @@ const char* jointTypeName(JointType t) {
     case JointType::Weld: return "Weld";
     case JointType::Pin: return "Pin";
     case JointType::Slider: return "Slider";
+    case JointType::Custom: return "Custom";
   }
   return "?";
 }

@@ -29,6 +29,10 @@ void readWrapObjectSet(XmlContext& ctx, const pugi::xml_node& set, const std::st
 // about. Needs bodies, wrap objects and joints already read.
 void readForceSet(XmlContext& ctx, const pugi::xml_node& force_set, Model& model);
 
+// Reads <ConstraintSet> (CoordinateCouplerConstraint) into model.couplers.
+// Needs the joints (coordinates) already read.
+void readConstraintSet(XmlContext& ctx, const pugi::xml_node& set, Model& model);
+
 // One <CoordinateActuator>; `model` (may be null) validates the coordinate.
 CoordinateActuator readCoordinateActuator(XmlContext& ctx, const pugi::xml_node& el, const Model* model);
 

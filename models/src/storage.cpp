@@ -233,9 +233,17 @@ class Reader {
       fail(i, "first column label: expected 'time', got '" + (labels.empty() ? std::string() : labels[0]) + "'");
     }
     std::set<std::string> seen;
+    std::string duplicates;
+    int n_duplicates = 0;
     for (size_t c = 1; c < labels.size(); ++c) {
       if (labels[c].empty()) fail(i, "column " + std::to_string(c + 1) + ": empty column label");
-      if (!seen.insert(labels[c]).second) fail(i, "duplicate column label '" + labels[c] + "'");
+      if (!seen.insert(labels[c]).second && n_duplicates++ < 4) duplicates += (duplicates.empty() ? "'" : ", '") + labels[c] + "'";
+    }
+    // OpenSim's Storage accepts repeated labels and finds the first column of a
+    // name (gait2392's IK file repeats the GRF labels of both feet).
+    if (n_duplicates > 0) {
+      s.notices.push_back(src_ + ":" + std::to_string(i + 1) + ": " + std::to_string(n_duplicates) + " repeated column label(s) (" + duplicates +
+                          (n_duplicates > 4 ? ", ..." : "") + "): the first column of each name is used, as OpenSim's Storage does");
     }
     s.labels.assign(labels.begin() + 1, labels.end());
     const size_t ncol = labels.size();

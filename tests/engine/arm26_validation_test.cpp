@@ -160,13 +160,25 @@ TEST(Arm26Validation, BadInputIsNamedAndNothingIsWritten) {
     EXPECT_NE(std::string(err.what()).find("knee_angle"), std::string::npos) << err.what();
   }
   opt.reserves.clear();
-  // Motion without the elbow column.
+  // Motion without the elbow column: held at its default value with a warning
+  // naming it, as OpenSim's ID tool does; with no coordinate column at all: an error.
   motion.labels[1] = "elbow";
+  {
+    opt.start_time = 0.0;
+    opt.end_time = 0.05;
+    const auto r = engine::runPipeline(model, motion, true, opt);
+    bool warned = false;
+    for (const auto& w : r.warnings) warned |= w.find("r_elbow_flex") != std::string::npos;
+    EXPECT_TRUE(warned);
+    opt.start_time.reset();
+    opt.end_time.reset();
+  }
+  motion.labels[0] = "shoulder";
   try {
     engine::runPipeline(model, motion, true, opt);
     FAIL();
   } catch (const std::exception& err) {
-    EXPECT_NE(std::string(err.what()).find("r_elbow_flex"), std::string::npos) << err.what();
+    EXPECT_NE(std::string(err.what()).find("r_shoulder_elev"), std::string::npos) << err.what();
   }
   // Output into a path that is a file: WriteError, no temporary directory left.
   motion = models::readStorage(kArm26 + "arm26_InverseKinematics_tutorial.mot");

@@ -45,7 +45,19 @@ inline models::Model twoLinkArm() {
   elbow.coordinate = qe;
   m.joints = {shoulder, elbow};
 
-  auto muscle = [](const std::string& name, std::vector<models::PathPoint> pts) {
+  struct Point {
+    std::string name, body;
+    models::Vec3 location;
+  };
+  auto muscle = [](const std::string& name, const std::vector<Point>& fixed) {
+    std::vector<models::PathPoint> pts;
+    for (const Point& f : fixed) {
+      models::PathPoint p;
+      p.name = f.name;
+      p.body = f.body;
+      p.location = f.location;
+      pts.push_back(p);
+    }
     models::Muscle mu;
     mu.name = name;
     mu.params.max_isometric_force = 500;

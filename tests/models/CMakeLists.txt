@@ -3,6 +3,8 @@ sinew_add_test(NAME storage_test SOURCES storage_test.cpp LIBS sinew_models)
 sinew_add_test(NAME osim_arm26_test SOURCES osim_arm26_test.cpp LIBS sinew_models)
 sinew_add_test(NAME osim_reader_test SOURCES osim_reader_test.cpp LIBS sinew_models)
 sinew_add_test(NAME osim_bad_input_test SOURCES osim_bad_input_test.cpp LIBS sinew_models)
+sinew_add_test(NAME external_loads_test SOURCES external_loads_test.cpp LIBS sinew_models)
+sinew_add_test(NAME path_points_reader_test SOURCES path_points_reader_test.cpp LIBS sinew_models)
 
 # The `sinew model` command on the bundled arm26 model: summary counts, JSON
 # lists, and a bad file reported as "sinew model: error: <file>..." (exit 1).
@@ -19,3 +21,4 @@ if(TARGET sinew)
   set_tests_properties(sinew_model_cli_bad_file_message PROPERTIES
     PASS_REGULAR_EXPRESSION "sinew model: error: /nonexistent/model.osim: cannot open")
 endif()
+sinew_add_test(NAME function_test SOURCES function_test.cpp LIBS sinew_models)

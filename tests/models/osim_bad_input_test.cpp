@@ -129,31 +129,26 @@ TEST(OsimBadInput, InvalidMuscleParameters) {
 }
 
 TEST(OsimBadInput, UnsupportedElementsAreErrors) {
-  // Coordinate-dependent path points.
-  const std::string p2 = R"(<PathPoint name="m1-P2">
-              <socket_parent_frame>/bodyset/link</socket_parent_frame>
-              <location>0.05 -0.2 0</location>
-            </PathPoint>)";
-  expectOsimError(replaced(kTiny4, p2, R"(<ConditionalPathPoint name="m1-P2">
-              <socket_parent_frame>/bodyset/link</socket_parent_frame>
-              <location>0.05 -0.2 0</location>
-              <socket_coordinate>/jointset/pin/q</socket_coordinate>
-              <range>0 1</range>
-            </ConditionalPathPoint>)"),
-                  {"ConditionalPathPoint[@name='m1-P2']", "unsupported path point type"});
-  expectOsimError(replaced(kTiny4, p2, R"(<MovingPathPoint name="m1-P2"/>)"), {"MovingPathPoint[@name='m1-P2']", "unsupported"});
   // Other joint types.
   std::string ball = replaced(replaced(kTiny4, "<PinJoint name=\"pin\">", "<BallJoint name=\"pin\">"), "</PinJoint>", "</BallJoint>");
   expectOsimError(ball, {"BallJoint[@name='pin']", "unsupported joint type <BallJoint>"});
-  // CustomJoint with a non-zero constant or two driven axes.
-  expectOsimError(replaced(kTinyOld, "<Constant><value>0</value></Constant></function><coordinates></coordinates><axis>0 1 0</axis>",
-                           "<Constant><value>0.3</value></Constant></function><coordinates></coordinates><axis>0 1 0</axis>"),
-                  {"TransformAxis[@name='rotation2']", "expected constant 0"});
-  expectOsimError(replaced(kTinyOld, "<LinearFunction><coefficients>1 0</coefficients>", "<LinearFunction><coefficients>2 0</coefficients>"),
-                  {"coefficients", "identity", "got 2 0"});
-  // Constraints change the dynamics: rejected.
+  // A CustomJoint with a non-zero constant or a non-identity function is a
+  // Custom (FunctionBased) joint now, not an error.
+  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+           {"<Constant><value>0</value></Constant></function><coordinates></coordinates><axis>0 1 0</axis>",
+            "<Constant><value>0.3</value></Constant></function><coordinates></coordinates><axis>0 1 0</axis>"},
+           {"<LinearFunction><coefficients>1 0</coefficients>", "<LinearFunction><coefficients>2 0</coefficients>"}}) {
+    const sm::Model m = sm::readOsimString(replaced(kTinyOld, from, to), "x.osim");
+    ASSERT_EQ(m.joints.size(), 1u);
+    EXPECT_EQ(m.joints[0].type, sm::JointType::Custom);
+    EXPECT_EQ(m.joints[0].coordinates.size(), 1u);
+  }
+  // Unsupported function and constraint types name the element.
+  expectOsimError(replaced(kTinyOld, "<LinearFunction><coefficients>1 0</coefficients></LinearFunction>",
+                           "<StepFunction><start_time>0</start_time></StepFunction>"),
+                  {"StepFunction", "unsupported function"});
   expectOsimError(replaced(kTiny4, "  </Model>", "<ConstraintSet><objects><WeldConstraint name=\"c\"/></objects></ConstraintSet></Model>"),
-                  {"WeldConstraint[@name='c']", "constraints are unsupported"});
+                  {"WeldConstraint[@name='c']", "unsupported constraint type <WeldConstraint>"});
   // Unsupported wrap object type.
   expectOsimError(replaced(replaced(kTiny4, "<WrapCylinder name=\"cyl\">", "<WrapDoubleCylinderObst name=\"cyl\">"), "</WrapCylinder>",
                            "</WrapDoubleCylinderObst>"),

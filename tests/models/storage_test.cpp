@@ -279,9 +279,19 @@ TEST(StorageBadInput, HeaderDisagreesWithData) {
   expectParseError("x\ninDegrees=maybe\nendheader\ntime\ta\n0\t1\n", {"bad.sto:2:", "yes or no", "maybe"});
 }
 
+// OpenSim's Storage accepts repeated labels (gait2392's IK file repeats the GRF
+// columns of both feet); the first column of a name is the one found, with a notice.
+TEST(Storage, RepeatedLabelsUseTheFirstColumnWithANotice) {
+  const sm::Storage s = sm::readStorageString("x\nendheader\ntime\ta\tb\ta\n0\t1\t2\t3\n", "dup.sto");
+  ASSERT_EQ(s.labels.size(), 3u);
+  EXPECT_EQ(s.columnIndex("a"), 0);
+  EXPECT_DOUBLE_EQ(s.data[0][0], 1.0);
+  ASSERT_EQ(s.notices.size(), 1u);
+  EXPECT_NE(s.notices[0].find("dup.sto:3: 1 repeated column label(s) ('a')"), std::string::npos) << s.notices[0];
+}
+
 TEST(StorageBadInput, BadLabelRow) {
   expectParseError("x\nendheader\nframe\ta\n0\t1\n", {"bad.sto:3:", "expected 'time'", "'frame'"});
-  expectParseError("x\nendheader\ntime\ta\ta\n0\t1\t2\n", {"bad.sto:3:", "duplicate column label 'a'"});
   expectParseError("x\nendheader\n\n", {"bad.sto", "no column label row"});
 }
 

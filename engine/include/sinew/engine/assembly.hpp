@@ -7,7 +7,10 @@
 //   X_PF = X_P,offset * R(z -> axis),   X_BM = X_B,offset * R(z -> axis),
 // where `axis` is the joint axis in the parent offset frame (equal to the child
 // offset frame at q = 0). A Slider translates along F's x axis (same recipe
-// with x instead of z).
+// with x instead of z). A Custom joint (OpenSim CustomJoint with several
+// axes or non-identity functions) is a MobilizedBody::FunctionBased with one
+// mobility per coordinate (u = qdot) and OpenSim's six TransformAxis functions,
+// X_PF = X_P,offset, X_BM = X_B,offset; this is how OpenSim builds it too.
 #pragma once
 
 #include <sinew/models/model.hpp>
@@ -21,13 +24,15 @@
 
 namespace sinew::engine {
 
-/// One generalized coordinate (one per Pin / Slider joint), in multibody-tree order.
+/// One generalized coordinate (one per Pin / Slider joint, one per coordinate of
+/// a Custom joint), in multibody-tree order.
 struct CoordinateInfo {
   std::string name;             ///< OpenSim coordinate name
   std::string joint;            ///< owning joint
   SimTK::MobilizedBodyIndex mobod;
   int q_index = -1;             ///< index into State::getQ()
   int u_index = -1;             ///< index into State::getU()
+  int mobility = 0;             ///< index among its mobilizer's q (Custom joints)
   bool rotational = true;       ///< [rad] if true, [m] otherwise
   double default_value = 0;
   double range_min = -1e300, range_max = 1e300;
@@ -43,7 +48,8 @@ struct JointInfo {
   SimTK::Transform X_P_offset;  ///< parent offset frame in the parent body
   SimTK::Transform X_B_offset;  ///< child offset frame in the child body
   SimTK::Transform X_PF, X_BM;  ///< Simbody mobilizer frames (offset x axis alignment)
-  int coordinate = -1;          ///< index into Assembly::coordinates(), -1 for a weld
+  int coordinate = -1;          ///< index into Assembly::coordinates() of its first coordinate, -1 for a weld
+  int num_coordinates = 0;      ///< coordinates coordinate, coordinate + 1, ...
 };
 
 /// Rotation from body-fixed X-Y-Z Euler angles [rad] (OpenSim's convention for
@@ -93,6 +99,11 @@ class Assembly {
   int findJoint(const std::string& name) const;  ///< -1 when absent
 
  private:
+  void addCoordinate(const models::Coordinate& c, const std::string& jwhere, const std::string& joint,
+                     SimTK::MobilizedBodyIndex mobod, int mobility);
+  SimTK::MobilizedBodyIndex addFunctionBased(const models::Joint& j, const std::string& jwhere,
+                                             SimTK::MobilizedBody& parent, const SimTK::Body::Rigid& rigid,
+                                             const JointInfo& info);
   models::Model model_;
   SimTK::MultibodySystem system_;
   SimTK::SimbodyMatterSubsystem matter_;

@@ -18,6 +18,7 @@
 #pragma once
 
 #include <sinew/engine/assembly.hpp>
+#include <sinew/engine/external_loads.hpp>
 #include <sinew/engine/muscle_path.hpp>
 #include <sinew/models/model.hpp>
 
@@ -110,6 +111,13 @@ class Engine {
   void setMuscleTensions(const Eigen::VectorXd& tension);
   const Eigen::VectorXd& muscleTensions() const { return tensions_; }
 
+  /// External loads (e.g. ground reactions) applied from now on: every
+  /// setFrame(t) applies them at time t, in inverse dynamics (calcInverseDynamics),
+  /// forward accelerations and joint reactions. Throws ModelError for a body
+  /// the model does not have.
+  void setExternalLoads(const models::ExternalLoads& loads);
+  bool hasExternalLoads() const { return external_ != nullptr; }
+
   /// Generalized forces [N·m or N] (numCoordinates) applied as Simbody mobility
   /// forces (reserves / residuals) from now on, until the next setFrame().
   void setMobilityForces(const Eigen::VectorXd& tau);
@@ -134,6 +142,7 @@ class Engine {
  private:
   void solvePaths(const SimTK::State& s);
   void calcMomentArms();
+  void applyExternalLoads(double time);
 
   EngineOptions options_;
   std::unique_ptr<Assembly> assembly_;
@@ -151,9 +160,24 @@ class Engine {
   Eigen::VectorXd lengths_, speeds_, tensions_, mobility_forces_;
   std::unique_ptr<SimTK::Force::DiscreteForces> discrete_;
   Eigen::MatrixXd moment_arms_;
+  std::unique_ptr<ExternalLoadForces> external_;
+  SimTK::Vector_<SimTK::SpatialVec> external_forces_;  // current frame's, per mobilized body
   // Reused Simbody buffers.
   SimTK::Vector sb_udot_, sb_tau_, sb_zero_mobility_;
   SimTK::Vector_<SimTK::SpatialVec> sb_body_forces_;
+
+ public:
+  // --- Body actuators (OpenSim PointActuator / TorqueActuator) ---------------
+  /// Generalized force J^T F (numCoordinates, coordinate order) of actuator `a` at
+  /// unit actuation (force [N] or torque [N·m] = 1, optimal_force not applied) at
+  /// the current frame. Throws ModelError for a body the model does not have.
+  Eigen::VectorXd bodyActuatorGeneralizedForce(const models::BodyActuator& a) const;
+  /// Applies actuators `acts` with actuations `actuation` [N or N·m] (= optimal_force·control)
+  /// as Simbody body forces, in addition to the external loads, until the next setFrame().
+  void setBodyActuatorForces(const std::vector<models::BodyActuator>& acts, const Eigen::VectorXd& actuation);
+
+ private:
+  bool body_actuator_forces_ = false;  // setBodyActuatorForces() ran since the last setFrame()
 };
 
 }  // namespace sinew::engine

@@ -48,6 +48,10 @@ struct KinematicsOptions {
   /// states file) as q̇ instead of differentiating q, when lowpass_hz is
   /// nullopt; see CoordinateTrajectories.
   bool use_speed_columns = true;
+  /// Per coordinate (same order as the coordinate names): the value held when
+  /// the motion has no column for it (OpenSim's ID tool assumes the default
+  /// value). Empty: a missing column is an error.
+  std::vector<double> default_values{};
 };
 
 // ---------------------------------------------------------------------------
@@ -125,6 +129,8 @@ class CoordinateTrajectories {
 
   int size() const;                                  ///< number of coordinates
   const std::vector<std::string>& names() const;     ///< coordinate names (dim size())
+  /// Coordinates the motion had no column for (held at KinematicsOptions::default_values).
+  const std::vector<std::string>& missingCoordinates() const { return missing_; }
   std::optional<double> lowpassHz() const;           ///< cutoff actually used (nullopt = none)
   /// Whether coordinate i's q̇ comes from the motion's speed column.
   bool speedFromMotion(int i) const;
@@ -162,6 +168,7 @@ class CoordinateTrajectories {
   void checkInRange(double t) const;  // throws KinematicsError outside the processed range
 
   std::vector<std::string> names_;
+  std::vector<std::string> missing_;
   std::optional<double> lowpass_hz_;
   std::string source_;
   double start_time_ = 0, end_time_ = 0;

@@ -14,6 +14,27 @@
 //   Ldot = sum over straight segments A->B of e . (v_B - v_A),  e = (B - A)/|B - A|,
 // with v the ground velocity of the body-fixed station (the geodesic parts add
 // nothing to first order: the path is a stationary length).
+//
+// Coordinate-dependent path points (OpenSim ConditionalPathPoint,
+// MovingPathPoint), per frame:
+// - a conditional point is in the path only while its coordinate q satisfies
+//   min - 1e-5 <= q <= max + 1e-5 (OpenSim ConditionalPathPoint::isActive);
+// - a moving point's location in its body is p_B[k] = f_k(clamp(q_k)) for each
+//   component with a function (OpenSim MovingPathPoint::getLocation clamps q_k
+//   to the coordinate's range), else the fixed p_B[k]. Its own motion in the
+//   body, R_GB (f_k'(q_k) qdot_k e_k), is part of the station velocity in Eq. (81)
+//   (f_k' = 0 where q_k is clamped: the exact derivative of the length; OpenSim's
+//   getVelocity uses f_k' at the unclamped q_k), and its virtual-work dual is a
+//   mobility force on q_k (applyMuscleMobilityForces; OpenSim GeometryPath::
+//   produceForces, which however skips it for a segment within one body).
+// - Obstacles stay on the segment of the full point list (all points, present
+//   or not) they were assigned to at the default pose (OpenSim's PathWrap range
+//   counts every path point, present or not). Each frame a segment between
+//   consecutive present points A (index a) and B (index b) carries the obstacles
+//   of full segments a .. b-1 in order (those of segments before the first / after
+//   the last present point go to the first / last present segment): an obstacle
+//   whose segment lost an end point wraps the segment that replaces it, as
+//   OpenSim's applyWrapObjects scans a range inward to the present points.
 #pragma once
 
 #include <sinew/engine/assembly.hpp>
@@ -21,6 +42,7 @@
 
 #include <Simbody.h>
 
+#include <array>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -29,10 +51,28 @@
 
 namespace sinew::engine {
 
-/// A point fixed on a mobilized body.
+/// A point on a mobilized body: fixed, or (a MovingPathPoint at this frame)
+/// moving in it with coordinate speeds.
 struct Station {
   SimTK::MobilizedBodyIndex body;
   SimTK::Vec3 p_B;  ///< [m] in the body frame
+  /// MovingPathPoint only: component k of p_B moves as dp_B_dq[k] * u[u_index[k]]
+  /// (u_index -1: component fixed). dp_B_dq is d p_B[k] / d q_k at this frame.
+  std::array<int, 3> u_index{{-1, -1, -1}};
+  SimTK::Vec3 dp_B_dq{0};
+  bool moves() const { return u_index[0] >= 0 || u_index[1] >= 0 || u_index[2] >= 0; }
+};
+
+/// The coordinate dependence of one path point (ConditionalPathPoint /
+/// MovingPathPoint; see the header comment).
+struct PathPointMotion {
+  int condition_q = -1;                   ///< q index of the condition coordinate; -1: always present
+  double condition_min = 0, condition_max = 0;
+  std::array<models::FunctionPtr, 3> functions;  ///< null: component fixed at Station::p_B[k]
+  std::array<int, 3> q_index{{-1, -1, -1}}, u_index{{-1, -1, -1}};
+  std::array<double, 3> q_min{{0, 0, 0}}, q_max{{0, 0, 0}};  ///< the coordinates' ranges (clamp)
+  bool isConditional() const { return condition_q >= 0; }
+  bool isMoving() const { return functions[0] || functions[1] || functions[2]; }
 };
 
 /// A wrapping obstacle fixed on a body.
@@ -72,10 +112,13 @@ struct SegmentDef {
 /// The constant description of one muscle path.
 struct MusclePathDef {
   std::string muscle;
-  std::vector<Station> points;         ///< origin .. insertion
+  std::vector<Station> points;         ///< origin .. insertion (moving points: location at the default pose)
+  /// Per point (empty when every point is a fixed PathPoint).
+  std::vector<PathPointMotion> motion;
   std::vector<ObstacleDef> obstacles;
   std::vector<SegmentDef> segments;    ///< one per consecutive point pair
   int numWrappedSegments() const;
+  bool hasVariablePoints() const { return !motion.empty(); }
 };
 
 /// Builds every muscle's path description. Surfaces: WrapCylinder -> infinite
@@ -121,6 +164,12 @@ struct MusclePathState {
   std::vector<size_t> used_obstacles;           // per solve: segment obstacles not skipped (end point inside)
   std::vector<std::vector<size_t>> last_used;   // per segment: used_obstacles of the last solve (warm start valid)
   std::vector<char> off_cylinder;               // per solve: segment obstacles left out as beyond their length
+  // Coordinate-dependent points (MusclePathDef::motion), per frame: the points with
+  // their current location, which are present, and the merged segment buffer.
+  std::vector<Station> points;
+  std::vector<char> present;
+  std::vector<int> present_points;  ///< indices of the present points, in order
+  SegmentDef merged;
 };
 
 /// Solves one path at the state's configuration (state realized to Position).
@@ -137,8 +186,17 @@ double calcLengtheningSpeed(const SimTK::SimbodyMatterSubsystem& matter, const S
 
 /// Applies tension T [N] along the solved path: +T e at A on A's body and -T e at
 /// B on B's body for each straight segment A->B (Scholz2015 Eq. 81 dual).
+/// With MovingPathPoints, applyMuscleMobilityForces adds the rest of it.
 void applyMuscleTension(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& state,
                         const MusclePathState& ps, double tension,
                         SimTK::Vector_<SimTK::SpatialVec>& bodyForces);
+
+/// The dual of a moving point's motion in its body: for each straight segment
+/// A->B with a MovingPathPoint end, mobilityForces[u_k] += T e . (R_GA dp_A/dq_k)
+/// at A and -= T e . (R_GB dp_B/dq_k) at B (also within one body). With
+/// applyMuscleTension the generalized force is R * T exactly. Nothing for paths
+/// without moving points.
+void applyMuscleMobilityForces(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& state,
+                               const MusclePathState& ps, double tension, SimTK::Vector& mobilityForces);
 
 }  // namespace sinew::engine

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <sinew/engine/joint_reactions.hpp>
+#include <sinew/models/external_loads.hpp>
 #include <sinew/models/model.hpp>
 #include <sinew/models/storage.hpp>
 
@@ -23,6 +24,8 @@ struct PipelineOptions {
   double exponent = 2;                      ///< SO activation exponent
   std::vector<models::CoordinateActuator> reserves;
   std::vector<ReactionRequest> reactions{{"all", ReactionBody::Child, ReactionFrame::Ground}};
+  /// OpenSim ExternalLoads (ground reactions) applied in ID, SO and reactions.
+  std::optional<models::ExternalLoads> external_loads;
   /// OpenSim's one-sided (quadrant) and finite WrapCylinder (EngineOptions); off:
   /// quadrant as a start hint, infinite cylinders (smooth lengths).
   bool opensim_cylinders = false;

@@ -17,6 +17,20 @@
 // few blocks of frames_per_block frames), which costs far less per frame than
 // one Ipopt call per frame. A block that fails is bisected until the failing
 // frames are isolated and solved alone; such frames are reported, never hidden.
+//
+// Body actuators (OpenSim PointActuator / TorqueActuator, e.g. pelvis
+// residuals) are reserves whose generalized force per unit actuation is a
+// per-frame column J(q)^T·(unit force or torque) (Reserve::column >= 0, the
+// column in SOFrame::actuator_columns) instead of a unit vector e_c(r).
+//
+// Constrained coordinates (OpenSim StaticOptimizationTarget: only the
+// coordinates with !Coordinate::isConstrained(), i.e. not locked, prescribed or
+// dependent, get acceleration constraints): before (2) is imposed, each
+// SOFrame::folds entry adds factor·(row `from`) to row `to` (a coupler q_d =
+// f(q_i) folds its dependent row d into its independent row i with factor
+// f'(q_i): virtual work on the constraint manifold), then only the rows in
+// SOProblem::equation_rows are equality constraints. Empty folds and
+// equation_rows = every coordinate's row as it is (the original problem).
 #pragma once
 
 #include <limits>
@@ -46,15 +60,28 @@ struct SOFrame {
   Eigen::MatrixXd R;          ///< (nc × nm) moment arms r_ji = -dL_i/dq_j [m or 1]
   Eigen::VectorXd f_active;   ///< (nm) active force along tendon per unit activation [N]
   Eigen::VectorXd f_passive;  ///< (nm) passive force along tendon [N]; empty or 0 = none
+  /// (nc × number of column reserves) generalized force per unit actuation of the
+  /// reserves with Reserve::column >= 0 (body actuators), at this frame's q.
+  Eigen::MatrixXd actuator_columns;
+  /// Row operations before the rows are selected: row `to` += factor · row `from`,
+  /// applied in order (for a chain of couplers, the outermost dependent first).
+  struct Fold {
+    int from = 0, to = 0;
+    double factor = 0;
+  };
+  std::vector<Fold> folds;
 };
 
-/// A reserve (residual) CoordinateActuator: generalized force optimal_force·u on one coordinate.
+/// A reserve (residual) CoordinateActuator: generalized force optimal_force·u on one
+/// coordinate; or, with column >= 0, a body actuator: optimal_force·u times the
+/// frame's actuator_columns.col(column).
 struct Reserve {
   std::string name;          ///< e.g. "r_elbow_flex_reserve"
-  int coordinate = 0;        ///< row of tau / R it acts on
+  int coordinate = 0;        ///< row of tau / R it acts on (ignored when column >= 0)
   double optimal_force = 1;  ///< [N·m or N per unit control]
   double min_control = -std::numeric_limits<double>::infinity();
   double max_control = std::numeric_limits<double>::infinity();
+  int column = -1;           ///< >= 0: column of SOFrame::actuator_columns (body actuator)
 };
 
 struct SOProblem {
@@ -64,6 +91,9 @@ struct SOProblem {
   std::vector<Reserve> reserves;
   double exponent = 2;                        ///< p in (1); must be >= 1
   std::vector<SOFrame> frames;
+  /// Rows (coordinate indices, increasing) of (2) that are equality constraints after
+  /// the folds: the unconstrained coordinates. Empty = every row.
+  std::vector<int> equation_rows;
 
   int numMuscles() const { return static_cast<int>(muscle_names.size()); }
   int numCoordinates() const { return frames.empty() ? static_cast<int>(coordinate_names.size())
@@ -72,6 +102,15 @@ struct SOProblem {
   std::string coordinateName(int j) const;
   /// Throws SOInputError naming the first inconsistency (sizes, NaN, bounds).
   void validate() const;
+  /// Number of reserves with column >= 0 (columns of SOFrame::actuator_columns).
+  int numColumnReserves() const;
+  /// True when (2) is the original problem: no column reserves, no folds, all rows.
+  bool isPlain() const;
+  /// Constraint matrix and right side of frame `fr` after folds and row selection:
+  /// A x = b with x = (a, u); rows = equation rows (all when empty).
+  void constraintSystem(const SOFrame& fr, Eigen::MatrixXd& A, Eigen::VectorXd& b) const;
+  /// Generalized force (nc) of the reserves at actuations optimal_force·u = `reserve_force`.
+  Eigen::VectorXd reserveGeneralizedForce(const SOFrame& fr, const Eigen::VectorXd& reserve_force) const;
 };
 
 struct SOOptions {
@@ -99,11 +138,12 @@ struct SOFrameResult {
   Eigen::VectorXd force;            ///< (nm) tendon force a·f_active + f_passive [N]
   Eigen::VectorXd reserve_control;  ///< (nr) u
   Eigen::VectorXd reserve_force;    ///< (nr) optimal_force·u [N·m or N]
-  Eigen::VectorXd residual;         ///< (nc) left side of (2) minus tau
+  Eigen::VectorXd residual;         ///< (nc) left side of (2) minus tau, every coordinate (before folds)
+  Eigen::VectorXd constraint_residual;  ///< residual of the equality constraints (after folds, equation rows)
   double cost = 0;                  ///< J of (1) for this frame
   int status = 0;                   ///< Ipopt ApplicationReturnStatus of the solve that produced it
   int iterations = 0;               ///< Ipopt iterations of that solve (shared by a block)
-  double constraint_violation = 0;  ///< max_j |residual_j|, from the final x
+  double constraint_violation = 0;  ///< max_j |constraint_residual_j|, from the final x
   bool ok = false;                  ///< solver succeeded and violation <= constraint_tolerance
   bool solved_alone = false;        ///< came from a per-frame fallback solve
   std::string message;              ///< empty when ok; else status, violated coordinate, bounds hit

@@ -25,6 +25,8 @@
 // motion, properties sinew does not use (e.g. pre-4.0 damping, Vmax0).
 #pragma once
 
+#include <sinew/models/function.hpp>
+
 #include <array>
 #include <optional>
 #include <string>
@@ -53,7 +55,7 @@ struct OffsetFrame {
   Vec3 orientation{0, 0, 0};
 };
 
-enum class JointType { Weld, Pin, Slider };
+enum class JointType { Weld, Pin, Slider, Custom };
 
 struct Coordinate {
   std::string name;
@@ -65,9 +67,23 @@ struct Coordinate {
   bool locked = false;
 };
 
-// A joint with at most one coordinate. For Pin the child rotates about `axis`
-// (unit vector, expressed in the parent offset frame; equals child offset frame
-// at q = 0); for Slider it translates along `axis`.
+// One slot of an OpenSim SpatialTransform (rotation1..3, translation1..3):
+// displacement function(q) of at most one of the joint's coordinates about /
+// along `axis` (expressed in the parent offset frame; rotations applied in
+// order, each about its axis as carried by the previous ones, then the
+// translations, as Simbody's MobilizedBody::FunctionBased defines them).
+struct TransformAxis {
+  std::string coordinate;   // empty: no coordinate (function is constant)
+  Vec3 axis{1, 0, 0};
+  FunctionPtr function;     // null: constant 0
+};
+
+// A joint. Weld, Pin and Slider have at most one coordinate (`coordinate`):
+// for Pin the child rotates about `axis` (unit vector, expressed in the parent
+// offset frame; equals child offset frame at q = 0); for Slider it translates
+// along `axis`. A CustomJoint that is not one of those (several driven axes,
+// non-identity functions, constant offsets) is JointType::Custom: its
+// coordinates are `coordinates` (file order) and its motion `spatial`.
 struct Joint {
   std::string name;
   JointType type = JointType::Weld;
@@ -75,7 +91,20 @@ struct Joint {
   OffsetFrame parent_frame;      // on parent body
   OffsetFrame child_frame;       // on child body
   Vec3 axis{0, 0, 1};
-  std::optional<Coordinate> coordinate;
+  std::optional<Coordinate> coordinate;  // Weld/Pin/Slider
+  std::vector<Coordinate> coordinates;   // Custom only
+  std::array<TransformAxis, 6> spatial;  // Custom only: rotation1..3, translation1..3
+
+  // Every coordinate of the joint (either field), in joint order.
+  std::vector<const Coordinate*> allCoordinates() const;
+};
+
+// OpenSim CoordinateCouplerConstraint: q_dependent = f(q_independent).
+struct CoordinateCoupler {
+  std::string name;
+  std::string dependent;     // dependent_coordinate_name
+  std::string independent;   // independent_coordinate_names (exactly one)
+  FunctionPtr function;
 };
 
 enum class WrapShape { Cylinder, Sphere, Ellipsoid, Torus };
@@ -94,10 +123,21 @@ struct WrapObject {
   bool active = true;
 };
 
+// PathPoint; ConditionalPathPoint (present only while `condition_coordinate`
+// lies in [condition_min, condition_max], OpenSim's closed range);
+// MovingPathPoint (location[k] = location_functions[k](location_coordinates[k])
+// where a function is set, else location[k]).
 struct PathPoint {
   std::string name;
   std::string body;
   Vec3 location{0, 0, 0};
+  std::string condition_coordinate;              // empty: always present
+  double condition_min = 0, condition_max = 0;   // [rad or m]
+  std::array<FunctionPtr, 3> location_functions; // null: fixed component
+  std::array<std::string, 3> location_coordinates;
+
+  bool isConditional() const { return !condition_coordinate.empty(); }
+  bool isMoving() const { return location_functions[0] || location_functions[1] || location_functions[2]; }
 };
 
 struct PathWrap {
@@ -156,6 +196,23 @@ struct CoordinateActuator {
   bool applies_force = true;
 };
 
+// OpenSim PointActuator / TorqueActuator (e.g. pelvis residuals): a force
+// (or torque) of magnitude optimal_force * control along `direction`.
+struct BodyActuator {
+  enum class Kind { Point, Torque };
+  std::string name;
+  Kind kind = Kind::Point;
+  std::string body;            // PointActuator: body; TorqueActuator: bodyA
+  std::string body_b;          // TorqueActuator: bodyB (reaction), empty = ground
+  Vec3 point{0, 0, 0};         // PointActuator: point [m]
+  bool point_is_global = false;
+  Vec3 direction{1, 0, 0};     // unit; PointActuator direction / TorqueActuator axis
+  bool force_is_global = false;  // PointActuator force_is_global / TorqueActuator torque_is_global
+  double optimal_force = 1;
+  double min_control = -kUnbounded, max_control = kUnbounded;
+  bool applies_force = true;
+};
+
 struct Marker {
   std::string name;
   std::string body;
@@ -172,6 +229,8 @@ struct Model {
   std::vector<Joint> joints;      // each joint's child is a body; listed parent-before-child (tree order)
   std::vector<Muscle> muscles;
   std::vector<CoordinateActuator> actuators;
+  std::vector<BodyActuator> body_actuators;
+  std::vector<CoordinateCoupler> couplers;
   std::vector<WrapObject> wrap_objects;
   std::vector<Marker> markers;
   std::vector<std::string> warnings;  // what was ignored or defaulted, printed by the CLI
@@ -202,5 +261,15 @@ Model readOsimString(const std::string& xml, const std::string& source_name);
 // actuator's coordinate exists in it.
 std::vector<CoordinateActuator> readActuators(const std::string& path);
 std::vector<CoordinateActuator> readActuators(const std::string& path, const Model& model);
+
+// Every actuator of a separate actuator file (same roots as readActuators):
+// CoordinateActuators and the body actuators PointActuator / TorqueActuator
+// (e.g. OpenSim's gait2392_SO_Residual_Actuators.xml pelvis residuals). Coordinates
+// and bodies are checked against `model`; other types throw ParseError.
+struct ActuatorFile {
+  std::vector<CoordinateActuator> coordinate;
+  std::vector<BodyActuator> body;
+};
+ActuatorFile readActuatorFile(const std::string& path, const Model& model);
 
 }  // namespace sinew::models
