@@ -28,6 +28,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,8 @@
 #include "sinew/engine/kinematics.hpp"
 #include "sinew/engine/pipeline.hpp"
 #include "sinew/engine/static_optimization.hpp"
+#include "sinew/models/external_loads.hpp"
+#include "sinew/models/io.hpp"
 #include "sinew/models/model.hpp"
 #include "sinew/models/storage.hpp"
 
@@ -146,6 +149,60 @@ struct Pipeline {
   }
 };
 
+// Gait models (ground reactions, residual actuators, a time range): the whole
+// engine::runPipeline as `sinew id` runs it, per frame and per stage from its own
+// PipelineTiming, medians over reps (the stage loop above has no loads).
+int runPipelineMode(const sinew::models::Model& model, const std::string& model_file, const std::string& motion_file,
+                    const se::PipelineOptions& popt, int reps, bool json_out) {
+  const sinew::models::Motion motion = sinew::models::readMotion(motion_file, std::nullopt);
+  const char* names[7] = {"kinematics", "paths", "inverse_dynamics", "static_optimization", "ipopt", "reactions", "total"};
+  std::vector<double> fields[7], wall;
+  se::PipelineResult last = se::runPipeline(model, motion.table, motion.in_degrees, popt);  // warm-up
+  for (int r = 0; r < reps; ++r) {
+    const auto t0 = Clock::now();
+    last = se::runPipeline(model, motion.table, motion.in_degrees, popt);
+    wall.push_back(since(t0));
+    const se::PipelineTiming& pt = last.timing;
+    const double f[7] = {pt.kinematics, pt.paths, pt.inverse_dynamics, pt.static_optimization,
+                         pt.ipopt,      pt.reactions, pt.total};
+    for (int i = 0; i < 7; ++i) fields[i].push_back(f[i]);
+  }
+  const double nf = std::max(1, last.frames);
+  nlohmann::json j, per;
+  for (int i = 0; i < 7; ++i) per[names[i]] = 1e3 * median(fields[i]) / nf;
+  std::vector<double> share;
+  for (int r = 0; r < reps; ++r) share.push_back(fields[4][size_t(r)] / fields[6][size_t(r)]);
+  j["suite"] = "id";
+  j["mode"] = "pipeline";
+  j["model"] = model_file;
+  j["motion"] = motion_file;
+  j["frames"] = last.frames;
+  j["muscles"] = model.muscles.size();
+  j["wrap_objects"] = model.wrap_objects.size();
+  j["reps"] = reps;
+  j["ms_per_frame"] = per;
+  j["ipopt_share_of_total"] = median(share);
+  j["pipeline_ms"] = 1e3 * median(wall);
+  j["so_failed_frames"] = last.so_failure_times.size();
+  j["path_failed_frames"] = last.path_failure_times.size();
+  j["max_newton_iterations"] = last.max_newton_iterations;
+  if (json_out) {
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  std::printf("sinew bench id: %s, %d frames, %zu muscles, %zu wrap objects, %d reps (medians of engine::runPipeline)\n",
+              fs::path(model_file).filename().c_str(), last.frames, model.muscles.size(), model.wrap_objects.size(), reps);
+  for (int i = 0; i < 7; ++i) {
+    if (i == 4) continue;
+    std::printf("  %-20s %8.4f ms/frame\n", names[i], per[names[i]].get<double>());
+  }
+  std::printf("  %-20s %8.4f ms/frame   (%.0f%% of total)\n", "ipopt", per["ipopt"].get<double>(),
+              100 * j["ipopt_share_of_total"].get<double>());
+  std::printf("  SO failed frames: %zu, path failures: %zu, max Newton iterations %d\n", last.so_failure_times.size(),
+              last.path_failure_times.size(), last.max_newton_iterations);
+  return 0;
+}
+
 int run(int argc, char** argv) {
   CLI::App app("Median wall time per frame of the sinew id pipeline (arm26) and of each stage; Ipopt's share.",
                argv[0]);
@@ -164,7 +221,29 @@ int run(int argc, char** argv) {
   app.add_option("--criterion", criterion, "physiological|nonphysiological")
       ->check(CLI::IsMember({"physiological", "nonphysiological"}));
   app.add_option("--passive", passive, "on|off: passive fibre force in SO")->check(CLI::IsMember({"on", "off"}));
+  std::string loads_file, reserves_file;
+  std::optional<double> start, end;
+  app.add_option("--external-loads", loads_file, "ExternalLoads XML (runs engine::runPipeline as sinew id does)");
+  app.add_option("--reserves", reserves_file, "actuator file (reserves / residuals), as sinew id --reserves");
+  app.add_option("--start", start, "first time [s]");
+  app.add_option("--end", end, "last time [s]");
   CLI11_PARSE(app, argc, argv);
+
+  if (!loads_file.empty() || !reserves_file.empty() || start || end) {
+    se::PipelineOptions popt;
+    popt.physiological = criterion == "physiological";
+    popt.passive = passive == "on";
+    popt.start_time = start;
+    popt.end_time = end;
+    sinew::models::Model m = sinew::models::readOsim(model_file);
+    if (!loads_file.empty()) popt.external_loads = sinew::models::readExternalLoads(loads_file);
+    if (!reserves_file.empty()) {
+      const sinew::models::ActuatorFile f = sinew::models::readActuatorFile(reserves_file, m);
+      popt.reserves = f.coordinate;
+      m.body_actuators.insert(m.body_actuators.end(), f.body.begin(), f.body.end());  // as sinew id --reserves
+    }
+    return runPipelineMode(m, model_file, motion_file, popt, reps, json_out);
+  }
 
   const sinew::models::Model model = sinew::models::readOsim(model_file);
   const sinew::models::Storage motion = sinew::models::readStorage(motion_file);

@@ -271,7 +271,7 @@ FunctionPtr makeNaturalCubicSpline(std::vector<double> x, std::vector<double> y)
   return std::make_shared<SimmSplineFn>(std::move(x), std::move(y), "NaturalCubicSpline");
 }
 
-FunctionPtr makeGcvSpline(int degree, std::vector<double> x, std::vector<double> y) {
+FunctionPtr makeGcvSpline(int degree, std::vector<double> x, const std::vector<double>& y) {
   // GCVSPL accepts odd degrees; OpenSim's GCVSpline::setDegree limits the
   // half order (degree+1)/2 to 1..4 (linear .. heptic).
   if (degree < 1 || degree > 7 || degree % 2 == 0) {
@@ -279,7 +279,7 @@ FunctionPtr makeGcvSpline(int degree, std::vector<double> x, std::vector<double>
                                 std::to_string(degree));
   }
   const int m = (degree + 1) / 2;
-  detail::checkKnots(x, y, size_t(2 * m), "GCVSpline");
+  detail::checkKnots(x, y, 2 * static_cast<size_t>(m), "GCVSpline");
   return std::make_shared<GcvSplineFn>(m, std::move(x), y);
 }
 

@@ -33,7 +33,7 @@ std::string knownNames(const std::vector<std::string>& names) {
 std::string resolveCoordinate(const XmlContext& ctx, const pugi::xml_node& el, const Model& model) {
   const std::string ref = ctx.toText(el);
   const size_t slash = ref.find_last_of('/');
-  const std::string name = slash == std::string::npos ? ref : ref.substr(slash + 1);
+  std::string name = slash == std::string::npos ? ref : ref.substr(slash + 1);
   std::vector<std::string> known;
   for (const Coordinate* q : model.coordinates()) {
     if (q->name == name && !name.empty()) return name;

@@ -79,7 +79,20 @@ pugi::xml_node functionChild(const pugi::xml_node& holder) {
   return {};
 }
 
-FunctionPtr readFunction(const XmlContext& ctx, const pugi::xml_node& el) {
+namespace {
+// MultiplierFunctions nest; deeper than this is no model (and would recurse
+// off the stack when read and evaluated).
+constexpr int kMaxFunctionDepth = 16;
+FunctionPtr readFunctionAt(const XmlContext& ctx, const pugi::xml_node& el, int depth);
+}  // namespace
+
+FunctionPtr readFunction(const XmlContext& ctx, const pugi::xml_node& el) { return readFunctionAt(ctx, el, 0); }
+
+namespace {
+FunctionPtr readFunctionAt(const XmlContext& ctx, const pugi::xml_node& el, int depth) {
+  if (depth > kMaxFunctionDepth) {
+    ctx.fail(el, "functions nested more than " + std::to_string(kMaxFunctionDepth) + " deep (expected a few MultiplierFunctions at most)");
+  }
   const std::string type = el.name();
   if (type == "Constant") {
     // Constant: <value>, default 0.
@@ -141,7 +154,7 @@ FunctionPtr readFunction(const XmlContext& ctx, const pugi::xml_node& el) {
       ctx.fail(el, "x and y have " + std::to_string(x.size()) + " and " + std::to_string(y.size()) +
                        " values (expected the same number)");
     }
-    return build(ctx, el, [&] { return makeGcvSpline(2 * half_order - 1, std::move(x), std::move(y)); });
+    return build(ctx, el, [&] { return makeGcvSpline(2 * half_order - 1, std::move(x), y); });
   }
   if (type == "MultiplierFunction") {
     // MultiplierFunction: <function><Inner/></function> (or the inner element
@@ -150,11 +163,13 @@ FunctionPtr readFunction(const XmlContext& ctx, const pugi::xml_node& el) {
     if (!inner) {
       ctx.fail(el, "expected an inner function (<function><SimmSpline>...</SimmSpline></function> or a function element)");
     }
-    FunctionPtr f = readFunction(ctx, inner);
+    FunctionPtr f = readFunctionAt(ctx, inner, depth + 1);
     const double scale = ctx.childDouble(el, "scale", 1.0);
     return build(ctx, el, [&] { return makeMultiplier(std::move(f), scale); });
   }
   ctx.fail(el, "unsupported function <" + type + "> (supported: " + kSupported + ")");
+  return nullptr;  // not reached: fail() throws
 }
+}  // namespace
 
 }  // namespace sinew::models::detail

@@ -43,7 +43,7 @@ FunctionPtr makeSimmSpline(std::vector<double> x, std::vector<double> y);
 FunctionPtr makeNaturalCubicSpline(std::vector<double> x, std::vector<double> y);
 /// OpenSim GCVSpline of the given (odd) degree through the points, as OpenSim
 /// fits it from a file's x/y (interpolating when the file gives no smoothing).
-FunctionPtr makeGcvSpline(int degree, std::vector<double> x, std::vector<double> y);
+FunctionPtr makeGcvSpline(int degree, std::vector<double> x, const std::vector<double>& y);
 /// f = scale * inner(x) (OpenSim MultiplierFunction).
 FunctionPtr makeMultiplier(FunctionPtr inner, double scale);
 

@@ -3,26 +3,27 @@
 // Units: SI (m, kg, kg·m², N, s, rad). All points/frames are expressed in the
 // frame of the named body unless stated.
 //
-// Supported .osim subset (format versions 10901 ... 40000, both the OpenSim 4
+// Supported .osim subset (format versions 10901 ... 40500, both the OpenSim 4
 // layout with <Ground>/<JointSet>/sockets and the older one with joints nested
-// in bodies):
+// in bodies; docs/gait.md):
 //  * Body: mass, mass_center, inertia (6 numbers or inertia_xx ... inertia_yz).
-//  * WeldJoint, PinJoint (about Z), SliderJoint (along X), CustomJoint whose
-//    SpatialTransform drives exactly one axis (any rotation or translation
-//    slot) with LinearFunction 1 0 of one coordinate, every other axis
-//    constant 0. Offset frames: 4.0 PhysicalOffsetFrames in the joint's
-//    <frames> or a body directly; older location(_in_parent)/orientation(_in_parent).
+//  * WeldJoint, PinJoint (about Z), SliderJoint (along X), CustomJoint: one
+//    identity axis -> Pin/Slider, else JointType::Custom (up to six
+//    TransformAxes, each a function (function.hpp) of at most one coordinate).
+//    Offset frames: 4.0 PhysicalOffsetFrames in the joint's <frames> or a body
+//    directly; older location(_in_parent)/orientation(_in_parent).
 //  * Coordinate: default_value, default_speed_value, range, clamped, locked.
+//  * CoordinateCouplerConstraint (one independent coordinate).
 //  * Thelen2003Muscle, Millard2012EquilibriumMuscle (curve shapes other than
-//    tendon strain warned about), CoordinateActuator; PathPoint/MusclePoint,
-//    PathWrap/MuscleWrap; WrapCylinder, WrapSphere, WrapEllipsoid, WrapTorus;
-//    Marker; gravity.
-// Rejected with ParseError: other joint types, reversed joints, non-zero
-// constant or non-identity transform functions, ConditionalPathPoint /
-// MovingPathPoint, other wrap object types, constraints, non-SI units, file
-// includes. Ignored with an entry in Model::warnings: other force types,
-// contact geometry, controllers, probes, components, prescribed coordinate
-// motion, properties sinew does not use (e.g. pre-4.0 damping, Vmax0).
+//    tendon strain warned about), CoordinateActuator, PointActuator,
+//    TorqueActuator; PathPoint/MusclePoint, ConditionalPathPoint,
+//    MovingPathPoint, PathWrap/MuscleWrap; WrapCylinder, WrapSphere,
+//    WrapEllipsoid, WrapTorus; Marker; gravity.
+// Rejected with ParseError: other joint, function and constraint types,
+// reversed joints, other wrap object types, non-SI units, file includes.
+// Ignored with an entry in Model::warnings: other force types, contact
+// geometry, controllers, probes, components, prescribed coordinate motion,
+// properties sinew does not use (e.g. pre-4.0 damping, Vmax0).
 #pragma once
 
 #include <sinew/models/function.hpp>
