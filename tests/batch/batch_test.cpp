@@ -186,6 +186,14 @@ TEST_F(BatchTest, ManifestRelativePathsAndErrors) {
   EXPECT_TRUE(fs::exists(trials[0].motion)) << trials[0].motion;
   EXPECT_TRUE(fs::exists(trials[0].reserves)) << trials[0].reserves;
   {
+    std::ofstream f(root_ / "g.csv");
+    f << "trial,model,motion,external_loads\ng,x.osim,y.mot,grf/loads.xml\nh,x.osim,y.mot,\n";
+  }
+  const auto gait = readManifest((root_ / "g.csv").string());
+  ASSERT_EQ(gait.size(), 2u);
+  EXPECT_EQ(fs::path(gait[0].external_loads), root_ / "grf" / "loads.xml");
+  EXPECT_TRUE(gait[1].external_loads.empty());
+  {
     std::ofstream f(root_ / "m.csv");
     f << "trial,model,motion,exponent\na,x.osim,y.mot,2\nb,x.osim,y.mot,zero\n";
   }

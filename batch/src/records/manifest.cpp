@@ -75,8 +75,8 @@ std::vector<BatchTrial> readManifest(const std::string& path) {
     auto cells = splitComma(t);
     if (header.empty()) {
       header = cells;
-      static const std::set<std::string> known{"trial", "model", "motion", "reserves", "start",
-                                               "end", "lowpass", "criterion", "exponent"};
+      static const std::set<std::string> known{"trial", "model",   "motion",    "reserves", "external_loads",
+                                               "start", "end",     "lowpass",   "criterion", "exponent"};
       for (const auto& h : header)
         if (!known.count(h)) throw BatchError(where + ": unknown manifest column '" + h + "'");
       for (const char* req : {"trial", "model", "motion"})
@@ -96,6 +96,7 @@ std::vector<BatchTrial> readManifest(const std::string& path) {
       else if (h == "model") tr.model = resolve(v);
       else if (h == "motion") tr.motion = resolve(v);
       else if (h == "reserves") tr.reserves = resolve(v);
+      else if (h == "external_loads") tr.external_loads = resolve(v);
       else if (v.empty()) continue;
       else if (h == "start") tr.start = parseNumber(v, w);
       else if (h == "end") tr.end = parseNumber(v, w);

@@ -65,6 +65,10 @@ std::string trialInputHash(const BatchTrial& t) {
   fnv(h, readBytes(t.model));
   fnv(h, readBytes(t.motion));
   fnv(h, t.reserves.empty() ? std::string("<no reserves>") : readBytes(t.reserves));
+  if (!t.external_loads.empty()) {  // the XML and the data file it names
+    fnv(h, readBytes(t.external_loads));
+    fnv(h, readBytes(models::readExternalLoads(t.external_loads).datafile_path));
+  }
   fnv(h, optionsString(t));
   char buf[32];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
@@ -109,12 +113,21 @@ TrialResult runOne(const BatchTrial& t, const models::Model& model, const fs::pa
   opt.end_time = t.end;
   opt.physiological = t.physiological;
   opt.exponent = t.exponent;
-  if (!t.reserves.empty()) opt.reserves = models::readActuators(t.reserves, model);
+  models::Model trial_model = model;  // plus the --reserves file's body actuators, as sinew id does
+  if (!t.reserves.empty()) {
+    const models::ActuatorFile af = models::readActuatorFile(t.reserves, model);
+    opt.reserves = af.coordinate;
+    trial_model.body_actuators.insert(trial_model.body_actuators.end(), af.body.begin(), af.body.end());
+  }
+  if (!t.external_loads.empty()) {
+    opt.external_loads = models::readExternalLoads(t.external_loads);
+    models::checkExternalLoads(*opt.external_loads, model);
+  }
   const models::Motion m = models::readMotion(t.motion);  // the degrees rule of `sinew id`, without a notice
   const models::Storage& motion = m.table;
   const bool degrees = m.in_degrees;
-  const engine::PipelineResult r = engine::runPipeline(model, motion, degrees, opt);
-  detail::computeMetrics(model, opt, r, res);
+  const engine::PipelineResult r = engine::runPipeline(trial_model, motion, degrees, opt);
+  detail::computeMetrics(trial_model, opt, r, res);
 
   const fs::path tmp = out / ("." + t.id + ".tmp-" + std::to_string(::getpid()));
   std::error_code ec;

@@ -95,6 +95,7 @@ std::string trialSummaryJson(const TrialResult& res, bool in_degrees, const engi
   s["model"] = res.trial.model;
   s["motion"] = res.trial.motion;
   s["reserves"] = res.trial.reserves;
+  s["external_loads"] = res.trial.external_loads;
   s["frames"] = r.frames;
   s["lowpass_hz"] = r.lowpass_hz ? json(*r.lowpass_hz) : json("none");
   s["in_degrees"] = in_degrees;

@@ -22,14 +22,15 @@ class BatchError : public Error {
 struct BatchTrial {
   std::string id;                       ///< output sub-directory name ([A-Za-z0-9._-]+)
   std::string model, motion, reserves;  ///< file paths (reserves optional: empty)
+  std::string external_loads;           ///< OpenSim ExternalLoads XML (optional: empty)
   std::optional<double> start, end;     ///< time range [s]
   std::optional<double> lowpass_hz = 6.0;  ///< nullopt = no filter
   bool physiological = true;            ///< criterion physiological|nonphysiological
   double exponent = 2;
 };
 
-/// Reads a manifest CSV: header `trial,model,motion,reserves,start,end,lowpass,
-/// criterion,exponent` (columns in any order; trial, model, motion required),
+/// Reads a manifest CSV: header `trial,model,motion,reserves,external_loads,start,end,
+/// lowpass,criterion,exponent` (columns in any order; trial, model, motion required),
 /// one trial per line, no quoting; empty cells take the defaults of BatchTrial
 /// (lowpass: Hz or `none`). Relative paths are relative to the manifest's
 /// directory. '#' lines and blank lines are skipped. Throws BatchError naming
