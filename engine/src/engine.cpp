@@ -124,7 +124,8 @@ void Engine::setFrame(double time, const Eigen::VectorXd& q, const Eigen::Vector
   applyExternalLoads(time);
   solvePaths(state_);
   if (with_kinematics) {
-    for (int i = 0; i < nm_; ++i) speeds_[i] = calcLengtheningSpeed(matter(), state_, path_states_[i]);
+    body_kin_.read(matter(), state_);
+    for (int i = 0; i < nm_; ++i) speeds_[i] = calcLengtheningSpeed(body_kin_, path_states_[i]);
     calcMomentArms();
   }
   tensions_.setZero();
@@ -175,7 +176,8 @@ void Engine::calcMomentArms() {
     U = 0;
     U[assembly_->coordinates()[j].u_index] = 1;
     assembly_->system().realize(state_, SimTK::Stage::Velocity);
-    for (int i = 0; i < nm_; ++i) moment_arms_(j, i) = -calcLengtheningSpeed(matter(), state_, path_states_[i]);
+    body_kin_.read(matter(), state_);
+    for (int i = 0; i < nm_; ++i) moment_arms_(j, i) = -calcLengtheningSpeed(body_kin_, path_states_[i]);
   }
   state_.updU() = u_saved;
   assembly_->system().realize(state_, SimTK::Stage::Velocity);

@@ -686,6 +686,47 @@ double calcLengtheningSpeed(const SimTK::SimbodyMatterSubsystem& matter, const S
   return Ldot;
 }
 
+void BodyKinematics::read(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s) {
+  const int nb = matter.getNumBodies();
+  R_GB.resize(size_t(nb));
+  V_GB.resize(size_t(nb));
+  for (SimTK::MobilizedBodyIndex b(0); b < nb; ++b) {
+    const SimTK::MobilizedBody& mb = matter.getMobilizedBody(b);
+    R_GB[size_t(b)] = mb.getBodyRotation(s);
+    V_GB[size_t(b)] = mb.getBodyVelocity(s);
+  }
+  u = &s.getU();
+}
+
+namespace {
+SimTK::Vec3 stationVelocity(const BodyKinematics& bk, const Station& st) {
+  const size_t b = size_t(st.body);
+  const SimTK::Vec3 r = bk.R_GB[b] * st.p_B;  // findStationVelocityInGround: v + w x (R p)
+  SimTK::Vec3 v = bk.V_GB[b][1] + bk.V_GB[b][0] % r;
+  if (st.moves()) {
+    SimTK::Vec3 w(0);
+    for (int k = 0; k < 3; ++k)
+      if (st.u_index[k] >= 0) w[k] = st.dp_B_dq[k] * (*bk.u)[st.u_index[k]];
+    v += bk.R_GB[b] * w;
+  }
+  return v;
+}
+}  // namespace
+
+double calcLengtheningSpeed(const BodyKinematics& bk, const MusclePathState& ps) {
+  // Scholz2015 Eq. (81).
+  double Ldot = 0;
+  for (size_t k = 0; k + 1 < ps.p_G.size(); ++k) {
+    if (!ps.straight[k]) continue;
+    const SimTK::Vec3 d = ps.p_G[k + 1] - ps.p_G[k];
+    const double len = d.norm();
+    if (len < kMinSegmentLength) continue;
+    const SimTK::Vec3 e = d / len;
+    Ldot += ~e * (stationVelocity(bk, ps.stations[k + 1]) - stationVelocity(bk, ps.stations[k]));
+  }
+  return Ldot;
+}
+
 void applyMuscleTension(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s,
                         const MusclePathState& ps, double T, SimTK::Vector_<SimTK::SpatialVec>& F) {
   if (T == 0) return;

@@ -164,6 +164,7 @@ class Engine {
   SimTK::Vector_<SimTK::SpatialVec> external_forces_;  // current frame's, per mobilized body
   // Reused Simbody buffers.
   SimTK::Vector sb_udot_, sb_tau_, sb_zero_mobility_;
+  BodyKinematics body_kin_;
   SimTK::Vector_<SimTK::SpatialVec> sb_body_forces_;
 
  public:

@@ -184,6 +184,20 @@ void solveMusclePath(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::S
 double calcLengtheningSpeed(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& state,
                             const MusclePathState& ps);
 
+/// Every body's rotation and spatial velocity of one realized state, read once
+/// (Simbody's per-call cache lookups dominate when many muscles share the
+/// bodies, e.g. a moment-arm pass of 92 muscles).
+struct BodyKinematics {
+  std::vector<SimTK::Rotation> R_GB;
+  std::vector<SimTK::SpatialVec> V_GB;  ///< angular, origin linear velocity in G
+  const SimTK::Vector* u = nullptr;     ///< the state's speeds (moving points)
+  void read(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& state);
+};
+
+/// As above from a BodyKinematics of the same state; the same arithmetic as
+/// MobilizedBody::findStationVelocityInGround, so the same result to the bit.
+double calcLengtheningSpeed(const BodyKinematics& bk, const MusclePathState& ps);
+
 /// Applies tension T [N] along the solved path: +T e at A on A's body and -T e at
 /// B on B's body for each straight segment A->B (Scholz2015 Eq. 81 dual).
 /// With MovingPathPoints, applyMuscleMobilityForces adds the rest of it.
