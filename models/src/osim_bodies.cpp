@@ -225,6 +225,49 @@ void readCustomJoint(XmlContext& ctx, const pugi::xml_node& el, const std::vecto
   }
 }
 
+// GimbalJoint (body-fixed X-Y-Z rotations), UniversalJoint (X then Y),
+// PlanarJoint (rotation about Z, translations along X and Y of the parent
+// frame): OpenSim builds them on Simbody's Gimbal, Universal and Planar
+// mobilizers, whose speeds are the coordinates' rates; the same motion is a
+// Custom joint of identity axes (FunctionBased: body-fixed rotation sequence,
+// translations in the parent frame).
+void readFixedAxesJoint(XmlContext& ctx, const std::string& type, const std::vector<pugi::xml_node>& coord_els,
+                        Joint& joint) {
+  struct Slot {
+    int slot;  // 0..2 rotation1..3, 3..5 translation1..3
+    Vec3 axis;
+  };
+  std::vector<Slot> slots;
+  if (type == "GimbalJoint") slots = {{0, {1, 0, 0}}, {1, {0, 1, 0}}, {2, {0, 0, 1}}};
+  if (type == "UniversalJoint") slots = {{0, {1, 0, 0}}, {1, {0, 1, 0}}};
+  if (type == "PlanarJoint") slots = {{0, {0, 0, 1}}, {3, {1, 0, 0}}, {4, {0, 1, 0}}};
+  if (coord_els.size() != slots.size()) {
+    ctx.fail(coord_els.empty() ? pugi::xml_node() : coord_els[0].parent(),
+             type + " expects " + std::to_string(slots.size()) + " coordinates, got " + std::to_string(coord_els.size()));
+  }
+  joint.type = JointType::Custom;
+  // Unused slots: constant 0 about / along the remaining unit axes.
+  joint.spatial[1].axis = {0, 1, 0};
+  joint.spatial[2].axis = {0, 0, 1};
+  joint.spatial[4].axis = {0, 1, 0};
+  joint.spatial[5].axis = {0, 0, 1};
+  if (type == "PlanarJoint") {
+    joint.spatial[1].axis = {1, 0, 0};
+    joint.spatial[2].axis = {0, 1, 0};
+  }
+  for (size_t k = 0; k < slots.size(); ++k) {
+    const bool rotational = slots[k].slot < 3;
+    checkMotionType(ctx, coord_els[k], rotational);
+    Coordinate c = readCoordinate(ctx, coord_els[k]);
+    c.rotational = rotational;
+    TransformAxis& ax = joint.spatial[size_t(slots[k].slot)];
+    ax.coordinate = c.name;
+    ax.axis = slots[k].axis;
+    ax.function = makeLinear(1.0, 0.0);
+    joint.coordinates.push_back(c);
+  }
+}
+
 // Fills type, axis and coordinate of `joint` from its XML (either layout).
 void readJointKinematics(XmlContext& ctx, const pugi::xml_node& el, Joint& joint) {
   const std::string type = el.name();
@@ -262,9 +305,15 @@ void readJointKinematics(XmlContext& ctx, const pugi::xml_node& el, Joint& joint
     setCoordinate(coord_els[0], false);
   } else if (type == "CustomJoint") {
     readCustomJoint(ctx, el, coord_els, coord_names, joint);
+  } else if (type == "GimbalJoint" || type == "UniversalJoint" || type == "PlanarJoint") {
+    readFixedAxesJoint(ctx, type, coord_els, joint);
+  } else if (type == "BallJoint" || type == "FreeJoint") {
+    ctx.fail(el, "unsupported joint type <" + type +
+                     "> (its speeds are angular velocities, not coordinate rates; supported: WeldJoint, PinJoint, "
+                     "SliderJoint, CustomJoint, GimbalJoint, UniversalJoint, PlanarJoint)");
   } else {
     ctx.fail(el, "unsupported joint type <" + type +
-                     "> (supported: WeldJoint, PinJoint, SliderJoint, CustomJoint)");
+                     "> (supported: WeldJoint, PinJoint, SliderJoint, CustomJoint, GimbalJoint, UniversalJoint, PlanarJoint)");
   }
 }
 

@@ -7,6 +7,7 @@ target_include_directories(path_points_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 sinew_add_test(NAME external_loads_engine_test SOURCES external_loads_engine_test.cpp LIBS sinew_engine)
 # The three OpenSim gait models (data/gait/): load, ID vs OpenSim, whole-body Newton.
 sinew_add_test(NAME gait_models_test SOURCES gait_models_test.cpp LIBS sinew_engine)
+target_include_directories(gait_models_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
 # The README's gait example (gait2392, GRF, the tutorial's pelvis residuals): every SO frame solved.
 if(TARGET sinew)

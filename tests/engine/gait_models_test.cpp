@@ -13,6 +13,8 @@
 #include <sinew/models/model.hpp>
 #include <sinew/models/storage.hpp>
 
+#include "models/osim_fixtures.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -141,5 +143,52 @@ void expectWholeBodyNewton(const GaitCase& g, double t0, double t1) {
 TEST(GaitModels, WholeBodyNewtonGait10dof) { expectWholeBodyNewton(kG10, 0.5, 1.5); }
 TEST(GaitModels, WholeBodyNewtonGait2392) { expectWholeBodyNewton(kG23, 0.6, 1.5); }
 TEST(GaitModels, WholeBodyNewtonRajagopal) { expectWholeBodyNewton(kRaj, 0.5, 1.7); }
+
+// GimbalJoint / PlanarJoint read as Custom joints of identity axes: the child's
+// pose is OpenSim's (Simbody Gimbal: body-fixed X-Y-Z; Planar: rotation about z,
+// translation in the parent's x-y plane), and u = q̇ (finite differences).
+sm::Model jointVariant(const std::string& type, const std::string& coords) {
+  using fixtures::kTiny4;
+  using fixtures::replaced;
+  std::string x = replaced(kTiny4, "<PinJoint name=\"pin\">", "<" + type + " name=\"pin\">");
+  x = replaced(x, "</PinJoint>", "</" + type + ">");
+  x = replaced(x, "<Coordinate name=\"q\"><default_value>0.1</default_value><range>-1 1</range><clamped>true</clamped></Coordinate>",
+               coords);
+  return sm::readOsimString(x, "tiny.osim");
+}
+
+TEST(GaitModels, GimbalAndPlanarJointsAreOpenSimsMobilizers) {
+  const sm::Model gimbal = jointVariant("GimbalJoint", "<Coordinate name=\"a\"/><Coordinate name=\"b\"/><Coordinate name=\"c\"/>");
+  ASSERT_EQ(gimbal.joints[0].type, sm::JointType::Custom);
+  se::Engine e(gimbal);
+  ASSERT_EQ(e.numCoordinates(), 3);
+  Eigen::VectorXd q(3), u(3);
+  q << 0.3, -0.7, 1.1;
+  u << 0.4, 0.2, -0.5;
+  e.setFrame(0, q, u);
+  const SimTK::MobilizedBody& link = e.matter().getMobilizedBody(SimTK::MobilizedBodyIndex(1));
+  const SimTK::Rotation R = link.getBodyRotation(e.state());
+  const SimTK::Rotation expected = se::bodyFixedXYZ({0.3, -0.7, 1.1});
+  EXPECT_LT((R.asMat33() - expected.asMat33()).norm(), 1e-14);
+  // u = q̇: the angular velocity equals d/dt of the body-fixed rotation.
+  const double h = 1e-6;
+  const SimTK::Rotation Rp = se::bodyFixedXYZ({0.3 + h * 0.4, -0.7 + h * 0.2, 1.1 - h * 0.5});
+  const SimTK::Rotation Rm = se::bodyFixedXYZ({0.3 - h * 0.4, -0.7 - h * 0.2, 1.1 + h * 0.5});
+  const SimTK::Mat33 Rdot = (Rp.asMat33() - Rm.asMat33()) / (2 * h);
+  const SimTK::Mat33 W = Rdot * ~R.asMat33();  // [w]x
+  const SimTK::Vec3 w_fd(W(2, 1), W(0, 2), W(1, 0));
+  EXPECT_LT((link.getBodyAngularVelocity(e.state()) - w_fd).norm(), 1e-8);
+
+  const sm::Model planar = jointVariant("PlanarJoint", "<Coordinate name=\"rz\"/><Coordinate name=\"tx\"/><Coordinate name=\"ty\"/>");
+  se::Engine p(planar);
+  ASSERT_EQ(p.assembly().coordinates()[1].rotational, false);
+  q << 0.5, 0.2, -0.1;
+  p.setFrame(0, q, u);
+  const SimTK::MobilizedBody& pl = p.matter().getMobilizedBody(SimTK::MobilizedBodyIndex(1));
+  const SimTK::Transform X = pl.getBodyTransform(p.state());
+  EXPECT_LT((X.p() - SimTK::Vec3(0.2, 1.0 - 0.1, 0)).norm(), 1e-14);  // ground_offset at (0, 1, 0)
+  EXPECT_LT((X.R().asMat33() - SimTK::Rotation(0.5, SimTK::ZAxis).asMat33()).norm(), 1e-14);
+  EXPECT_LT((pl.getBodyOriginVelocity(p.state()) - SimTK::Vec3(0.2, -0.5, 0)).norm(), 1e-14);
+}
 
 }  // namespace

@@ -131,7 +131,7 @@ TEST(OsimBadInput, InvalidMuscleParameters) {
 TEST(OsimBadInput, UnsupportedElementsAreErrors) {
   // Other joint types.
   std::string ball = replaced(replaced(kTiny4, "<PinJoint name=\"pin\">", "<BallJoint name=\"pin\">"), "</PinJoint>", "</BallJoint>");
-  expectOsimError(ball, {"BallJoint[@name='pin']", "unsupported joint type <BallJoint>"});
+  expectOsimError(ball, {"BallJoint[@name='pin']", "unsupported joint type <BallJoint>", "angular velocities"});
   // A CustomJoint with a non-zero constant or a non-identity function is a
   // Custom (FunctionBased) joint now, not an error.
   for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{

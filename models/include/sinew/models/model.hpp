@@ -7,7 +7,8 @@
 // layout with <Ground>/<JointSet>/sockets and the older one with joints nested
 // in bodies; docs/gait.md):
 //  * Body: mass, mass_center, inertia (6 numbers or inertia_xx ... inertia_yz).
-//  * WeldJoint, PinJoint (about Z), SliderJoint (along X), CustomJoint: one
+//  * WeldJoint, PinJoint (about Z), SliderJoint (along X), GimbalJoint,
+//    UniversalJoint, PlanarJoint (as Custom joints of identity axes), CustomJoint: one
 //    identity axis -> Pin/Slider, else JointType::Custom (up to six
 //    TransformAxes, each a function (function.hpp) of at most one coordinate).
 //    Offset frames: 4.0 PhysicalOffsetFrames in the joint's <frames> or a body
