@@ -214,11 +214,16 @@ TEST(ExternalLoadForces, SplineMatchesSimbodyGcvspl) {
       x[int(r)] = D.time[r];
       y[int(r)] = D.data[r][col];
     }
-    // GCC 12 reports a false use-after-free inside Simbody's Spline copy constructor.
+    // GCC 12 reports a false use-after-free inside Simbody's Spline copy constructor
+    // (clang has no such warning group).
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wuse-after-free"
+#endif
     const SimTK::Spline sp = SimTK::SplineFitter<SimTK::Real>::fitFromErrorVariance(3, x, y, 0.0).getSpline();
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
+#endif
     // Evaluated with GCVSPL's SPLDER directly, as GCVSPLUtil::splder does
     // (that wrapper asserts t in range when assertions are on; OpenSim's
     // release builds evaluate outside the range too).
