@@ -671,9 +671,11 @@ void addMovingPointForce(const SimTK::SimbodyMatterSubsystem& matter, const SimT
 
 }  // namespace
 
-double calcLengtheningSpeed(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s,
-                            const MusclePathState& ps) {
-  // Scholz2015 Eq. (81).
+namespace {
+// Scholz2015 Eq. (81): sum over straight segments of e . (v_B - v_A), with
+// `velocity(station)` the station's ground velocity.
+template <class StationVelocity>
+double lengtheningSpeed(const MusclePathState& ps, const StationVelocity& velocity) {
   double Ldot = 0;
   for (size_t k = 0; k + 1 < ps.p_G.size(); ++k) {
     if (!ps.straight[k]) continue;
@@ -681,9 +683,15 @@ double calcLengtheningSpeed(const SimTK::SimbodyMatterSubsystem& matter, const S
     const double len = d.norm();
     if (len < kMinSegmentLength) continue;
     const SimTK::Vec3 e = d / len;
-    Ldot += ~e * (stationVelocity(matter, s, ps.stations[k + 1]) - stationVelocity(matter, s, ps.stations[k]));
+    Ldot += ~e * (velocity(ps.stations[k + 1]) - velocity(ps.stations[k]));
   }
   return Ldot;
+}
+}  // namespace
+
+double calcLengtheningSpeed(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s,
+                            const MusclePathState& ps) {
+  return lengtheningSpeed(ps, [&](const Station& st) { return stationVelocity(matter, s, st); });
 }
 
 void BodyKinematics::read(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s) {
@@ -714,17 +722,7 @@ SimTK::Vec3 stationVelocity(const BodyKinematics& bk, const Station& st) {
 }  // namespace
 
 double calcLengtheningSpeed(const BodyKinematics& bk, const MusclePathState& ps) {
-  // Scholz2015 Eq. (81).
-  double Ldot = 0;
-  for (size_t k = 0; k + 1 < ps.p_G.size(); ++k) {
-    if (!ps.straight[k]) continue;
-    const SimTK::Vec3 d = ps.p_G[k + 1] - ps.p_G[k];
-    const double len = d.norm();
-    if (len < kMinSegmentLength) continue;
-    const SimTK::Vec3 e = d / len;
-    Ldot += ~e * (stationVelocity(bk, ps.stations[k + 1]) - stationVelocity(bk, ps.stations[k]));
-  }
-  return Ldot;
+  return lengtheningSpeed(ps, [&](const Station& st) { return stationVelocity(bk, st); });
 }
 
 void applyMuscleTension(const SimTK::SimbodyMatterSubsystem& matter, const SimTK::State& s,

@@ -319,6 +319,18 @@ Muscle readMuscle(XmlContext& ctx, const pugi::xml_node& el, const Model& model)
 
 }  // namespace
 
+void readActuatorControls(const XmlContext& ctx, const pugi::xml_node& el, double& optimal_force, double& min_control,
+                          double& max_control, bool& applies_force) {
+  optimal_force = ctx.childDouble(el, "optimal_force", 1.0);
+  if (el.child("optimal_force")) requireNonNegative(ctx, el.child("optimal_force"), optimal_force, true, "optimal_force");
+  // OpenSim writes unbounded controls as "infinity"; stored as ±kUnbounded.
+  min_control = std::max(-kUnbounded, ctx.childDouble(el, "min_control", -kUnbounded, true));
+  max_control = std::min(kUnbounded, ctx.childDouble(el, "max_control", kUnbounded, true));
+  if (max_control < min_control) ctx.fail(el, "expected max_control >= min_control");
+  if (const pugi::xml_node ap = el.child("appliesForce")) applies_force = ctx.toBool(ap);
+  if (const pugi::xml_node d = el.child("isDisabled")) applies_force = !ctx.toBool(d);
+}
+
 CoordinateActuator readCoordinateActuator(XmlContext& ctx, const pugi::xml_node& el, const Model* model) {
   CoordinateActuator a;
   a.name = el.attribute("name").value();
@@ -336,14 +348,7 @@ CoordinateActuator readCoordinateActuator(XmlContext& ctx, const pugi::xml_node&
       ctx.fail(c, "unknown coordinate reference '" + a.coordinate + "' (expected one of: " + knownNames(known) + ")");
     }
   }
-  a.optimal_force = ctx.childDouble(el, "optimal_force", 1.0);
-  if (el.child("optimal_force")) requireNonNegative(ctx, el.child("optimal_force"), a.optimal_force, true, "optimal_force");
-  // OpenSim writes unbounded controls as "infinity"; stored as ±kUnbounded.
-  a.min_control = std::max(-kUnbounded, ctx.childDouble(el, "min_control", -kUnbounded, true));
-  a.max_control = std::min(kUnbounded, ctx.childDouble(el, "max_control", kUnbounded, true));
-  if (a.max_control < a.min_control) ctx.fail(el, "expected max_control >= min_control");
-  if (const pugi::xml_node ap = el.child("appliesForce")) a.applies_force = ctx.toBool(ap);
-  if (const pugi::xml_node d = el.child("isDisabled")) a.applies_force = !ctx.toBool(d);
+  readActuatorControls(ctx, el, a.optimal_force, a.min_control, a.max_control, a.applies_force);
   warnUnhandledChildren(ctx, el,
                         {"coordinate", "optimal_force", "min_control", "max_control", "appliesForce", "isDisabled"},
                         "CoordinateActuator '" + a.name + "'");

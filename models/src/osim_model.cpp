@@ -324,13 +324,7 @@ BodyActuator readBodyActuator(XmlContext& ctx, const pugi::xml_node& el, const M
   if (!(n > 0) || !std::isfinite(n))
     ctx.fail(el.child(dir_tag) ? el.child(dir_tag) : el, std::string("expected a non-zero <") + dir_tag + ">");
   a.direction = {d[0] / n, d[1] / n, d[2] / n};
-  a.optimal_force = ctx.childDouble(el, "optimal_force", 1.0);
-  if (el.child("optimal_force")) requireNonNegative(ctx, el.child("optimal_force"), a.optimal_force, true, "optimal_force");
-  a.min_control = std::max(-kUnbounded, ctx.childDouble(el, "min_control", -kUnbounded, true));
-  a.max_control = std::min(kUnbounded, ctx.childDouble(el, "max_control", kUnbounded, true));
-  if (a.max_control < a.min_control) ctx.fail(el, "expected max_control >= min_control");
-  if (const pugi::xml_node ap = el.child("appliesForce")) a.applies_force = ctx.toBool(ap);
-  if (const pugi::xml_node ds = el.child("isDisabled")) a.applies_force = !ctx.toBool(ds);
+  readActuatorControls(ctx, el, a.optimal_force, a.min_control, a.max_control, a.applies_force);
   warnUnhandledChildren(ctx, el, handled, type + " '" + a.name + "'");
   return a;
 }

@@ -33,6 +33,12 @@ void readForceSet(XmlContext& ctx, const pugi::xml_node& force_set, Model& model
 // Needs the joints (coordinates) already read.
 void readConstraintSet(XmlContext& ctx, const pugi::xml_node& set, Model& model);
 
+// An actuator's optimal_force (> 0, default 1), min/max_control (default
+// unbounded; "infinity" = ±kUnbounded; max >= min) and appliesForce /
+// isDisabled; `fail` at `el` on bad values. Shared by every actuator type.
+void readActuatorControls(const XmlContext& ctx, const pugi::xml_node& el, double& optimal_force, double& min_control,
+                          double& max_control, bool& applies_force);
+
 // One <CoordinateActuator>; `model` (may be null) validates the coordinate.
 CoordinateActuator readCoordinateActuator(XmlContext& ctx, const pugi::xml_node& el, const Model* model);
 
