@@ -42,10 +42,17 @@ int run(int argc, char** argv) {
   sinew::wrapping::WarmStart warm;
   const sinew::wrapping::PathSolution s = sinew::wrapping::solvePath(pb, warm, {});
   if (json) {
-    std::printf("%s\n", sinew::forward::wrapResultToJson(s).dump(2).c_str());
+    nlohmann::json j = sinew::forward::wrapResultToJson(s);
+    // Which rule chose the wrap sides of the cold start (docs/wrapping_surfaces.md).
+    j["cold_start_rule"] = sinew::wrapping::toString(s.cold_start_rule);
+    for (std::size_t i = 0; i < s.obstacles.size(); ++i)
+      j["obstacles"][i]["cold_start_rule"] = sinew::wrapping::toString(s.obstacles[i].cold_start_rule);
+    std::printf("%s\n", j.dump(2).c_str());
   } else {
     std::printf("status      %s\niterations  %d\npath_error  %.3e\nlength      %.12g m\nlength_dot  %.12g m/s\n",
                 sinew::wrapping::toString(s.status), s.iterations, s.path_error, s.length, s.length_dot);
+    if (s.cold_start_rule == sinew::wrapping::ColdStartRule::NearestPerpendicular)
+      std::printf("cold_start  %s\n", sinew::wrapping::toString(s.cold_start_rule));
     if (!s.message.empty()) std::printf("message     %s\n", s.message.c_str());
     for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
       const auto& o = s.obstacles[i];

@@ -7,3 +7,4 @@ sinew_add_test(NAME wrapping_solver_exception_test SOURCES solver_exception_test
 sinew_add_test(NAME wrapping_convex_release_test SOURCES convex_release_test.cpp LIBS sinew_wrapping)
 sinew_add_test(NAME wrapping_opensim_cylinder_test SOURCES opensim_cylinder_test.cpp LIBS sinew_wrapping)
 sinew_add_test(NAME wrapping_degenerate_start_test SOURCES degenerate_start_test.cpp LIBS sinew_wrapping)
+sinew_add_test(NAME wrapping_cold_start_rule_test SOURCES cold_start_rule_test.cpp LIBS sinew_wrapping)

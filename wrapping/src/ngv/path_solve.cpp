@@ -22,6 +22,17 @@ const char* toString(SolveStatus s) {
   return "failed";
 }
 
+const char* toString(ColdStartRule r) {
+  switch (r) {
+    case ColdStartRule::None: return "none";
+    case ColdStartRule::StraightLine: return "straight_line";
+    case ColdStartRule::Hint: return "hint";
+    case ColdStartRule::Forced: return "forced";
+    case ColdStartRule::NearestPerpendicular: return "nearest_perpendicular";
+  }
+  return "none";
+}
+
 using namespace detail;  // the steps (path_solve_steps.hpp) and the workspace
 
 // ---------------------------------------------------------------------------
@@ -73,6 +84,7 @@ Workspace& prepareWorkspace(WarmStart& warm, std::size_t n) {
   Workspace& ws = *warm.workspace;
   ws.reserve(int(n));
   ws.events.assign(n, ContactEvent::None);
+  ws.cold_rules.assign(n, ColdStartRule::None);
   return ws;
 }
 
@@ -90,7 +102,7 @@ bool initialGuess(const PathProblem& pb, WarmStart& warm, Workspace& ws, const T
     ws.saved_in_contact = warm.in_contact;
     reprojectWarmStart(pb, warm, 1e3 * tol.len);
   } else {
-    note = coldStart(pb, warm, tol.len);
+    note = coldStart(pb, warm, tol.len, true, ws.cold_rules);
   }
   return had_previous;
 }
@@ -120,7 +132,7 @@ RoundVerdict judgeNewtonRound(SolveState& st, const detail::NewtonOutcome& nout,
     for (const auto& o : pb.obstacles) any_hint = any_hint || o.hint_G.has_value();
     if (used_hints && any_hint) {
       appendMessage(st.msg, "no convergence from the hinted start: restarted without hints");
-      appendMessage(st.msg, coldStart(pb, st.warm, st.tol.len, false));
+      appendMessage(st.msg, coldStart(pb, st.warm, st.tol.len, false, st.ws.cold_rules));
       st.restarts = 2;
       return RoundVerdict::Rerun;
     }
@@ -133,7 +145,7 @@ RoundVerdict judgeNewtonRound(SolveState& st, const detail::NewtonOutcome& nout,
     // start again from the straight line and the hints instead.
     appendMessage(st.msg, "warm start did not converge in " + std::to_string(cap) +
                               " iterations: restarted from the straight line with hints");
-    appendMessage(st.msg, coldStart(pb, st.warm, st.tol.len, true));
+    appendMessage(st.msg, coldStart(pb, st.warm, st.tol.len, true, st.ws.cold_rules));
     st.restarts = 1;
     st.cold = st.recovering = true;
     return RoundVerdict::Rerun;
@@ -306,12 +318,12 @@ bool repairContact(SolveState& st, int bad, const std::string& why) {
     changed = true;
   } else if (st.restarts == 0 && !st.cold) {
     appendMessage(st.msg, why + " at " + who + ": restarted from the straight line with hints");
-    appendMessage(st.msg, coldStart(pb, warm, st.tol.len, true));
+    appendMessage(st.msg, coldStart(pb, warm, st.tol.len, true, ws.cold_rules));
     st.restarts = 1;
     st.cold = changed = true;
   } else if (st.restarts <= 1) {
     appendMessage(st.msg, why + " at " + who + ": restarted from the straight line without hints");
-    appendMessage(st.msg, coldStart(pb, warm, st.tol.len, false));
+    appendMessage(st.msg, coldStart(pb, warm, st.tol.len, false, ws.cold_rules));
     st.restarts = 2;
     st.cold = changed = true;
   } else {
@@ -374,6 +386,7 @@ void fallBackAfterFailure(const PathProblem& pb, WarmStart& warm, Workspace& ws,
     warm.geodesics = ws.saved_geodesics;
     warm.in_contact = ws.saved_in_contact;
     for (auto& ev : ws.events) ev = ContactEvent::None;
+    ws.cold_rules.assign(pb.obstacles.size(), ColdStartRule::None);  // the previous path: no cold start
     appendMessage(msg, "Newton failed (singular Jacobian or no descent); kept the previous path");
   } else {
     appendMessage(msg, "Newton failed from the straight-line start; returned the best iterate");
@@ -490,6 +503,7 @@ PathSolution solvePath(const PathProblem& pb, WarmStart& warm, const SolverOptio
     Workspace& ws = *warm.workspace;
     ws.reserve(int(n));
     ws.events.assign(n, ContactEvent::None);
+    ws.cold_rules.assign(n, ColdStartRule::None);
     warm.geodesics.resize(n);
     warm.in_contact.assign(n, false);
     PathSolution sol;

@@ -95,10 +95,16 @@ namespace {
 //        direction u (lowest index on ties), w2 = u x w1;
 //   among the 16 directions e_j = cos(j pi/8) w1 + sin(j pi/8) w2 (j = 0..15),
 //   the one along which the surface is nearest to c (ray distance; ties within
-//   1e-6 relative go to the lowest j), i.e. the side needing the least push;
+//   kSideTie relative go to the lowest j), i.e. the side needing the least push;
 //   the contact is anchored at that surface point.
 // Non-degenerate starts only run the probe: their anchor (and result) is unchanged.
+// kSideTie: ray distances are bisected to 1e-15 relative; a line offset by delta
+// from the axis/centre changes two opposite ray distances by -+delta, so a line
+// inside the probe (|delta| < 1e-6 depth) but more than ~1e-12 R off the axis
+// still starts on the side it passes (the side is continuous in the offset); only
+// round-off-level offsets are ties.
 constexpr int kSideDirections = 16;
+constexpr double kSideTie = 1e-12;
 
 double rayDistance(const Surface& s, const Eigen::Vector3d& c, const Eigen::Vector3d& e, double depth) {
   double lo = 0, hi = depth;
@@ -146,7 +152,7 @@ bool noPreferredSide(const Obstacle& o, const Eigen::Vector3d& O_G, const Eigen:
     const double a = 2 * M_PI * j / kSideDirections;
     const Eigen::Vector3d e = std::cos(a) * w1 + std::sin(a) * w2;
     const double t = rayDistance(S, c, e, depth);
-    if (best < 0 || t < tbest * (1 - 1e-6)) {
+    if (best < 0 || t < tbest * (1 - kSideTie)) {
       best = j;
       tbest = t;
       ebest = e;
@@ -167,11 +173,14 @@ bool noPreferredSide(const Obstacle& o, const Eigen::Vector3d& O_G, const Eigen:
 // undefined, the side of the nearest surface point in the plane perpendicular to
 // the line, see noPreferredSide). A forced obstacle the line misses starts in
 // contact at forcedAnchor. Returns a note naming each obstacle whose side the
-// no-preferred-side rule decided (empty otherwise).
-std::string coldStart(const PathProblem& pb, WarmStart& warm, double tol, bool use_hints) {
+// no-preferred-side rule decided (empty otherwise); rules[i] says which rule
+// placed obstacle i's contact (ColdStartRule::None: no contact).
+std::string coldStart(const PathProblem& pb, WarmStart& warm, double tol, bool use_hints,
+                      std::vector<ColdStartRule>& rules) {
   const std::size_t n = pb.obstacles.size();
   warm.geodesics.assign(n, GeodesicParams{});
   warm.in_contact.assign(n, false);
+  rules.assign(n, ColdStartRule::None);
   std::vector<Eigen::Vector3d> anchor(n);
   std::string note;
   for (std::size_t i = 0; i < n; ++i) {
@@ -182,9 +191,11 @@ std::string coldStart(const PathProblem& pb, WarmStart& warm, double tol, bool u
       warm.in_contact[i] = true;
       anchor[i] = use_hints ? forcedAnchor(pb.obstacles[i], c) : c;
       sided = use_hints && pb.obstacles[i].hint_G.has_value();
+      rules[i] = sided ? ColdStartRule::Forced : ColdStartRule::StraightLine;
     } else if (d < -tol) {
       warm.in_contact[i] = true;
       anchor[i] = c;
+      rules[i] = ColdStartRule::StraightLine;
       if (use_hints && pb.obstacles[i].hint_G) {
         // The hint only chooses the side: from the deepest point c, step by the
         // penetration depth along the surface normal at the hint's projection
@@ -198,15 +209,18 @@ std::string coldStart(const PathProblem& pb, WarmStart& warm, double tol, bool u
         if (v.norm() > 1e-9) {
           anchor[i] = c + (-d) * v.normalized();
           sided = true;
+          rules[i] = ColdStartRule::Hint;
         }
       }
     }
     std::string why;
     if (warm.in_contact[i] && !sided && d < -tol &&
-        noPreferredSide(pb.obstacles[i], pb.origin_G, pb.insertion_G, c, d, anchor[i], why))
+        noPreferredSide(pb.obstacles[i], pb.origin_G, pb.insertion_G, c, d, anchor[i], why)) {
+      rules[i] = ColdStartRule::NearestPerpendicular;
       appendMessage(note, "cold start: the straight line has no preferred side at " + obstacleLabel(pb, i) +
                               " (its deepest point is on the axis/centre); side chosen by the "
                               "nearest-perpendicular rule: " + why);
+    }
   }
   Eigen::Vector3d A = pb.origin_G;
   for (std::size_t i = 0; i < n; ++i) {
@@ -259,7 +273,13 @@ void writeOutputs(const PathProblem& pb, const Workspace& ws, PathSolution& sol)
     sol.point_owner.push_back(int(i));
     vel.push_back(pointVelocity(pb.obstacles[i], g.Q.x));
   }
-  for (std::size_t i = 0; i < n; ++i) sol.obstacles[i].event = ws.events[i];
+  sol.cold_start_rule = ColdStartRule::None;
+  for (std::size_t i = 0; i < n; ++i) {
+    sol.obstacles[i].event = ws.events[i];
+    const ColdStartRule r = i < ws.cold_rules.size() ? ws.cold_rules[i] : ColdStartRule::None;
+    sol.obstacles[i].cold_start_rule = r;
+    sol.cold_start_rule = std::max(sol.cold_start_rule, r);  // enum order: ordinary -> fallback
+  }
   sol.points_G.push_back(pb.insertion_G);
   sol.point_owner.push_back(-2);
   vel.push_back(pb.v_insertion_G);
@@ -290,6 +310,11 @@ void writeOutputs(const PathProblem& pb, const Workspace& ws, PathSolution& sol)
 // fixed, so the whole path is not a local minimum (this is exact for one
 // obstacle, e.g. it rejects the long way round a sphere, and never rejects a
 // true minimum of several; it may miss instabilities that need A or B to move).
+// A conjugate point at B itself (|J(B)| <= kConjugateAtEnd times the local path
+// length) is a non-strict minimum, accepted: a family of equally short paths joins
+// A and B, e.g. every great circle over a sphere when A, its centre and B are
+// collinear (a straight line through the centre), where J(B) = 0 up to round-off.
+constexpr double kConjugateAtEnd = 1e-9;
 bool jacobiPositive(const PathProblem& pb, const Workspace& ws, int& bad) {
   const std::size_t m = ws.active.size();
   for (std::size_t k = 0; k < m; ++k) {
@@ -301,7 +326,8 @@ bool jacobiPositive(const PathProblem& pb, const Workspace& ws, int& bad) {
     dJ = J * g.ends.da + dJ * g.ends.dr;
     J = Jq;
     const double Jb = J + dJ * (B - g.Q.x).norm();
-    if (!(J > 0) || !(Jb > 0)) {
+    const double local = (g.P.x - A).norm() + std::abs(g.ends.length) + (B - g.Q.x).norm();
+    if (!(J > 0) || !(Jb > -kConjugateAtEnd * local)) {
       bad = int(k);
       return false;
     }

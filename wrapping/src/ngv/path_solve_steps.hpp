@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <string>
+#include <vector>
 
 namespace sinew::wrapping::detail {
 
@@ -27,8 +28,10 @@ void storeActive(WarmStart& warm, const Workspace& ws);
 /// Puts a warm start kept from another surface back onto the current one.
 void reprojectWarmStart(const PathProblem& pb, WarmStart& warm, double tol);
 /// Cold start from the straight line origin -> insertion (hints fix the side; a
-/// start with no preferred side is decided by a fixed rule, named in the returned note).
-std::string coldStart(const PathProblem& pb, WarmStart& warm, double tol, bool use_hints = true);
+/// start with no preferred side is decided by a fixed rule, named in the returned
+/// note). `rules` receives, per obstacle, the rule that placed its contact.
+std::string coldStart(const PathProblem& pb, WarmStart& warm, double tol, bool use_hints,
+                      std::vector<ColdStartRule>& rules);
 /// Geometric outputs (points, length Eq. 74, rate Eq. 81) from the workspace.
 void writeOutputs(const PathProblem& pb, const Workspace& ws, PathSolution& sol);
 /// False (and `bad` = the contact) if a contact's Jacobi field has a conjugate point.

@@ -21,6 +21,8 @@ struct Workspace {
   std::vector<GeodesicParams> saved_geodesics;
   std::vector<bool> saved_in_contact;
   std::vector<ContactEvent> events;
+  // Per obstacle: the rule that placed its contact at the last cold start.
+  std::vector<ColdStartRule> cold_rules;
 
   /// Size every buffer for n obstacles; allocates only when n grows.
   void reserve(int n);

@@ -109,6 +109,22 @@ const char* toString(SolveStatus s);
 /// What happened to an obstacle's contact during this solve.
 enum class ContactEvent { None, TouchDown, LiftOff, Released };
 
+/// Which rule placed an obstacle's first contact (its wrap side) when the solve
+/// started from the straight line O -> I (docs/wrapping_surfaces.md, "Cold starts
+/// with no preferred side"). Ordered from the ordinary rule to the fallback: a
+/// solution's summary is the largest of its obstacles' rules.
+enum class ColdStartRule {
+  None,          ///< no cold start gave this path (warm start), or no contact at it
+  StraightLine,  ///< the side the straight line passes (its point deepest inside)
+  Hint,          ///< the obstacle's hint_G chose the side
+  Forced,        ///< a forced obstacle (Obstacle::forced) started on its hint's side
+  /// The line has no preferred side (it crosses a cylinder's axis, a sphere's or
+  /// ellipsoid's centre, a torus's core circle): the nearest-perpendicular rule.
+  NearestPerpendicular,
+};
+/// "none", "straight_line", "hint", "forced", "nearest_perpendicular".
+const char* toString(ColdStartRule r);
+
 struct ObstacleSolution {
   bool in_contact = false;
   double geodesic_length = 0;                       ///< [m], 0 when !in_contact
@@ -117,6 +133,8 @@ struct ObstacleSolution {
   Eigen::Vector3d t_P_G = Eigen::Vector3d::Zero();  ///< geodesic tangent at P (in G)
   Eigen::Vector3d t_Q_G = Eigen::Vector3d::Zero();  ///< geodesic tangent at Q (in G)
   ContactEvent event = ContactEvent::None;
+  /// The rule that placed this obstacle's contact at the last cold start of the solve.
+  ColdStartRule cold_start_rule = ColdStartRule::None;
 };
 
 struct PathSolution {
@@ -134,6 +152,9 @@ struct PathSolution {
   /// points_G[2k] and points_G[2k+1] (geodesic i joins its P_i and Q_i in between).
   std::vector<double> segment_lengths;
   std::string message;  ///< empty when nothing noteworthy happened
+  /// The largest of the obstacles' cold_start_rule: None when the returned path did
+  /// not come from a cold start, NearestPerpendicular when that rule decided a side.
+  ColdStartRule cold_start_rule = ColdStartRule::None;
 };
 
 /// Solve one path. Never throws on numerical trouble and never returns NaN: on

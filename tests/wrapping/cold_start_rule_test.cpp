@@ -1,0 +1,213 @@
+// The cold-start side rule as the result reports it (PathSolution::cold_start_rule,
+// ObstacleSolution::cold_start_rule; docs/wrapping_surfaces.md, "Cold starts with
+// no preferred side"; the rule is noPreferredSide in wrapping/src/ngv/path_solve_steps.cpp).
+//
+// Scenes: a straight line through a cylinder's axis (the scene of the `sinew wrap`
+// example without its hint), a sphere's and an ellipsoid's centre, a torus's core
+// circle, each offset by f R along a mirror direction of the scene, f in
+// [-1e-3, 1e-3] (exactly 0 included) and, nearer 0, f = +-1e-9 ... +-1e-5.
+// Tolerances:
+// - kSymTol = 1e-9 m: L(-f) = L(f) exactly by the mirror symmetry; each solve is
+//   converged to ||eps|| <= 1e-10, i.e. a length error O(1e-10 |I - O|) ~ 2e-11 m
+//   on these 0.2 m paths (50x margin).
+// - continuity: on one side the shortest length is 1-Lipschitz in each end point,
+//   both move by |df| R, so |L(f1) - L(f2)| <= 2 |f1 - f2| R (+ kSymTol).
+// - kPointTol = 1e-6 m for contact points: the contact point moves by O(|df| R)
+//   per offset step (at most 2e-8 m from f = 1e-6 to 0 here).
+#include <sinew/wrapping/path.hpp>
+#include <sinew/wrapping/surfaces_shapes.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace sinew::wrapping {
+namespace {
+
+constexpr double kSymTol = 1e-9;    // [m], see the header
+constexpr double kPointTol = 1e-6;  // [m], see the header
+
+struct Scene {
+  std::string name;
+  std::shared_ptr<const Surface> surface;
+  double R;                  // the radius the offset is scaled by
+  Eigen::Vector3d O, I, w;   // end points at offset 0 and the (mirror) offset direction
+};
+
+std::vector<Scene> scenes() {
+  return {
+      {"cylinder", std::make_shared<CylinderSurface>(0.02), 0.02, {-0.1, 0, 0}, {0.1, 0, 0.02}, {0, 1, 0}},
+      {"sphere", std::make_shared<SphereSurface>(0.02), 0.02, {-0.1, 0, -0.01}, {0.1, 0, 0.01}, {0, 1, 0}},
+      {"ellipsoid", std::make_shared<EllipsoidSurface>(Eigen::Vector3d(0.03, 0.02, 0.025)), 0.02,
+       {-0.1, 0, -0.01}, {0.1, 0, 0.01}, {0, 1, 0}},
+      {"torus", std::make_shared<TorusSurface>(0.05, 0.02), 0.02, {0, 0, 0}, {0.15, 0, 0}, {0, 0, 1}},
+  };
+}
+
+// The scene offset by f R along w (or along `dir`), with the whole scene (ends and
+// obstacle) moved by the rigid motion X (identity by default).
+PathProblem problem(const Scene& sc, double f, const Eigen::Isometry3d& X = Eigen::Isometry3d::Identity(),
+                    const Eigen::Vector3d* dir = nullptr) {
+  const Eigen::Vector3d w = dir ? *dir : sc.w;
+  PathProblem pb;
+  pb.origin_G = X * (sc.O + f * sc.R * w);
+  pb.insertion_G = X * (sc.I + f * sc.R * w);
+  Obstacle o;
+  o.surface = sc.surface;
+  o.X_GS = X;
+  o.name = sc.name;
+  pb.obstacles = {o};
+  return pb;
+}
+
+std::string describe(const PathSolution& s) {
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "status %s, %d iterations, length %.15g, eps %.3g, rule %s: ", toString(s.status),
+                s.iterations, s.length, s.path_error, toString(s.cold_start_rule));
+  return buf + s.message;
+}
+
+PathSolution coldSolve(const PathProblem& pb) {
+  WarmStart warm;
+  return solvePath(pb, warm);
+}
+
+// The side of the contact: the sign of its P point along the offset direction.
+double side(const Scene& sc, const PathSolution& s) { return s.obstacles[0].P_G.dot(sc.w); }
+
+TEST(WrapColdStartRule, Names) {
+  EXPECT_STREQ(toString(ColdStartRule::None), "none");
+  EXPECT_STREQ(toString(ColdStartRule::StraightLine), "straight_line");
+  EXPECT_STREQ(toString(ColdStartRule::Hint), "hint");
+  EXPECT_STREQ(toString(ColdStartRule::Forced), "forced");
+  EXPECT_STREQ(toString(ColdStartRule::NearestPerpendicular), "nearest_perpendicular");
+}
+
+// The sweep f = k 1e-4, k = -10..10: converged, finite, symmetric, continuous;
+// the rule is reported exactly where the line has no preferred side (f = 0).
+TEST(WrapColdStartRule, OffsetSweepReportsTheRule) {
+  for (const Scene& sc : scenes()) {
+    std::vector<double> L;
+    for (int k = -10; k <= 10; ++k) {
+      const double f = 1e-4 * k;  // exactly 0 at k = 0
+      const PathProblem pb = problem(sc, f);
+      const PathSolution s = coldSolve(pb);
+      SCOPED_TRACE(sc.name + " f = " + std::to_string(f));
+      EXPECT_EQ(s.status, SolveStatus::Converged) << describe(s);
+      ASSERT_TRUE(std::isfinite(s.length) && std::isfinite(s.length_dot) && std::isfinite(s.path_error))
+          << describe(s);
+      ASSERT_TRUE(s.obstacles[0].in_contact) << describe(s);
+      EXPECT_GT(s.length, (pb.insertion_G - pb.origin_G).norm());
+      const ColdStartRule want = k == 0 ? ColdStartRule::NearestPerpendicular : ColdStartRule::StraightLine;
+      EXPECT_EQ(s.cold_start_rule, want) << describe(s);
+      EXPECT_EQ(s.obstacles[0].cold_start_rule, want) << describe(s);
+      // Off 0 the path wraps the side the line passes.
+      if (k != 0) {
+        EXPECT_GT(side(sc, s) * f, 0) << describe(s);
+      }
+      L.push_back(s.length);
+    }
+    for (std::size_t k = 1; k <= 10; ++k)
+      EXPECT_NEAR(L[10 + k], L[10 - k], kSymTol) << sc.name << ": L(-f) != L(f) at f = " << 1e-4 * double(k);
+    for (std::size_t k = 0; k + 1 < L.size(); ++k)
+      EXPECT_LE(std::abs(L[k] - L[k + 1]), 2 * 1e-4 * sc.R + kSymTol) << sc.name << ": jump at step " << k;
+  }
+}
+
+// Nearer 0 (f = +-1e-9 ... +-1e-5, below the probe of the rule for the smallest):
+// the path at f = 0 is the limit of the paths on the side the rule chose, and the
+// paths at +-f are mirror images. The sphere has every side about the line (it
+// passes through the centre, so O, the centre and I are collinear): its offset
+// direction is the side the rule chose, the perpendicular from the line to P, and
+// the half-turn about the line maps +f onto -f.
+TEST(WrapColdStartRule, ZeroOffsetIsTheLimitOfTheChosenSide) {
+  for (const Scene& sc : scenes()) {
+    const PathSolution s0 = coldSolve(problem(sc, 0.0));
+    ASSERT_EQ(s0.status, SolveStatus::Converged) << sc.name << ": " << describe(s0);
+    Eigen::Vector3d w = sc.w;
+    if (sc.name == "sphere") {
+      const Eigen::Vector3d u = (sc.I - sc.O).normalized(), P = s0.obstacles[0].P_G;
+      w = (P - P.dot(u) * u).normalized();
+    }
+    const double chosen = s0.obstacles[0].P_G.dot(w) > 0 ? 1.0 : -1.0;
+    EXPECT_GT(std::abs(s0.obstacles[0].P_G.dot(w)), 0.1 * sc.R) << sc.name << ": contact on no side: " << describe(s0);
+    const Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    auto sideOf = [&](const PathSolution& s) { return s.obstacles[0].P_G.dot(w); };
+    for (double f : {1e-5, 1e-6, 1e-7, 1e-9}) {
+      const PathSolution sp = coldSolve(problem(sc, chosen * f, X, &w));
+      const PathSolution sm = coldSolve(problem(sc, -chosen * f, X, &w));
+      SCOPED_TRACE(sc.name + " |f| = " + std::to_string(f));
+      ASSERT_EQ(sp.status, SolveStatus::Converged) << describe(sp);
+      ASSERT_EQ(sm.status, SolveStatus::Converged) << describe(sm);
+      EXPECT_GT(sideOf(sp) * chosen, 0) << describe(sp);
+      EXPECT_LT(sideOf(sm) * chosen, 0) << describe(sm);
+      EXPECT_NEAR(sp.length, sm.length, kSymTol);
+      EXPECT_NEAR(sp.length, s0.length, 2 * f * sc.R + kSymTol);
+      EXPECT_LT((sp.obstacles[0].P_G - s0.obstacles[0].P_G).norm(), kPointTol) << describe(sp);
+      EXPECT_LT((sp.obstacles[0].Q_G - s0.obstacles[0].Q_G).norm(), kPointTol) << describe(sp);
+    }
+  }
+}
+
+// The rule reads the obstacle's own frame: the same scene moved rigidly gives the
+// same path (moved), the same rule; and a repeated solve gives the same bits.
+TEST(WrapColdStartRule, DeterministicAndFrameInvariant) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = (Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized())).toRotationMatrix();
+  X.translation() = Eigen::Vector3d(0.3, -0.2, 0.5);
+  for (const Scene& sc : scenes()) {
+    const PathSolution a = coldSolve(problem(sc, 0.0));
+    const PathSolution b = coldSolve(problem(sc, 0.0));
+    const PathSolution m = coldSolve(problem(sc, 0.0, X));
+    SCOPED_TRACE(sc.name);
+    ASSERT_EQ(m.status, SolveStatus::Converged) << describe(m);
+    EXPECT_EQ(a.length, b.length);
+    EXPECT_EQ(a.obstacles[0].P_G, b.obstacles[0].P_G);
+    EXPECT_EQ(m.cold_start_rule, ColdStartRule::NearestPerpendicular) << describe(m);
+    EXPECT_NEAR(m.length, a.length, kSymTol);
+    // Over the sphere every great circle through O and I is a solution (a family:
+    // Newton may end anywhere on it); the other shapes have isolated solutions.
+    if (sc.name != "sphere") {
+      EXPECT_LT((m.obstacles[0].P_G - X * a.obstacles[0].P_G).norm(), kPointTol) << describe(m);
+    }
+  }
+}
+
+// A hint decides before the rule; a warm solve reports no cold start.
+TEST(WrapColdStartRule, HintAndWarmStart) {
+  for (const Scene& sc : scenes()) {
+    for (double hs : {1.0, -1.0}) {
+      PathProblem pb = problem(sc, 0.0);
+      pb.obstacles[0].hint_G = 0.5 * (sc.O + sc.I) + hs * 2 * sc.R * sc.w;
+      WarmStart warm;
+      const PathSolution s = solvePath(pb, warm);
+      SCOPED_TRACE(sc.name + (hs > 0 ? " hint +" : " hint -"));
+      ASSERT_EQ(s.status, SolveStatus::Converged) << describe(s);
+      EXPECT_EQ(s.cold_start_rule, ColdStartRule::Hint) << describe(s);
+      EXPECT_GT(side(sc, s) * hs, 0) << describe(s);
+      const PathSolution w = solvePath(pb, warm);
+      EXPECT_EQ(w.status, SolveStatus::Converged) << describe(w);
+      EXPECT_EQ(w.cold_start_rule, ColdStartRule::None) << describe(w);
+      EXPECT_NEAR(w.length, s.length, kSymTol);
+    }
+  }
+}
+
+// A straight line that misses (or only touches) the obstacle: no contact, no rule.
+TEST(WrapColdStartRule, NoContactNoRule) {
+  const Scene sc = scenes()[0];
+  PathProblem pb = problem(sc, 0.0);
+  pb.origin_G.y() = pb.insertion_G.y() = 1.5 * sc.R;
+  const PathSolution s = coldSolve(pb);
+  ASSERT_EQ(s.status, SolveStatus::Converged) << describe(s);
+  EXPECT_FALSE(s.obstacles[0].in_contact);
+  EXPECT_EQ(s.cold_start_rule, ColdStartRule::None) << describe(s);
+}
+
+}  // namespace
+}  // namespace sinew::wrapping
