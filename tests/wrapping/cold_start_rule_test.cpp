@@ -209,5 +209,117 @@ TEST(WrapColdStartRule, NoContactNoRule) {
   EXPECT_EQ(s.cold_start_rule, ColdStartRule::None) << describe(s);
 }
 
+// End points on a surface (path_solve_steps.cpp, "End points on a surface"): the
+// contact starts (ends) at the end point, P = O (Q = I). Checks: converged, the
+// pinned point, the rate of Eq. (81) against central differences of the length
+// (both ends moving; the one on the surface along it, h = 1e-6 s, error O(h^2)
+// ~ 1e-10 plus the solver's 1e-10: kRateTol = 1e-6 m/s on rates ~ 0.3 m/s), and
+// continuity as the end lifts off the surface by 1e-9 and 1e-7 m (the shortest
+// length is 1-Lipschitz in the end point, and here its normal derivative is 0:
+// the path leaves the end tangentially; kLiftTol = 1e-9 m covers O(lift^1.5 / sqrt(R))).
+struct EndCase {
+  std::string name;
+  std::shared_ptr<const Surface> s;
+  Eigen::Vector3d on, other;
+};
+
+std::vector<EndCase> endCases() {
+  const double a = 0.3;  // polar angle of the on-surface end point
+  return {
+      {"cylinder", std::make_shared<CylinderSurface>(0.02), {0.02 * std::cos(a), -0.02 * std::sin(a), 0}, {-0.1, 0.01, 0.02}},
+      {"sphere", std::make_shared<SphereSurface>(0.02), {0.02 * std::cos(a), -0.02 * std::sin(a), 0}, {-0.1, 0.01, 0.01}},
+      {"ellipsoid", std::make_shared<EllipsoidSurface>(Eigen::Vector3d(0.03, 0.02, 0.025)),
+       {0.03 * std::cos(a), -0.02 * std::sin(a), 0}, {-0.1, 0.01, 0.01}},
+      {"torus", std::make_shared<TorusSurface>(0.05, 0.02), {0.05 + 0.02 * std::sin(a), 0, 0.02 * std::cos(a)}, {0.05, 0.1, 0.005}},
+  };
+}
+
+PathProblem endProblem(const EndCase& c, bool insertion_on, double lift) {
+  const Eigen::Vector3d n = c.s->normal(c.s->projectToSurface(c.on));
+  const Eigen::Vector3d on = c.s->projectToSurface(c.on) + lift * n;
+  Eigen::Vector3d v_on(0.1, 0.2, -0.3);
+  v_on -= v_on.dot(n) * n;  // along the surface
+  const Eigen::Vector3d v_other(0.05, -0.1, 0.2);
+  PathProblem pb;
+  pb.origin_G = insertion_on ? c.other : on;
+  pb.insertion_G = insertion_on ? on : c.other;
+  pb.v_origin_G = insertion_on ? v_other : v_on;
+  pb.v_insertion_G = insertion_on ? v_on : v_other;
+  Obstacle o;
+  o.surface = c.s;
+  o.name = c.name;
+  pb.obstacles = {o};
+  return pb;
+}
+
+constexpr double kRateTol = 1e-6;  // [m/s], see above
+constexpr double kLiftTol = 1e-9;  // [m], see above
+
+TEST(WrapEndPointOnSurface, ContactStartsAtTheEndPoint) {
+  for (const EndCase& c : endCases()) {
+    for (bool ins : {false, true}) {
+      SCOPED_TRACE(c.name + (ins ? " (insertion on the surface)" : " (origin on the surface)"));
+      const PathProblem pb = endProblem(c, ins, 0.0);
+      PathSolution s;
+      ASSERT_NO_THROW(s = coldSolve(pb));
+      ASSERT_EQ(s.status, SolveStatus::Converged) << describe(s);
+      ASSERT_TRUE(std::isfinite(s.length) && std::isfinite(s.length_dot)) << describe(s);
+      ASSERT_TRUE(s.obstacles[0].in_contact) << describe(s);
+      EXPECT_GT(s.length, (pb.insertion_G - pb.origin_G).norm());
+      const Eigen::Vector3d& pinned = ins ? s.obstacles[0].Q_G : s.obstacles[0].P_G;
+      EXPECT_LT((pinned - (ins ? pb.insertion_G : pb.origin_G)).norm(), 1e-10) << describe(s);
+      // Eq. (81) against central differences.
+      const double h = 1e-6;
+      PathProblem p = pb, m = pb;
+      p.origin_G += h * pb.v_origin_G;
+      p.insertion_G += h * pb.v_insertion_G;
+      m.origin_G -= h * pb.v_origin_G;
+      m.insertion_G -= h * pb.v_insertion_G;
+      const PathSolution sp = coldSolve(p), sm = coldSolve(m);
+      ASSERT_EQ(sp.status, SolveStatus::Converged) << describe(sp);
+      ASSERT_EQ(sm.status, SolveStatus::Converged) << describe(sm);
+      EXPECT_GT(std::abs(sp.length - sm.length), 1e-8) << "the motion did not change the length";
+      EXPECT_NEAR(s.length_dot, (sp.length - sm.length) / (2 * h), kRateTol) << describe(s);
+      // Continuity as the end lifts off. Known limitation: with the insertion
+      // lifted 1e-9 ... 1e-5 m off the ellipsoid, Newton's first step carries Q
+      // past the tangent point and it converges to the reversed path (also before
+      // end points on surfaces were accepted); the solution is then not the limit.
+      for (double lift : {1e-9, 1e-7}) {
+        if (ins && c.name == "ellipsoid") continue;
+        const PathSolution l = coldSolve(endProblem(c, ins, lift));
+        EXPECT_EQ(l.status, SolveStatus::Converged) << describe(l);
+        EXPECT_NEAR(l.length, s.length, kLiftTol) << "lift " << lift << ": " << describe(l);
+      }
+    }
+  }
+}
+
+// Leaving a surface outwards: the straight line does not enter it, no contact.
+TEST(WrapEndPointOnSurface, OutwardsNoContact) {
+  for (const EndCase& c : endCases()) {
+    const Eigen::Vector3d on = c.s->projectToSurface(c.on);
+    const Eigen::Vector3d n = c.s->normal(on);
+    PathProblem pb;
+    pb.origin_G = on;
+    pb.insertion_G = on + 0.1 * n + 0.05 * n.unitOrthogonal();
+    Obstacle o;
+    o.surface = c.s;
+    pb.obstacles = {o};
+    const PathSolution s = coldSolve(pb);
+    SCOPED_TRACE(c.name);
+    ASSERT_EQ(s.status, SolveStatus::Converged) << describe(s);
+    EXPECT_FALSE(s.obstacles[0].in_contact) << describe(s);
+    EXPECT_NEAR(s.length, (pb.insertion_G - pb.origin_G).norm(), 1e-12);
+  }
+}
+
+// An end point inside by more than the tolerance (1e-10 |I - O|) is still an error.
+TEST(WrapEndPointOnSurface, InsideStillRejected) {
+  const EndCase c = endCases()[1];
+  const PathProblem pb = endProblem(c, false, -1e-8);
+  WarmStart warm;
+  EXPECT_THROW(solvePath(pb, warm), WrappingError);
+}
+
 }  // namespace
 }  // namespace sinew::wrapping

@@ -29,6 +29,32 @@ void Workspace::reserve(int n) {
   J_trial.resize(4 * n, ngv::kLowerBand, ngv::kUpperBand);
 }
 
+namespace {
+// A pinned end (an end point E on the surface of the first / last active contact,
+// path_solve_steps.cpp "End points on a surface"): the segment E -> P (or Q -> E)
+// has zero length at the solution, so its direction, and the conditions
+// e . N = e . B = 0 at that end (Scholz2015 Eq. 14), are undefined there. They are
+// replaced by the boundary point's tangential offset from E, scaled to be
+// dimensionless like the direction cosines:
+//   eps = [(X - E) . t, (X - E) . B] / scale,  X = P (or Q),
+//   d eps / d xi = [t^T dX + (X - E)^T dt, B^T dX + (X - E)^T dB] / scale,
+// with dX, dN, dB of Scholz2015 Eqs. (40)-(41), (51)-(52) and dt = dN x B + N x dB
+// (t = N x B). Only the contact's own block changes (no coupling: E is fixed).
+void pinEnd(const Trihedron& X, const ngv::BoundaryDerivatives& dX, const Eigen::Vector3d& E, double scale,
+            int row, int col, Eigen::VectorXd& eps, ngv::BandMatrix* J) {
+  const Eigen::Vector3d r = X.x - E;
+  const Eigen::Vector3d t = X.N.cross(X.B);
+  eps[row] = r.dot(t) / scale;
+  eps[row + 1] = r.dot(X.B) / scale;
+  if (!J) return;
+  for (int j = 0; j < 4; ++j) {
+    const Eigen::Vector3d dt = dX.N.col(j).cross(X.B) + X.N.cross(dX.B.col(j));
+    J->at(row, col + j) = (t.dot(dX.x.col(j)) + r.dot(dt)) / scale;
+    J->at(row + 1, col + j) = (X.B.dot(dX.x.col(j)) + r.dot(dX.B.col(j))) / scale;
+  }
+}
+}  // namespace
+
 bool evaluate(const PathProblem& pb, Workspace& ws, bool trial, bool with_jacobian) {
   const int m = ws.m();
   auto& params = trial ? ws.trial : ws.params;
@@ -40,6 +66,13 @@ bool evaluate(const PathProblem& pb, Workspace& ws, bool trial, bool with_jacobi
                       geos[std::size_t(k)]);
   J.resize(4 * m, ngv::kLowerBand, ngv::kUpperBand);  // no allocation: capacity reserved
   ngv::evalPathError(pb.origin_G, pb.insertion_G, geos, m, eps, with_jacobian ? &J : nullptr);
+  if (m > 0 && ws.pinnedStart())
+    pinEnd(geos[0].P, geos[0].dP, pb.origin_G, ws.pin_scale, 0, 0, eps, with_jacobian ? &J : nullptr);
+  if (m > 0 && ws.pinnedEnd()) {
+    const int r0 = 4 * (m - 1);
+    pinEnd(geos[std::size_t(m - 1)].Q, geos[std::size_t(m - 1)].dQ, pb.insertion_G, ws.pin_scale, r0 + 2, r0, eps,
+           with_jacobian ? &J : nullptr);
+  }
   return eps.head(4 * m).allFinite();
 }
 

@@ -79,14 +79,21 @@ struct SolveState {
 enum class RoundVerdict { Rerun, Stop, CheckContacts };
 
 // ---- Phase 1: workspace ----------------------------------------------------
-Workspace& prepareWorkspace(WarmStart& warm, std::size_t n) {
+// pins: the end points on a surface (validate), pinned to their contacts.
+Workspace& prepareWorkspace(const PathProblem& pb, WarmStart& warm, const EndPins& pins) {
+  const std::size_t n = pb.obstacles.size();
   if (!warm.workspace) warm.workspace.reset(new Workspace());
   Workspace& ws = *warm.workspace;
   ws.reserve(int(n));
   ws.events.assign(n, ContactEvent::None);
   ws.cold_rules.assign(n, ColdStartRule::None);
+  ws.pin_origin = pins.origin;
+  ws.pin_insertion = pins.insertion;
+  ws.pin_scale = (pb.insertion_G - pb.origin_G).norm() + 1e-9;
   return ws;
 }
+
+EndPins pinsOf(const Workspace& ws) { return EndPins{ws.pin_origin, ws.pin_insertion}; }
 
 // ---- Phase 2: initial guess ------------------------------------------------
 // Returns whether warm held a previous path of this problem (kept in ws as the
@@ -102,7 +109,7 @@ bool initialGuess(const PathProblem& pb, WarmStart& warm, Workspace& ws, const T
     ws.saved_in_contact = warm.in_contact;
     reprojectWarmStart(pb, warm, 1e3 * tol.len);
   } else {
-    note = coldStart(pb, warm, tol.len, true, ws.cold_rules);
+    note = coldStart(pb, warm, tol.len, true, ws.cold_rules, pinsOf(ws));
   }
   return had_previous;
 }
@@ -132,7 +139,7 @@ RoundVerdict judgeNewtonRound(SolveState& st, const detail::NewtonOutcome& nout,
     for (const auto& o : pb.obstacles) any_hint = any_hint || o.hint_G.has_value();
     if (used_hints && any_hint) {
       appendMessage(st.msg, "no convergence from the hinted start: restarted without hints");
-      appendMessage(st.msg, coldStart(pb, st.warm, st.tol.len, false, st.ws.cold_rules));
+      appendMessage(st.msg, coldStart(pb, st.warm, st.tol.len, false, st.ws.cold_rules, pinsOf(st.ws)));
       st.restarts = 2;
       return RoundVerdict::Rerun;
     }
@@ -145,7 +152,7 @@ RoundVerdict judgeNewtonRound(SolveState& st, const detail::NewtonOutcome& nout,
     // start again from the straight line and the hints instead.
     appendMessage(st.msg, "warm start did not converge in " + std::to_string(cap) +
                               " iterations: restarted from the straight line with hints");
-    appendMessage(st.msg, coldStart(pb, st.warm, st.tol.len, true, st.ws.cold_rules));
+    appendMessage(st.msg, coldStart(pb, st.warm, st.tol.len, true, st.ws.cold_rules, pinsOf(st.ws)));
     st.restarts = 1;
     st.cold = st.recovering = true;
     return RoundVerdict::Rerun;
@@ -277,7 +284,10 @@ int firstReversedContact(const PathProblem& pb, const Workspace& ws) {
     Eigen::Vector3d A, B;
     A = k == 0 ? pb.origin_G : ws.geos[k - 1].Q.x;
     B = k + 1 < ws.active.size() ? ws.geos[k + 1].P.x : pb.insertion_G;
-    if ((ws.geos[k].P.x - A).dot(ws.geos[k].P.t) < 0 || (B - ws.geos[k].Q.x).dot(ws.geos[k].Q.t) < 0)
+    // A pinned end's segment has zero length: nothing to traverse there.
+    const bool check_P = !(k == 0 && ws.pinnedStart()), check_Q = !(k + 1 == ws.active.size() && ws.pinnedEnd());
+    if ((check_P && (ws.geos[k].P.x - A).dot(ws.geos[k].P.t) < 0) ||
+        (check_Q && (B - ws.geos[k].Q.x).dot(ws.geos[k].Q.t) < 0))
       bad = int(k);
   }
   return bad;
@@ -318,12 +328,12 @@ bool repairContact(SolveState& st, int bad, const std::string& why) {
     changed = true;
   } else if (st.restarts == 0 && !st.cold) {
     appendMessage(st.msg, why + " at " + who + ": restarted from the straight line with hints");
-    appendMessage(st.msg, coldStart(pb, warm, st.tol.len, true, ws.cold_rules));
+    appendMessage(st.msg, coldStart(pb, warm, st.tol.len, true, ws.cold_rules, pinsOf(ws)));
     st.restarts = 1;
     st.cold = changed = true;
   } else if (st.restarts <= 1) {
     appendMessage(st.msg, why + " at " + who + ": restarted from the straight line without hints");
-    appendMessage(st.msg, coldStart(pb, warm, st.tol.len, false, ws.cold_rules));
+    appendMessage(st.msg, coldStart(pb, warm, st.tol.len, false, ws.cold_rules, pinsOf(ws)));
     st.restarts = 2;
     st.cold = changed = true;
   } else {
@@ -410,9 +420,10 @@ void writeFiniteOutputs(const PathProblem& pb, WarmStart& warm, Workspace& ws, P
   warm.valid = true;
 }
 
-PathSolution solvePathUnguarded(const PathProblem& pb, WarmStart& warm, const SolverOptions& opt) {
+PathSolution solvePathUnguarded(const PathProblem& pb, WarmStart& warm, const SolverOptions& opt,
+                                const EndPins& pins) {
   const std::size_t n = pb.obstacles.size();
-  Workspace& ws = prepareWorkspace(warm, n);                     // phase 1
+  Workspace& ws = prepareWorkspace(pb, warm, pins);              // phase 1
   const Tolerances tol = contactTolerances(pb);
   PathSolution sol;
   const bool had_previous = initialGuess(pb, warm, ws, tol, sol.message);  // phase 2
@@ -472,18 +483,23 @@ std::string invalidConvergedPath(const PathProblem& pb, const PathSolution& sol,
 
 }  // namespace
 
-PathSolution solvePath(const PathProblem& pb, WarmStart& warm, const SolverOptions& opt) {
-  validate(pb);  // bad problems (e.g. an end point inside an obstacle) throw WrappingError
+PathSolution solvePath(const PathProblem& given, WarmStart& warm, const SolverOptions& opt) {
+  // Bad problems (e.g. an end point inside an obstacle) throw WrappingError; an end
+  // point on a surface is put exactly onto it (path_solve_steps.cpp, "End points on a surface").
+  const EndPins pins = validate(given);
+  PathProblem snapped;
+  if (pins.any()) snapped = snapEndsToSurfaces(given, pins);
+  const PathProblem& pb = pins.any() ? snapped : given;
   try {
     const bool was_warm = warm.valid;
-    PathSolution sol = solvePathUnguarded(pb, warm, opt);
+    PathSolution sol = solvePathUnguarded(pb, warm, opt, pins);
     if (sol.status != SolveStatus::Converged) return sol;
     std::string why = invalidConvergedPath(pb, sol, opt.check_crossing);
     if (why.empty()) return sol;
     if (was_warm) {  // recover: solve again from the straight line and the hints
       warm.valid = false;
       const int iterations = sol.iterations;
-      sol = solvePathUnguarded(pb, warm, opt);
+      sol = solvePathUnguarded(pb, warm, opt, pins);
       sol.iterations += iterations;
       const std::string again = sol.status == SolveStatus::Converged ? invalidConvergedPath(pb, sol, opt.check_crossing) : "";
       const std::string note = "warm start rejected (" + why + "); solved again from a cold start";

@@ -29,20 +29,56 @@ std::string obstacleLabel(const PathProblem& pb, std::size_t i) {
   return s;
 }
 
-void validate(const PathProblem& pb) {
+// ---- End points on a surface -------------------------------------------------
+// An end point within kOnSurface |I - O| of an obstacle's surface (either side)
+// is on it, not inside. solvePath moves it exactly onto the surface (by at most
+// that tolerance, 2e-11 m on a 0.2 m path: the length changes by at most as much,
+// the solver's own accuracy) and, when that obstacle is the first (last) contact,
+// the contact starts (ends) at the end point: P = O (Q = I). The straight segment
+// O -> P then has zero length and no direction, so the conditions of Scholz2015
+// Eq. (14) at that end are replaced by P = O (newton.cpp, pinEnd), and the rate
+// of Eq. (81) takes the geodesic's tangent there as the segment direction (its
+// limit as O lifts off the surface). Going outwards from an end on a surface, the
+// straight line does not enter the obstacle and the path has no contact there.
+// Not covered: sensitivities (sensitivity.hpp) of a path with a pinned end.
+constexpr double kOnSurface = 1e-10;
+
+double onSurfaceTolerance(const PathProblem& pb) {
+  return kOnSurface * ((pb.insertion_G - pb.origin_G).norm() + 1e-9);
+}
+
+EndPins validate(const PathProblem& pb) {
   if (!pb.origin_G.allFinite() || !pb.insertion_G.allFinite())
     throw WrappingError("solvePath: origin and insertion must be finite");
+  const double tol = onSurfaceTolerance(pb);
+  EndPins pins;
   for (std::size_t i = 0; i < pb.obstacles.size(); ++i) {
     const Obstacle& o = pb.obstacles[i];
     if (!o.surface) throw WrappingError("solvePath: " + obstacleLabel(pb, i) + " has no surface");
     if (!o.X_GS.matrix().allFinite())
       throw WrappingError("solvePath: " + obstacleLabel(pb, i) + " has a non-finite pose");
     const Eigen::Isometry3d X_SG = o.X_GS.inverse();
-    if (o.surface->signedDistance(X_SG * pb.origin_G) <= 0)
-      throw WrappingError("solvePath: the origin lies inside " + obstacleLabel(pb, i));
-    if (o.surface->signedDistance(X_SG * pb.insertion_G) <= 0)
-      throw WrappingError("solvePath: the insertion lies inside " + obstacleLabel(pb, i));
+    const double d_O = o.surface->signedDistance(X_SG * pb.origin_G);
+    const double d_I = o.surface->signedDistance(X_SG * pb.insertion_G);
+    if (!(d_O >= -tol)) throw WrappingError("solvePath: the origin lies inside " + obstacleLabel(pb, i));
+    if (!(d_I >= -tol)) throw WrappingError("solvePath: the insertion lies inside " + obstacleLabel(pb, i));
+    if (d_O <= tol && pins.origin < 0) pins.origin = int(i);
+    if (d_I <= tol && pins.insertion < 0) pins.insertion = int(i);
   }
+  return pins;
+}
+
+PathProblem snapEndsToSurfaces(const PathProblem& pb, const EndPins& pins) {
+  PathProblem out = pb;
+  auto snap = [&](int i, Eigen::Vector3d& p_G) {
+    if (i < 0) return;
+    const Obstacle& o = pb.obstacles[std::size_t(i)];
+    const Eigen::Vector3d x = o.X_GS * o.surface->projectToSurface(o.X_GS.inverse() * p_G);
+    if (x.allFinite()) p_G = x;
+  };
+  snap(pins.origin, out.origin_G);
+  snap(pins.insertion, out.insertion_G);
+  return out;
 }
 
 void loadActive(const WarmStart& warm, Workspace& ws) {
@@ -165,6 +201,62 @@ bool noPreferredSide(const Obstacle& o, const Eigen::Vector3d& O_G, const Eigen:
   return true;
 }
 
+// First geodesic of a contact that starts at the end point A (from_A) and/or ends
+// at the end point B (to_B) lying on, or near (at height h >= 0 above), the surface
+// of o ("End points on a surface"). Starting from A: at the surface point A0
+// nearest A, in the direction of B - A made tangent, long enough to turn the path
+// by the angle phi at which the segment A -> B dips below the tangent plane
+// (phi / |kn|, at most half of |B - A|); for h > 0 first moved along the surface by
+// sqrt(2 h / |kn|), where a sphere of radius 1/|kn| has the tangent point from A.
+// Ending at B: the same from B shot backwards. Both: from A, the chord length.
+// An end point E near the surface of o: 0 <= signed distance <= kNearEnd |I - O|.
+// Its contact then starts from endGeodesic: from the deepest point of the line,
+// Newton had converged to wrong stationary paths (the path reversing at the
+// contact) for a sphere with E at 1e-9 ... 1e-5 m over it.
+constexpr double kNearEnd = 1e-3;
+bool nearEnd(const PathProblem& pb, const Obstacle& o, const Eigen::Vector3d& E_G) {
+  const double h = o.surface->signedDistance(o.X_GS.inverse() * E_G);
+  return h >= 0 && h <= kNearEnd * (pb.insertion_G - pb.origin_G).norm();
+}
+
+GeodesicParams endGeodesic(const Obstacle& o, const Eigen::Vector3d& A_G, const Eigen::Vector3d& B_G,
+                           bool from_A, bool to_B) {
+  const Surface& S = *o.surface;
+  const Eigen::Isometry3d X_SG = o.X_GS.inverse();
+  const Eigen::Vector3d A = X_SG * A_G, B = X_SG * B_G, D = B - A;
+  const Eigen::Vector3d E = from_A ? A : B;  // the end point on (or near) the surface
+  GeodesicParams g;
+  g.p_S = S.projectToSurface(E);
+  const Eigen::Vector3d N = S.normal(g.p_S);
+  Eigen::Vector3d d = D - D.dot(N) * N;
+  if (d.norm() < 1e-12 * (1.0 + D.norm())) d = N.unitOrthogonal();  // along the normal: any tangent
+  g.t_S = d.normalized();
+  if (from_A && to_B) {
+    g.length = D.norm();
+    return g;
+  }
+  const double dip = std::atan2(from_A ? -D.dot(N) : D.dot(N), d.norm());  // > 0 when the segment enters
+  double kn = 0, tau = 0;
+  S.curvatures(g.p_S, g.t_S, kn, tau);
+  double l0 = 0.5 * D.norm();
+  if (std::abs(kn) > 1e-12 && dip > 0) l0 = std::min(dip / std::abs(kn), l0);
+  const double h = std::max(0.0, S.signedDistance(E));
+  const double s0 = std::abs(kn) > 1e-12 ? std::min(std::sqrt(2 * h / std::abs(kn)), 0.5 * l0) : 0.0;
+  // From A: shoot s0 forwards to the start; to B: shoot l0 + s0 backwards.
+  GeodesicParams shot = g;
+  shot.length = from_A ? s0 : -(l0 + s0);
+  if (shot.length != 0) {
+    GeodesicEnds ends;
+    S.shoot(shot, ends, nullptr);
+    if (ends.Q.x.allFinite() && ends.Q.t.allFinite()) {
+      g.p_S = ends.Q.x;
+      g.t_S = ends.Q.t;
+    }
+  }
+  g.length = l0;
+  return g;
+}
+
 }  // namespace
 
 // Cold start from the straight line O -> I: every obstacle the line penetrates is
@@ -176,7 +268,7 @@ bool noPreferredSide(const Obstacle& o, const Eigen::Vector3d& O_G, const Eigen:
 // no-preferred-side rule decided (empty otherwise); rules[i] says which rule
 // placed obstacle i's contact (ColdStartRule::None: no contact).
 std::string coldStart(const PathProblem& pb, WarmStart& warm, double tol, bool use_hints,
-                      std::vector<ColdStartRule>& rules) {
+                      std::vector<ColdStartRule>& rules, const EndPins& pins) {
   const std::size_t n = pb.obstacles.size();
   warm.geodesics.assign(n, GeodesicParams{});
   warm.in_contact.assign(n, false);
@@ -223,16 +315,23 @@ std::string coldStart(const PathProblem& pb, WarmStart& warm, double tol, bool u
     }
   }
   Eigen::Vector3d A = pb.origin_G;
+  bool first = true;
   for (std::size_t i = 0; i < n; ++i) {
     if (!warm.in_contact[i]) continue;
     Eigen::Vector3d B = pb.insertion_G;
+    bool last = true;
     for (std::size_t j = i + 1; j < n; ++j)
       if (warm.in_contact[j]) {
         B = anchor[j];
+        last = false;
         break;
       }
-    warm.geodesics[i] = detail::makeContactGeodesic(pb.obstacles[i], A, B, anchor[i]);
+    const bool from_O = first && (int(i) == pins.origin || nearEnd(pb, pb.obstacles[i], pb.origin_G));
+    const bool to_I = last && (int(i) == pins.insertion || nearEnd(pb, pb.obstacles[i], pb.insertion_G));
+    warm.geodesics[i] = from_O || to_I ? endGeodesic(pb.obstacles[i], A, B, from_O, to_I)
+                                       : detail::makeContactGeodesic(pb.obstacles[i], A, B, anchor[i]);
     A = anchor[i];
+    first = false;
   }
   warm.valid = true;
   return note;
@@ -241,6 +340,7 @@ std::string coldStart(const PathProblem& pb, WarmStart& warm, double tol, bool u
 
 // Fill the geometric outputs from ws (evaluated for the active set of warm).
 void writeOutputs(const PathProblem& pb, const Workspace& ws, PathSolution& sol) {
+  const bool pin_start = ws.pinnedStart(), pin_end = ws.pinnedEnd();
   const std::size_t n = pb.obstacles.size();
   sol.obstacles.assign(n, ObstacleSolution{});
   const std::size_t npts = 2 * ws.active.size() + 2;
@@ -292,7 +392,15 @@ void writeOutputs(const PathProblem& pb, const Workspace& ws, PathSolution& sol)
     const double l = d.norm();
     sol.segment_lengths.push_back(l);
     L += l;
-    if (l > 0) Ldot += d.dot(vel[s + 1] - vel[s]) / l;
+    // A pinned end's zero-length segment: the direction is the geodesic's tangent
+    // there ("End points on a surface").
+    if (s == 0 && pin_start) {
+      Ldot += ws.geos.front().P.t.dot(vel[s + 1] - vel[s]);
+    } else if (s + 2 == sol.points_G.size() && pin_end) {
+      Ldot += ws.geos[ws.active.size() - 1].Q.t.dot(vel[s + 1] - vel[s]);
+    } else if (l > 0) {
+      Ldot += d.dot(vel[s + 1] - vel[s]) / l;
+    }
   }
   sol.length = L;
   sol.length_dot = Ldot;

@@ -19,9 +19,20 @@ inline Eigen::Vector3d forcedAnchor(const Obstacle& o, const Eigen::Vector3d& c)
 
 /// "obstacle i" plus its name, for messages.
 std::string obstacleLabel(const PathProblem& pb, std::size_t i);
+/// The obstacles whose surfaces hold the origin / the insertion (-1: none), see
+/// "End points on a surface" in path_solve_steps.cpp.
+struct EndPins {
+  int origin = -1, insertion = -1;
+  bool any() const { return origin >= 0 || insertion >= 0; }
+};
 /// Throws WrappingError for an invalid problem (non-finite ends, missing surface,
-/// non-finite pose, an end point inside an obstacle).
-void validate(const PathProblem& pb);
+/// non-finite pose, an end point inside an obstacle); returns the end points that
+/// lie on a surface (within onSurfaceTolerance).
+EndPins validate(const PathProblem& pb);
+/// kOnSurface |I - O| [m]: an end point this close to a surface is on it.
+double onSurfaceTolerance(const PathProblem& pb);
+/// pb with each pinned end point moved exactly onto its surface.
+PathProblem snapEndsToSurfaces(const PathProblem& pb, const EndPins& pins);
 /// Active obstacles of `warm` into the workspace, and back.
 void loadActive(const WarmStart& warm, Workspace& ws);
 void storeActive(WarmStart& warm, const Workspace& ws);
@@ -31,7 +42,7 @@ void reprojectWarmStart(const PathProblem& pb, WarmStart& warm, double tol);
 /// start with no preferred side is decided by a fixed rule, named in the returned
 /// note). `rules` receives, per obstacle, the rule that placed its contact.
 std::string coldStart(const PathProblem& pb, WarmStart& warm, double tol, bool use_hints,
-                      std::vector<ColdStartRule>& rules);
+                      std::vector<ColdStartRule>& rules, const EndPins& pins);
 /// Geometric outputs (points, length Eq. 74, rate Eq. 81) from the workspace.
 void writeOutputs(const PathProblem& pb, const Workspace& ws, PathSolution& sol);
 /// False (and `bad` = the contact) if a contact's Jacobi field has a conjugate point.

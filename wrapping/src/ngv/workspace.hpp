@@ -23,6 +23,13 @@ struct Workspace {
   std::vector<ContactEvent> events;
   // Per obstacle: the rule that placed its contact at the last cold start.
   std::vector<ColdStartRule> cold_rules;
+  // An end point on a surface (path_solve_steps.cpp, "End points on a surface"):
+  // the obstacle whose surface holds the origin / the insertion, or -1. Its
+  // contact, when it is the first / last active one, starts / ends at that point.
+  int pin_origin = -1, pin_insertion = -1;
+  double pin_scale = 1;  // [m] |I - O|: the pinned residuals are (P - O).t / pin_scale etc.
+  bool pinnedStart() const { return pin_origin >= 0 && !active.empty() && active.front() == pin_origin; }
+  bool pinnedEnd() const { return pin_insertion >= 0 && !active.empty() && active.back() == pin_insertion; }
 
   /// Size every buffer for n obstacles; allocates only when n grows.
   void reserve(int n);
@@ -37,7 +44,8 @@ struct NewtonOutcome {
   bool stalled = false;    // singular Jacobian or no decrease along the Newton direction
 };
 
-/// Shoot all active geodesics of ws.params (or ws.trial) and evaluate eps (and J).
+/// Shoot all active geodesics of ws.params (or ws.trial) and evaluate eps (and J),
+/// with the pinned-end conditions of ws.pin_origin / ws.pin_insertion.
 bool evaluate(const PathProblem& pb, Workspace& ws, bool trial, bool with_jacobian);
 
 /// Damped Newton on the current contact set (Scholz2015 Eq. 63 + Sec. 4.3 update).
