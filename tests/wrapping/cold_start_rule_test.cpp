@@ -214,9 +214,11 @@ TEST(WrapColdStartRule, NoContactNoRule) {
 // pinned point, the rate of Eq. (81) against central differences of the length
 // (both ends moving; the one on the surface along it, h = 1e-6 s, error O(h^2)
 // ~ 1e-10 plus the solver's 1e-10: kRateTol = 1e-6 m/s on rates ~ 0.3 m/s), and
-// continuity as the end lifts off the surface by 1e-9 and 1e-7 m (the shortest
-// length is 1-Lipschitz in the end point, and here its normal derivative is 0:
-// the path leaves the end tangentially; kLiftTol = 1e-9 m covers O(lift^1.5 / sqrt(R))).
+// continuity as the end lifts off the surface by 1e-9, 1e-7, 1e-5 m: the path
+// leaves the end tangentially, so the length grows only as O(lift^1.5 / sqrt(r)),
+// r the surface's radius of curvature (>= b^2/a = 0.013 m on this ellipsoid);
+// liftTol = 20 lift^1.5 + 1e-10 m bounds that (6.3e-7 m at 1e-5 m; measured:
+// 2.1e-7 m on the sphere, 2.4e-7 m on the ellipsoid).
 struct EndCase {
   std::string name;
   std::shared_ptr<const Surface> s;
@@ -253,7 +255,7 @@ PathProblem endProblem(const EndCase& c, bool insertion_on, double lift) {
 }
 
 constexpr double kRateTol = 1e-6;  // [m/s], see above
-constexpr double kLiftTol = 1e-9;  // [m], see above
+double liftTol(double lift) { return 20 * std::pow(lift, 1.5) + 1e-10; }  // [m], see above
 
 TEST(WrapEndPointOnSurface, ContactStartsAtTheEndPoint) {
   for (const EndCase& c : endCases()) {
@@ -280,15 +282,21 @@ TEST(WrapEndPointOnSurface, ContactStartsAtTheEndPoint) {
       ASSERT_EQ(sm.status, SolveStatus::Converged) << describe(sm);
       EXPECT_GT(std::abs(sp.length - sm.length), 1e-8) << "the motion did not change the length";
       EXPECT_NEAR(s.length_dot, (sp.length - sm.length) / (2 * h), kRateTol) << describe(s);
-      // Continuity as the end lifts off. Known limitation: with the insertion
-      // lifted 1e-9 ... 1e-5 m off the ellipsoid, Newton's first step carries Q
-      // past the tangent point and it converges to the reversed path (also before
-      // end points on surfaces were accepted); the solution is then not the limit.
-      for (double lift : {1e-9, 1e-7}) {
-        if (ins && c.name == "ellipsoid") continue;
+      // Continuity as the end lifts off (near, not on, the surface: settleNearEnds).
+      // At 1e-9 m the tangent segment to the end is ~5e-6 m long, so a position
+      // error of 1e-15 m in a numeric geodesic is a direction error of 2e-10:
+      // Newton may stop just above the 1e-10 tolerance (ellipsoid: 1.2e-10, status
+      // Failed with the best path); the length is still the limit.
+      for (double lift : {1e-9, 1e-7, 1e-5}) {
         const PathSolution l = coldSolve(endProblem(c, ins, lift));
-        EXPECT_EQ(l.status, SolveStatus::Converged) << describe(l);
-        EXPECT_NEAR(l.length, s.length, kLiftTol) << "lift " << lift << ": " << describe(l);
+        if (lift > 1e-9) {
+          EXPECT_EQ(l.status, SolveStatus::Converged) << describe(l);
+        } else {
+          EXPECT_LT(l.path_error, 1e-9) << describe(l);
+        }
+        EXPECT_GE(l.length, s.length - 1e-10) << "lift " << lift << ": " << describe(l);
+        EXPECT_NEAR(l.length, s.length, liftTol(lift)) << "lift " << lift << ": " << describe(l);
+        EXPECT_EQ(l.message.find("reverses"), std::string::npos) << "lift " << lift << ": " << describe(l);
       }
     }
   }

@@ -427,6 +427,7 @@ PathSolution solvePathUnguarded(const PathProblem& pb, WarmStart& warm, const So
   const Tolerances tol = contactTolerances(pb);
   PathSolution sol;
   const bool had_previous = initialGuess(pb, warm, ws, tol, sol.message);  // phase 2
+  if (!had_previous) sol.iterations += settleNearEnds(pb, warm, ws, opt);
   SolveState st{pb, opt, warm, ws, sol.message, tol, !had_previous, 0, 0, std::vector<char>(n, 0), false};
   const detail::NewtonOutcome nout = solveContactRounds(st, sol.iterations);  // phase 3
   sol.status = statusOf(nout);                                   // phase 4

@@ -338,6 +338,66 @@ std::string coldStart(const PathProblem& pb, WarmStart& warm, double tol, bool u
 }
 
 
+// A cold start's first (last) contact with the origin (insertion) near, not on,
+// its surface (nearEnd): the tangent segment to the end is short (sqrt(2 h / |kn|)
+// at height h), and Newton's first steps could carry the contact's end past the
+// tangent point onto the reversed path (the segment antiparallel to the geodesic,
+// also eps = 0). So first solve with that end pinned to its foot on the surface
+// (pinEnd, newton.cpp), then move the contact's end back along the geodesic by
+// sqrt(2 h / |kn|), to where a sphere of radius 1/|kn| has the tangent point, and
+// let the free solve finish from there. Returns the Newton iterations used.
+int settleNearEnds(const PathProblem& pb, WarmStart& warm, Workspace& ws, const SolverOptions& opt) {
+  int first = -1, last = -1;
+  for (std::size_t i = 0; i < warm.in_contact.size(); ++i)
+    if (warm.in_contact[i]) {
+      if (first < 0) first = int(i);
+      last = int(i);
+    }
+  if (first < 0) return 0;
+  const Obstacle& of = pb.obstacles[std::size_t(first)];
+  const Obstacle& ol = pb.obstacles[std::size_t(last)];
+  const bool near_O = first != ws.pin_origin && nearEnd(pb, of, pb.origin_G);
+  const bool near_I = last != ws.pin_insertion && nearEnd(pb, ol, pb.insertion_G);
+  if (!near_O && !near_I) return 0;
+  const int keep_O = ws.pin_origin, keep_I = ws.pin_insertion;
+  if (near_O) ws.pin_origin = first;
+  if (near_I) ws.pin_insertion = last;
+  loadActive(warm, ws);
+  const NewtonOutcome out = runNewton(pb, ws, opt.max_iterations, opt);
+  storeActive(warm, ws);
+  ws.pin_origin = keep_O;
+  ws.pin_insertion = keep_I;
+  if (!out.converged) return out.iterations;
+  auto backOff = [](double h, double kn) {
+    return std::abs(kn) > 1e-12 && h > 0 ? std::sqrt(2 * h / std::abs(kn)) : 0.0;
+  };
+  if (near_O) {
+    GeodesicParams& g = warm.geodesics[std::size_t(first)];
+    double kn = 0, tau = 0;
+    of.surface->curvatures(g.p_S, g.t_S, kn, tau);
+    const double s0 = backOff(of.surface->signedDistance(of.X_GS.inverse() * pb.origin_G), kn);
+    if (s0 > 0 && s0 < 0.5 * g.length) {
+      GeodesicParams shot = g;
+      shot.length = s0;
+      GeodesicEnds e;
+      of.surface->shoot(shot, e, nullptr);
+      if (e.Q.x.allFinite() && e.Q.t.allFinite()) {
+        g.p_S = e.Q.x;
+        g.t_S = e.Q.t;
+        g.length -= s0;
+      }
+    }
+  }
+  if (near_I) {
+    GeodesicParams& g = warm.geodesics[std::size_t(last)];
+    GeodesicEnds e;
+    ol.surface->shoot(g, e, nullptr);
+    const double s0 = backOff(ol.surface->signedDistance(ol.X_GS.inverse() * pb.insertion_G), e.kn_Q);
+    if (s0 > 0 && s0 < 0.5 * g.length) g.length -= s0;
+  }
+  return out.iterations;
+}
+
 // Fill the geometric outputs from ws (evaluated for the active set of warm).
 void writeOutputs(const PathProblem& pb, const Workspace& ws, PathSolution& sol) {
   const bool pin_start = ws.pinnedStart(), pin_end = ws.pinnedEnd();

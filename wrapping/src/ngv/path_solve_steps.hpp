@@ -43,6 +43,9 @@ void reprojectWarmStart(const PathProblem& pb, WarmStart& warm, double tol);
 /// note). `rules` receives, per obstacle, the rule that placed its contact.
 std::string coldStart(const PathProblem& pb, WarmStart& warm, double tol, bool use_hints,
                       std::vector<ColdStartRule>& rules, const EndPins& pins);
+/// After a cold start: a contact whose end point is near (not on) its surface is
+/// first solved pinned to it, then moved to the tangent point. Returns iterations.
+int settleNearEnds(const PathProblem& pb, WarmStart& warm, Workspace& ws, const SolverOptions& opt);
 /// Geometric outputs (points, length Eq. 74, rate Eq. 81) from the workspace.
 void writeOutputs(const PathProblem& pb, const Workspace& ws, PathSolution& sol);
 /// False (and `bad` = the contact) if a contact's Jacobi field has a conjugate point.
