@@ -23,7 +23,7 @@ target_link_libraries(sinew_batch_records PUBLIC sinew_models)
 add_library(sinew_fuzz_scene STATIC
   ${PROJECT_SOURCE_DIR}/forward/src/wrap_scene.cpp ${PROJECT_SOURCE_DIR}/forward/src/wrap_shapes_numeric.cpp)
 target_include_directories(sinew_fuzz_scene PUBLIC ${PROJECT_SOURCE_DIR}/forward/include)
-target_link_libraries(sinew_fuzz_scene PUBLIC sinew_wrapping nlohmann_json::nlohmann_json)
+target_link_libraries(sinew_fuzz_scene PUBLIC sinew_wrapping sinew_models nlohmann_json::nlohmann_json)
 
 function(sinew_add_fuzzer name)
   add_executable(${name} ${name}.cpp ${ARGN})

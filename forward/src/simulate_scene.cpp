@@ -1,6 +1,9 @@
 // Scene JSON parser for `sinew simulate` (schema: docs/simulate.md).
 #include <sinew/forward/simulate.hpp>
 
+#include <sinew/models/errors.hpp>
+#include <sinew/models/json_read.hpp>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -24,6 +27,12 @@ void checkKeys(const json& o, const std::string& where, const std::set<std::stri
     }
 }
 
+// "<where>: <key>" at a file's top level ("scene.json: gravity"), "<where>.<key>"
+// below an element that already names its place ("scene.json: bodies[0].mass").
+std::string field(const std::string& where, const std::string& key) {
+  return where + (where.find(": ") == std::string::npos ? ": " : ".") + key;
+}
+
 const json& member(const json& o, const std::string& key, const std::string& where) {
   if (!o.is_object() || !o.contains(key)) throw SceneError(where + ": missing field '" + key + "'");
   return o.at(key);
@@ -31,9 +40,9 @@ const json& member(const json& o, const std::string& key, const std::string& whe
 
 double number(const json& o, const std::string& key, const std::string& where) {
   const json& v = member(o, key, where);
-  if (!v.is_number()) throw SceneError(where + "." + key + ": expected a number, got " + v.dump());
+  if (!v.is_number()) throw SceneError(field(where, key) + ": expected a number, got " + models::describeJson(v));
   const double x = v.get<double>();
-  if (!std::isfinite(x)) throw SceneError(where + "." + key + ": expected a finite number");
+  if (!std::isfinite(x)) throw SceneError(field(where, key) + ": expected a finite number");
   return x;
 }
 
@@ -43,25 +52,25 @@ double numberOr(const json& o, const std::string& key, const std::string& where,
 
 double nonNegative(const json& o, const std::string& key, const std::string& where, double fallback) {
   const double x = numberOr(o, key, where, fallback);
-  if (x < 0) throw SceneError(where + "." + key + ": expected a number >= 0, got " + std::to_string(x));
+  if (x < 0) throw SceneError(field(where, key) + ": expected a number >= 0, got " + std::to_string(x));
   return x;
 }
 
 double positive(const json& o, const std::string& key, const std::string& where) {
   const double x = number(o, key, where);
-  if (!(x > 0)) throw SceneError(where + "." + key + ": expected a positive number, got " + std::to_string(x));
+  if (!(x > 0)) throw SceneError(field(where, key) + ": expected a positive number, got " + std::to_string(x));
   return x;
 }
 
 Eigen::Vector3d vector3(const json& o, const std::string& key, const std::string& where) {
   const json& v = member(o, key, where);
   if (!v.is_array() || v.size() != 3)
-    throw SceneError(where + "." + key + ": expected an array of 3 numbers, got " + v.dump());
+    throw SceneError(field(where, key) + ": expected an array of 3 numbers, got " + models::describeJson(v));
   Eigen::Vector3d out;
   for (std::size_t i = 0; i < 3; ++i) {
     if (!v[i].is_number() || !std::isfinite(v[i].get<double>()))
-      throw SceneError(where + "." + key + "[" + std::to_string(i) + "]: expected a finite number, got " +
-                          v[i].dump());
+      throw SceneError(field(where, key) + "[" + std::to_string(i) + "]: expected a finite number, got " +
+                          models::describeJson(v[i]));
     out[Eigen::Index(i)] = v[i].get<double>();
   }
   return out;
@@ -75,13 +84,13 @@ Eigen::Vector3d vector3Or(const json& o, const std::string& key, const std::stri
 std::string str(const json& o, const std::string& key, const std::string& where) {
   const json& v = member(o, key, where);
   if (!v.is_string() || v.get<std::string>().empty())
-    throw SceneError(where + "." + key + ": expected a non-empty string, got " + v.dump());
+    throw SceneError(field(where, key) + ": expected a non-empty string, got " + models::describeJson(v));
   return v.get<std::string>();
 }
 
 bool boolean(const json& o, const std::string& key, const std::string& where, bool fallback) {
   if (!o.contains(key)) return fallback;
-  if (!o.at(key).is_boolean()) throw SceneError(where + "." + key + ": expected true or false");
+  if (!o.at(key).is_boolean()) throw SceneError(field(where, key) + ": expected true or false");
   return o.at(key).get<bool>();
 }
 
@@ -134,7 +143,7 @@ std::set<std::string> parseBodies(const json& scene, const std::string& source, 
   std::set<std::string> body_names{"ground"};
   if (scene.contains("bodies")) {
     const json& bodies = scene.at("bodies");
-    if (!bodies.is_array()) throw SceneError(source + ".bodies: expected an array");
+    if (!bodies.is_array()) throw SceneError(source + ": bodies: expected an array");
     for (std::size_t i = 0; i < bodies.size(); ++i) {
       const std::string where = source + ": bodies[" + std::to_string(i) + "]";
       SimBodySpec b = parseBody(bodies[i], where);
@@ -174,7 +183,7 @@ std::set<std::string> parseSurfaces(const json& scene, const std::string& source
   std::set<std::string> surface_names;
   if (scene.contains("surfaces")) {
     const json& surfs = scene.at("surfaces");
-    if (!surfs.is_array()) throw SceneError(source + ".surfaces: expected an array");
+    if (!surfs.is_array()) throw SceneError(source + ": surfaces: expected an array");
     for (std::size_t i = 0; i < surfs.size(); ++i) {
       const std::string where = source + ": surfaces[" + std::to_string(i) + "]";
       spec.surfaces.push_back(parseSurface(surfs[i], where, shapes, body_names, surface_names));
@@ -260,7 +269,7 @@ void parseCables(const json& scene, const std::string& source, const std::set<st
                  const std::set<std::string>& surface_names, SimSceneSpec& spec) {
   if (!scene.contains("cables")) return;
   const json& cables = scene.at("cables");
-  if (!cables.is_array()) throw SceneError(source + ".cables: expected an array");
+  if (!cables.is_array()) throw SceneError(source + ": cables: expected an array");
   std::set<std::string> cable_names;
   for (std::size_t i = 0; i < cables.size(); ++i) {
     const std::string where = source + ": cables[" + std::to_string(i) + "]";
@@ -271,7 +280,7 @@ void parseCables(const json& scene, const std::string& source, const std::set<st
 void parseIntegrator(const json& scene, const std::string& source, SimSceneSpec& spec) {
   if (!scene.contains("integrator")) return;
   const json& g = scene.at("integrator");
-  const std::string w = source + ".integrator";
+  const std::string w = source + ": integrator";
   checkKeys(g, w, {"type", "accuracy", "max_step", "min_step"});
   if (g.contains("type")) spec.integrator.type = str(g, "type", w);
   const std::set<std::string> types{"rkm", "rkf", "rk3", "verlet"};
@@ -286,7 +295,7 @@ void parseIntegrator(const json& scene, const std::string& source, SimSceneSpec&
 void parseSolver(const json& scene, const std::string& source, SimSceneSpec& spec) {
   if (!scene.contains("solver")) return;
   const json& g = scene.at("solver");
-  const std::string w = source + ".solver";
+  const std::string w = source + ": solver";
   checkKeys(g, w, {"tolerance", "max_iterations", "contact_changes", "check_shortest", "line_search"});
   if (g.contains("tolerance")) spec.solver.tolerance = positive(g, "tolerance", w);
   if (g.contains("max_iterations")) spec.solver.max_iterations = int(positive(g, "max_iterations", w));
@@ -298,7 +307,7 @@ void parseSolver(const json& scene, const std::string& source, SimSceneSpec& spe
 void parseTime(const json& scene, const std::string& source, SimSceneSpec& spec) {
   if (!scene.contains("time")) return;
   const json& g = scene.at("time");
-  const std::string w = source + ".time";
+  const std::string w = source + ": time";
   checkKeys(g, w, {"start", "end", "output_interval"});
   spec.start_time = numberOr(g, "start", w, 0);
   spec.end_time = number(g, "end", w);
@@ -327,13 +336,11 @@ SimSceneSpec parseSimScene(const json& scene, const std::string& source, const S
 
 SimSceneSpec readSimSceneFile(const std::string& path, const SimShapeFactory& shapes) {
   namespace fs = std::filesystem;
-  std::ifstream in(path);
-  if (!in) throw SceneError(path + ": cannot open file");
   json j;
   try {
-    in >> j;
-  } catch (const json::exception& e) {  // parse_error, or out_of_range for 1e99999
-    throw SceneError(path + ": invalid JSON: " + e.what());
+    j = models::readJsonFile(path);  // regular file, bounded depth
+  } catch (const models::ParseError& e) {
+    throw SceneError(e.what());
   }
   // Relative data files ("points_file") are looked up next to the scene first.
   if (j.is_object() && j.contains("surfaces") && j.at("surfaces").is_array()) {

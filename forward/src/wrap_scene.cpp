@@ -3,6 +3,9 @@
 
 #include "wrap_shapes_numeric.hpp"
 
+#include <sinew/models/errors.hpp>
+#include <sinew/models/json_read.hpp>
+
 #include <Eigen/Geometry>
 
 #include <cmath>
@@ -33,6 +36,12 @@ std::map<std::string, WrapShapeFactory>& shapeRegistry() {
 }
 
 std::string typeOf(const nlohmann::json& j) { return j.type_name(); }
+
+// "<where>: <key>" at a file's top level ("scene.json: origin"), "<where>.<key>"
+// below an element that already names its place ("scene.json: obstacles[0].radius").
+std::string field(const std::string& where, const std::string& key) {
+  return where + (where.find(": ") == std::string::npos ? ": " : ".") + key;
+}
 
 Eigen::Vector3d optionalVector3(const nlohmann::json& obj, const std::string& key, const std::string& where) {
   if (!obj.contains(key) || obj.at(key).is_null()) return Eigen::Vector3d::Zero();
@@ -69,9 +78,9 @@ double sceneNumber(const nlohmann::json& obj, const std::string& key, const std:
   if (!obj.contains(key)) throw SceneError(where + ": missing field '" + key + "'");
   const auto& v = obj.at(key);
   if (!v.is_number())
-    throw SceneError(where + "." + key + ": expected a number, got " + typeOf(v) + " " + v.dump());
+    throw SceneError(field(where, key) + ": expected a number, got " + models::describeJson(v));
   const double x = v.get<double>();
-  if (!std::isfinite(x)) throw SceneError(where + "." + key + ": expected a finite number");
+  if (!std::isfinite(x)) throw SceneError(field(where, key) + ": expected a finite number");
   return x;
 }
 
@@ -79,7 +88,7 @@ double scenePositive(const nlohmann::json& obj, const std::string& key, const st
   const double x = sceneNumber(obj, key, where);
   if (!(x > 0)) {
     std::ostringstream s;
-    s << where << "." << key << ": expected a positive number, got " << x;
+    s << field(where, key) << ": expected a positive number, got " << x;
     throw SceneError(s.str());
   }
   return x;
@@ -89,15 +98,15 @@ Eigen::Vector3d sceneVector3(const nlohmann::json& obj, const std::string& key, 
   if (!obj.contains(key)) throw SceneError(where + ": missing field '" + key + "'");
   const auto& v = obj.at(key);
   if (!v.is_array() || v.size() != 3)
-    throw SceneError(where + "." + key + ": expected an array of 3 numbers, got " + v.dump());
+    throw SceneError(field(where, key) + ": expected an array of 3 numbers, got " + models::describeJson(v));
   Eigen::Vector3d out;
   for (int i = 0; i < 3; ++i) {
     if (!v[std::size_t(i)].is_number())
-      throw SceneError(where + "." + key + "[" + std::to_string(i) + "]: expected a number, got " +
-                       v[std::size_t(i)].dump());
+      throw SceneError(field(where, key) + "[" + std::to_string(i) + "]: expected a number, got " +
+                       models::describeJson(v[std::size_t(i)]));
     out[i] = v[std::size_t(i)].get<double>();
     if (!std::isfinite(out[i]))
-      throw SceneError(where + "." + key + "[" + std::to_string(i) + "]: expected a finite number");
+      throw SceneError(field(where, key) + "[" + std::to_string(i) + "]: expected a finite number");
   }
   return out;
 }
@@ -124,7 +133,7 @@ wrapping::PathProblem parseWrapScene(const nlohmann::json& scene, const std::str
       if (!o.is_object()) throw SceneError(where + ": expected an object, got " + typeOf(o));
       if (!o.contains("shape")) throw SceneError(where + ": missing field 'shape'");
       if (!o.at("shape").is_string())
-        throw SceneError(where + ".shape: expected a string, got " + o.at("shape").dump());
+        throw SceneError(where + ".shape: expected a string, got " + models::describeJson(o.at("shape")));
       const std::string shape = o.at("shape").get<std::string>();
       const auto it = shapeRegistry().find(shape);
       if (it == shapeRegistry().end()) {
@@ -164,13 +173,11 @@ wrapping::PathProblem parseWrapScene(const nlohmann::json& scene, const std::str
 }
 
 wrapping::PathProblem readWrapSceneFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw SceneError(path + ": cannot open file");
   nlohmann::json j;
   try {
-    in >> j;
-  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e99999
-    throw SceneError(path + ": invalid JSON: " + e.what());
+    j = models::readJsonFile(path);  // regular file, bounded depth
+  } catch (const models::ParseError& e) {
+    throw SceneError(e.what());
   }
   return parseWrapScene(j, path);
 }

@@ -13,6 +13,9 @@
 #include "wrap_shapes_numeric.hpp"
 
 #include <sinew/forward/wrap_scene.hpp>
+#include <sinew/models/errors.hpp>
+#include <sinew/models/io.hpp>
+#include <sinew/models/json_read.hpp>
 
 #include <sinew/wrapping/surfaces_shapes.hpp>
 
@@ -40,7 +43,7 @@ Eigen::Vector2d vector2(const nlohmann::json& o, const std::string& key, const s
   if (!o.contains(key)) throw SceneError(where + ": missing field '" + key + "'");
   const auto& v = o.at(key);
   if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
-    throw SceneError(where + "." + key + ": expected an array of 2 numbers, got " + v.dump());
+    throw SceneError(where + "." + key + ": expected an array of 2 numbers, got " + models::describeJson(v));
   return {v[0].get<double>(), v[1].get<double>()};
 }
 
@@ -69,8 +72,12 @@ SurfacePtr makeSuperellipsoid(const nlohmann::json& o, const std::string& where)
 }
 
 Eigen::MatrixX3d readPointsCsv(const std::string& path, const std::string& where) {
-  std::ifstream in(path);
-  if (!in) throw SceneError(where + ".points_file: cannot open '" + path + "'");
+  std::istringstream in;
+  try {
+    in.str(models::readTextFile(path));  // regular files only (a FIFO would block)
+  } catch (const models::ParseError& e) {
+    throw SceneError(where + ".points_file: " + e.what());
+  }
   std::vector<Eigen::Vector3d> pts;
   std::string line;
   int lineno = 0;

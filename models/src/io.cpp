@@ -2,6 +2,7 @@
 // double formatting, the degrees rule of motions.
 #include <sinew/models/io.hpp>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -26,6 +27,12 @@ int tryRename(const std::string& from, const std::string& to) {
 }  // namespace
 
 std::string readTextFile(const std::string& path) {
+  // Checked before opening: opening a FIFO would block until a writer appears.
+  struct ::stat st {};
+  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+    const char* kind = S_ISDIR(st.st_mode) ? "a directory" : S_ISFIFO(st.st_mode) ? "a FIFO" : "a device or socket";
+    throw ParseError(path + ": is " + std::string(kind) + ", expected a regular file");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     throw ParseError(path + ": cannot open file for reading (" + std::strerror(errno) + ")");

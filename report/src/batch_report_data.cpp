@@ -3,6 +3,9 @@
 
 #include "batch_report_internal.hpp"
 
+#include <sinew/models/io.hpp>
+#include <sinew/models/json_read.hpp>
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -80,8 +83,7 @@ void readTables(const fs::path& dir, ReportTrial& rt) {
   }
   // Coordinate values for "moment arm vs angle": the trial's motion file (per-trial summary.json).
   try {
-    std::ifstream f(dir / "summary.json");
-    const json s = json::parse(f);
+    const json s = models::readJsonFile((dir / "summary.json").string());
     const std::string motion = s.at("motion").get<std::string>();
     rt.motion_in_degrees = s.value("in_degrees", true);
     rt.motion = models::readStorage(motion);
@@ -113,8 +115,8 @@ std::vector<ReportTrial> readReportTrials(const fs::path& out) {
   if (!f) throw ReportError(sp.string() + ": cannot open (is this a `sinew batch` output directory?)");
   json js;
   try {
-    js = json::parse(f);
-  } catch (const json::exception& e) {
+    js = models::parseJsonText(models::readTextFile(sp.string()), sp.string());  // bounded depth
+  } catch (const std::exception& e) {
     throw ReportError(sp.string() + ": malformed JSON (" + e.what() + ")");
   }
   std::vector<ReportTrial> trials;

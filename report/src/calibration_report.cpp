@@ -2,7 +2,9 @@
 // page assembly; tables, style and check script in calibrate_report_page.cpp.
 #include <sinew/report/calibration_report.hpp>
 #include <sinew/report/errors.hpp>
+#include <sinew/models/errors.hpp>
 #include <sinew/models/io.hpp>
+#include <sinew/models/json_read.hpp>
 
 #include <sinew/report/svg_chart.hpp>
 
@@ -198,9 +200,9 @@ std::string renderCalibrationReport(const std::string& out_dir) {
   if (!is) throw ReportError(jf.string() + ": cannot open (expected the output of sinew calibrate)");
   json j;
   try {
-    j = json::parse(is);
-  } catch (const json::exception& e) {
-    throw ReportError(jf.string() + ": invalid JSON: " + e.what());
+    j = models::readJsonFile(jf.string());  // bounded depth
+  } catch (const models::ParseError& e) {
+    throw ReportError(e.what());
   }
   if (!j.is_object() || !j.contains("muscles") || !j["muscles"].is_array())
     throw ReportError(jf.string() + ": expected an object with a \"muscles\" array");

@@ -23,6 +23,8 @@ struct RunResult {
 
 struct RunLimits {
   long file_size_bytes = -1;  ///< RLIMIT_FSIZE (SIGXFSZ ignored, so writes fail with EFBIG)
+  std::string cwd;            ///< working directory of the child (empty: the caller's)
+  unsigned timeout_s = 0;     ///< alarm(): SIGALRM kills a child that blocks (e.g. on a FIFO); 0 = none
 };
 
 inline std::string slurp(const std::string& path) {
@@ -47,6 +49,8 @@ inline RunResult runSinew(const std::string& exe, const std::vector<std::string>
       rlimit rl{rlim_t(limits.file_size_bytes), rlim_t(limits.file_size_bytes)};
       ::setrlimit(RLIMIT_FSIZE, &rl);
     }
+    if (!limits.cwd.empty() && ::chdir(limits.cwd.c_str()) != 0) ::_exit(126);
+    if (limits.timeout_s > 0) ::alarm(limits.timeout_s);  // pending alarms survive exec
     std::vector<char*> argv{const_cast<char*>(exe.c_str())};
     for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);

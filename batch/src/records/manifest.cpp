@@ -1,6 +1,8 @@
 // `sinew batch` manifest CSV and motion-list trials (no Simbody: also built into
 // the libFuzzer target fuzz/fuzz_manifest.cpp).
 #include <sinew/batch/records.hpp>
+#include <sinew/models/errors.hpp>
+#include <sinew/models/io.hpp>
 
 #include <algorithm>
 #include <cctype>
@@ -8,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -55,8 +58,14 @@ void checkId(const std::string& id, const std::string& where) {
 }  // namespace
 
 std::vector<BatchTrial> readManifest(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throw BatchError(path + ": cannot open manifest");
+  std::istringstream f;
+  try {
+    std::string text = models::readTextFile(path);  // regular files only (a FIFO would block)
+    if (text.compare(0, 3, "\xEF\xBB\xBF") == 0) text.erase(0, 3);  // UTF-8 BOM (spreadsheet exports), as motions
+    f.str(text);
+  } catch (const models::ParseError& e) {
+    throw BatchError(std::string(e.what()) + " (manifest)");
+  }
   const fs::path base = fs::path(path).parent_path();
   auto resolve = [&](const std::string& p) {
     if (p.empty() || fs::path(p).is_absolute()) return p;

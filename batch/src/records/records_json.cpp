@@ -2,6 +2,7 @@
 // summary.json of the batch.
 #include <sinew/batch/records.hpp>
 #include <sinew/models/io.hpp>
+#include <sinew/models/json_read.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -49,7 +50,7 @@ void readMetrics(const std::string& path, TrialResult& res) {
   std::ifstream f(path);
   if (!f) throw BatchError(path + ": cannot open (rerun with --force)");
   try {
-    const json j = json::parse(f);
+    const json j = models::readJsonFile(path);  // bounded depth (ParseError names the file)
     res.frames = j.at("frames").get<int>();
     res.so_failures = j.at("so_failures").get<int>();
     res.path_failures = j.at("path_failures").get<int>();
