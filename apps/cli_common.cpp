@@ -17,4 +17,10 @@ std::optional<double> parseLowpass(const std::string& s) {
   throw UsageError("--lowpass: expected a cutoff in Hz (> 0) or 'none', got '" + s + "'");
 }
 
+std::string checkOutputPath(const std::string& path) {
+  if (path.find_first_not_of(" \t") == std::string::npos)
+    return "expected a non-empty output path (an empty one would write into the current directory)";
+  return "";
+}
+
 }  // namespace sinew::app

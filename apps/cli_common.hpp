@@ -18,4 +18,9 @@ class UsageError : public Error {
 /// Throws UsageError naming --lowpass and the value otherwise.
 std::optional<double> parseLowpass(const std::string& s);
 
+/// CLI11 check of an output path option (--out of every command): "" when
+/// `path` is usable, else why not. An empty path would write into the current
+/// directory (issue 24), so it is rejected.
+std::string checkOutputPath(const std::string& path);
+
 }  // namespace sinew::app

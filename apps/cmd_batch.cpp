@@ -86,7 +86,7 @@ int run(int argc, char** argv) {
   app.add_option("--criterion", criterion, "physiological|nonphysiological (--motions)")
       ->check(CLI::IsMember({"physiological", "nonphysiological"}));
   app.add_option("--exponent", exponent, "SO activation exponent (--motions)")->capture_default_str();
-  app.add_option("--out", out, "output directory")->required();
+  app.add_option("--out", out, "output directory")->required()->check(sinew::app::checkOutputPath);
   app.add_option("--jobs,-j", jobs, "worker processes")->capture_default_str();
   app.add_flag("--in-process", in_process, "run the trials one after another in this process (no workers)");
   app.add_flag("--no-report", no_report, "do not write OUT/report.html");

@@ -77,7 +77,7 @@ void addOptions(CLI::App& app, CalibrateArgs& a) {
   app.add_option("--make-targets", a.make_targets,
                  "N[,M]: write N calibration and M validation configurations with the engine's moment arms of "
                  "--model to --out, then exit");
-  app.add_option("--out", a.o.out_dir, "output directory")->capture_default_str();
+  app.add_option("--out", a.o.out_dir, "output directory")->capture_default_str()->check(sinew::app::checkOutputPath);
 }
 
 // --make-targets N[,M] (M defaults to 25).

@@ -45,7 +45,7 @@ int run(int argc, char** argv) {
   app.add_option("--lowpass", lowpass, "motion low-pass cutoff [Hz] or 'none'")->capture_default_str();
   app.add_option("--in-degrees", in_degrees, "yes|no: override the motion's angle unit")
       ->check(CLI::IsMember({"yes", "no"}));
-  app.add_option("--out", out_dir, "output directory")->capture_default_str();
+  app.add_option("--out", out_dir, "output directory")->capture_default_str()->check(sinew::app::checkOutputPath);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

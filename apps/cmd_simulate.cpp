@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <string>
 
+#include "cli_common.hpp"
 #include "command.hpp"
 #include <sinew/forward/wrap_scene.hpp>
 
@@ -133,7 +134,7 @@ int run(int argc, char** argv) {
   app.add_option("--reserve-forces", reserve_forces,
                  "apply reserve actuator forces from a static-optimization force table (sinew id output)");
   app.add_option("--reserves", reserves, "reserve CoordinateActuators .xml naming the --reserve-forces columns");
-  app.add_option("--out", out, "output directory (default results/simulate)");
+  app.add_option("--out", out, "output directory (default results/simulate)")->check(sinew::app::checkOutputPath);
   app.add_option("--end", end_time, "override the scene's end time [s]");
   app.add_option("--accuracy", accuracy, "override the integrator accuracy");
   app.add_option("--integrator", integrator, "override the integrator: rkm, rkf, rk3, verlet");

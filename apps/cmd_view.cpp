@@ -13,6 +13,7 @@
 #include <fstream>
 #include <string>
 
+#include "cli_common.hpp"
 #include "command.hpp"
 
 namespace {
@@ -141,7 +142,7 @@ int run(int argc, char** argv) {
                "sinew view"};
   std::string dir, out;
   app.add_option("result", dir, "result directory of `sinew simulate` (or its paths.json)")->required();
-  app.add_option("--out", out, "HTML file (default RESULT/view.html)");
+  app.add_option("--out", out, "HTML file (default RESULT/view.html)")->check(sinew::app::checkOutputPath);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
