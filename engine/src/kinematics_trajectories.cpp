@@ -14,6 +14,9 @@ namespace {
 constexpr double kSimTKEps = 2.220446049250313e-16;  // SimTK::Eps (Storage::lowpassIIR test)
 constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 constexpr size_t kMaxResampleRows = 1000000;         // guard against absurd time steps
+// Largest |coordinate| or |speed| read from a motion: 1e6 degrees is 2,778 turns;
+// anything larger is a unit or file error (and loses the precision of sin/cos).
+constexpr double kMaxCoordinateMagnitude = 1e6;
 
 std::string describe(const models::Storage& s) {
   if (!s.source_file.empty()) return s.source_file;
@@ -74,6 +77,15 @@ std::vector<double> columnValues(const models::Storage& s, const std::string& so
       throw KinematicsError(msg.str());
     }
     col[r] = s.data[r][c];
+    // A finite but absurd value (1e200 degrees) would overflow in the splines
+    // and surface later as "NaN or infinity" without naming the file (issue 24).
+    if (!(std::abs(col[r]) <= kMaxCoordinateMagnitude)) {
+      std::ostringstream msg;
+      msg << source << ": row " << r + 1 << " (t = " << s.time[r] << "), column '" << s.labels[c] << "': value "
+          << col[r] << " is not a plausible coordinate (expected a finite |value| <= " << kMaxCoordinateMagnitude
+          << " in degrees, radians or metres)";
+      throw KinematicsError(msg.str());
+    }
   }
   return col;
 }
@@ -181,7 +193,16 @@ CoordinateTrajectories::CoordinateTrajectories(const models::Storage& motion,
       }
       times_ = std::move(t_new);
     }
-    // 3. Signal::LowpassIIR forwards and backwards, per column
+    // 3. Signal::LowpassIIR forwards and backwards, per column. A cutoff at or
+    // above Nyquist is an error: OpenSim silently lowers it to 0.49 f_s, so the
+    // value recorded in the outputs would not be the one used (issue 24).
+    if (*lowpass_hz_ >= 0.5 / dt) {
+      std::ostringstream msg;
+      msg << source_ << ": low-pass cutoff " << *lowpass_hz_ << " Hz is at or above the Nyquist frequency "
+          << 0.5 / dt << " Hz of the motion (time step " << dt << " s); expected a cutoff below "
+          << 0.5 / dt << " Hz, or --lowpass none";
+      throw KinematicsError(msg.str());
+    }
     for (auto& c : cols) c = lowpassButterworth3(c, dt, *lowpass_hz_);
   }
 
