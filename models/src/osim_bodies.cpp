@@ -12,6 +12,7 @@
 // joint's coordinates; Joint::spatial).
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <set>
 #include <sstream>
@@ -41,6 +42,34 @@ std::string joinNames(const std::vector<std::string>& names) {
   return out.empty() ? "(none)" : out;
 }
 
+// A body with no mass and no inertia on a joint with coordinates, and nothing
+// massive below it, has a singular mass matrix: Simbody's accelerations and
+// reactions come out NaN (reported against a temporary output file, issue 24).
+void requireMassOnMovingSubtrees(const XmlContext& ctx, const std::map<std::string, pugi::xml_node>& body_els,
+                                 const Model& model) {
+  std::map<std::string, const Body*> bodies;
+  for (const Body& b : model.bodies) bodies[b.name] = &b;
+  std::multimap<std::string, std::string> children;
+  for (const Joint& j : model.joints) children.emplace(j.parent_frame.body, j.child_frame.body);
+  std::map<std::string, bool> massive;  // subtree has mass (memoised; the tree is acyclic after orderJoints)
+  std::function<bool(const std::string&)> hasMass = [&](const std::string& name) {
+    if (const auto m = massive.find(name); m != massive.end()) return m->second;
+    const auto b = bodies.find(name);
+    bool any = b != bodies.end() && b->second->mass > 0;
+    for (auto [c, end] = children.equal_range(name); !any && c != end; ++c) any = hasMass(c->second);
+    return massive[name] = any;
+  };
+  for (const Joint& j : model.joints) {
+    const auto b = bodies.find(j.child_frame.body);
+    if (b == bodies.end() || j.allCoordinates().empty() || hasMass(b->first)) continue;
+    const auto el = body_els.find(b->first);
+    if (el == body_els.end()) continue;
+    ctx.fail(el->second, "body '" + b->first + "' and every body below it have zero mass, but joint '" + j.name +
+                             "' moves it (a singular mass matrix; expected mass > 0 somewhere in that subtree, or "
+                             "a WeldJoint)");
+  }
+}
+
 Body readBody(const XmlContext& ctx, const pugi::xml_node& el) {
   Body b;
   b.name = el.attribute("name").value();
@@ -61,6 +90,11 @@ Body readBody(const XmlContext& ctx, const pugi::xml_node& el) {
       if (c && i < 3) requireNonNegative(ctx, c, b.inertia[i], false, names[i]);
     }
   }
+  // Simbody stores inertia per unit mass: a massless body cannot carry one
+  // (it failed later as Simbody's "Internal bug detected", issue 24).
+  if (b.mass == 0 && std::any_of(b.inertia.begin(), b.inertia.end(), [](double v) { return v != 0; }))
+    ctx.fail(mass ? mass : el, "body '" + b.name +
+                                   "': zero mass with a non-zero inertia (expected mass > 0, or all inertia zero)");
   return b;
 }
 
@@ -537,6 +571,7 @@ void readBodiesAndJoints(XmlContext& ctx, const pugi::xml_node& model_el, Model&
     }
   }
   orderJoints(ctx, drafts, body_els, model);
+  requireMassOnMovingSubtrees(ctx, body_els, model);
 }
 
 }  // namespace sinew::models::detail
