@@ -114,6 +114,11 @@ json summaryJson(const IdArgs& a, const sinew::engine::PipelineResult& r, bool d
   json wa = json::array();
   for (const auto& as : r.assignments) wa.push_back(as.describe());
   s["wrap_assignments"] = wa;
+  json skips = json::array();  // wrap objects skipped: a segment end point inside them (issue 24)
+  for (const auto& k : r.wrap_skips)
+    skips.push_back({{"muscle", k.muscle}, {"wrap_object", k.wrap_object}, {"frames", k.frames},
+                     {"first_time", k.first_time}});
+  s["wrap_skips"] = skips;
   s["warnings"] = r.warnings;
   s["out"] = a.out_dir;
   s["timing_s"] = {{"kinematics", r.timing.kinematics},
@@ -137,6 +142,11 @@ void printTextSummary(const IdArgs& a, const sinew::engine::PipelineResult& r, c
               r.lowpass_hz ? (std::to_string(*r.lowpass_hz) + " Hz").c_str() : "none");
   std::printf("  wrapping: %zu frame(s) with a non-converged path, max |eps| %.2e, max %d Newton iterations\n",
               r.path_failure_times.size(), r.max_path_error, r.max_newton_iterations);
+  for (const auto& k : r.wrap_skips)
+    std::printf("  wrap skipped: %s over %s in %d of %d frames (first at t = %.7g s): a path segment end point "
+                "lies inside it (Wrapping_diagnostics column %s_skipped_%s)\n",
+                k.muscle.c_str(), k.wrap_object.c_str(), k.frames, r.frames, k.first_time, k.muscle.c_str(),
+                k.wrap_object.c_str());
   if (r.so_ran)
     std::printf("  static optimization (%s): %zu failed frame(s)\n", a.criterion.c_str(), r.so_failure_times.size());
   else
@@ -204,7 +214,7 @@ int run(int argc, char** argv) {
   CLI::App app("Inverse dynamics, muscle analysis, static optimization (Ipopt) and joint reactions "
                "with NGV muscle wrapping.\nsummary.json / --json keys: model, motion, frames, lowpass_hz, "
                "in_degrees, static_optimization (ran, failed_frames), path_failures, max_path_error, "
-               "max_newton_iterations, peak_reactions {joint: max |F| [N]}, wrap_assignments, warnings, "
+               "max_newton_iterations, peak_reactions {joint: max |F| [N]}, wrap_assignments, wrap_skips, warnings, "
                "timing_s {kinematics, paths, inverse_dynamics, static_optimization, ipopt, reactions, "
                "total, wall} (--json only, not in summary.json), files, out",
                argv[0]);
@@ -219,7 +229,7 @@ int run(int argc, char** argv) {
   app.add_option("--lowpass", a.lowpass, "low-pass cutoff for coordinates [Hz] or 'none'")->capture_default_str();
   app.add_option("--in-degrees", a.in_degrees, "yes|no: override the motion's angle unit")
       ->check(CLI::IsMember({"yes", "no"}));
-  app.add_option("--out", a.out_dir, "output directory")->capture_default_str();
+  app.add_option("--out", a.out_dir, "output directory")->capture_default_str()->check(sinew::app::checkOutputPath);
   app.add_option("--format", a.format, "sto|csv")->check(CLI::IsMember({"sto", "csv"}))->capture_default_str();
   app.add_option("--criterion", a.criterion, "physiological|nonphysiological")
       ->check(CLI::IsMember({"physiological", "nonphysiological"}))->capture_default_str();

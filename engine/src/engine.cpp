@@ -87,6 +87,7 @@ void Engine::solvePaths(const SimTK::State& s) {
     d.path_error = ps.path_error;
     d.converged = ps.converged;
     d.in_contact = ps.in_contact;
+    d.wrap_skipped = ps.wrap_skipped;
     d.message = ps.message;
   }
   paths_q_ = s.getQ();

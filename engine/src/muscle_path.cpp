@@ -358,6 +358,7 @@ void resetPathState(const MusclePathDef& def, MusclePathState& ps) {
   if (ps.warm.size() != def.segments.size()) ps.warm.resize(def.segments.size());
   if (ps.problems.size() != def.segments.size()) ps.problems.resize(def.segments.size());
   ps.in_contact.assign(def.obstacles.size(), false);
+  ps.wrap_skipped.assign(def.obstacles.size(), 0);
 }
 
 void pushStation(MusclePathState& ps, const Station& st, const SimTK::Vec3& p_G, bool straight_to_next) {
@@ -384,7 +385,7 @@ size_t assembleSegmentProblem(const SimTK::SimbodyMatterSubsystem& matter, const
                               const MusclePathDef& def, const SegmentDef& seg, size_t k, size_t attempt,
                               const std::vector<char>& off_cylinder, wrapping::PathProblem& prob,
                               std::vector<size_t>& used, std::vector<std::optional<CylinderWrapSide>>& sides,
-                              std::string& message) {
+                              std::vector<char>& skipped, std::string& message) {
   used.clear();
   sides.assign(seg.obstacles.size(), std::nullopt);
   prob.obstacles.resize(seg.obstacles.size());
@@ -396,6 +397,7 @@ size_t assembleSegmentProblem(const SimTK::SimbodyMatterSubsystem& matter, const
     const Eigen::Isometry3d X_SG_e = X_GS_e.inverse();
     const Eigen::Vector3d a_S = X_SG_e * prob.origin_G, b_S = X_SG_e * prob.insertion_G;
     if (ob.surface->signedDistance(a_S) <= 0 || ob.surface->signedDistance(b_S) <= 0) {
+      skipped[seg.obstacles[i]] = 1;
       if (attempt == 0)
         message += "segment " + std::to_string(k + 1) + ": end point inside wrap object '" + ob.name +
                    "': wrap skipped; ";
@@ -501,7 +503,8 @@ wrapping::PathSolution solveSegment(const SimTK::SimbodyMatterSubsystem& matter,
   wrapping::PathSolution sol;
   for (size_t attempt = 0; attempt <= seg.obstacles.size(); ++attempt) {
     const size_t n_used =
-        assembleSegmentProblem(matter, s, def, seg, k, attempt, off_cylinder, prob, used, sides, ps.message);
+        assembleSegmentProblem(matter, s, def, seg, k, attempt, off_cylinder, prob, used, sides, ps.wrap_skipped,
+                               ps.message);
     // The warm start belongs to the last solve's obstacle list.
     if (ps.last_used[k] != kUnknown && used != ps.last_used[k]) ps.warm[k].valid = false;
     ps.last_used[k] = used;

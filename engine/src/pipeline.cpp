@@ -102,7 +102,8 @@ std::vector<double> frameTimes(const CoordinateTrajectories& kin, const models::
 // Output tables
 // ---------------------------------------------------------------------------
 
-// Per muscle: <m>_iterations, <m>_path_error, <m>_converged, <m>_contact_<obstacle>...
+// Per muscle: <m>_iterations, <m>_path_error, <m>_converged, <m>_contact_<obstacle>...,
+// <m>_skipped_<obstacle>... (1: a segment end point lay inside it, wrap skipped).
 std::vector<std::string> diagnosticLabels(const Engine& e) {
   const std::vector<std::string>& muscles = e.muscleNames();
   std::vector<std::string> diag_labels;
@@ -111,6 +112,7 @@ std::vector<std::string> diagnosticLabels(const Engine& e) {
     diag_labels.push_back(muscles[i] + "_path_error");
     diag_labels.push_back(muscles[i] + "_converged");
     for (const auto& ob : e.paths()[i].obstacles) diag_labels.push_back(muscles[i] + "_contact_" + ob.name);
+    for (const auto& ob : e.paths()[i].obstacles) diag_labels.push_back(muscles[i] + "_skipped_" + ob.name);
   }
   return diag_labels;
 }
@@ -262,6 +264,17 @@ void pathsAndInverseDynamics(Engine& e, double t, const Eigen::VectorXd& q, cons
   addRow(r.inverse_dynamics, t, tau);
 }
 
+// One more frame in which `muscle` skipped `wrap_object` (README: "skipped for
+// that frame, with a diagnostic"; counted so that sinew id reports it).
+void countWrapSkip(const std::string& muscle, const std::string& wrap_object, double t, PipelineResult& r) {
+  for (WrapSkip& s : r.wrap_skips)
+    if (s.muscle == muscle && s.wrap_object == wrap_object) {
+      ++s.frames;
+      return;
+    }
+  r.wrap_skips.push_back({muscle, wrap_object, 1, t});
+}
+
 // Rigid-tendon muscle analysis of the frame just set: fills the SO frame f and
 // the muscle-analysis and wrapping-diagnostics rows.
 void muscleAnalysis(const Engine& e, const std::vector<muscles::ThelenParams>& params, const PipelineOptions& opt,
@@ -288,6 +301,10 @@ void muscleAnalysis(const Engine& e, const std::vector<muscles::ThelenParams>& p
     w.diag[d++] = pd.path_error;
     w.diag[d++] = pd.converged ? 1 : 0;
     for (bool c : pd.in_contact) w.diag[d++] = c ? 1 : 0;
+    for (size_t j = 0; j < pd.wrap_skipped.size(); ++j) {
+      w.diag[d++] = pd.wrap_skipped[j];
+      if (pd.wrap_skipped[j]) countWrapSkip(e.muscleNames()[size_t(i)], e.paths()[size_t(i)].obstacles[j].name, t, r);
+    }
     failed = failed || !pd.converged;
     r.max_path_error = std::max(r.max_path_error, pd.path_error);
     r.max_newton_iterations = std::max(r.max_newton_iterations, pd.iterations);

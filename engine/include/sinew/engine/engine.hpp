@@ -56,6 +56,7 @@ struct PathDiagnostics {
   double path_error = 0;          ///< max ||eps||_inf over the muscle's wrapped segments
   bool converged = true;
   std::vector<bool> in_contact;   ///< per obstacle of the muscle (MusclePathDef order)
+  std::vector<char> wrap_skipped; ///< per obstacle: 1 when skipped this frame (segment end point inside it)
   std::string message;
 };
 

@@ -157,6 +157,7 @@ struct MusclePathState {
   double path_error = 0;     ///< max ||eps||_inf over wrapped segments
   bool converged = true;
   std::vector<bool> in_contact;   ///< per obstacle (MusclePathDef::obstacles order)
+  std::vector<char> wrap_skipped; ///< per obstacle: 1 when skipped (a segment end point inside it)
   std::string message;
   // One warm start per wrapped segment (indexed by segment).
   std::vector<wrapping::WarmStart> warm;

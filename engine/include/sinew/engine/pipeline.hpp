@@ -36,6 +36,14 @@ struct PipelineTiming {
          reactions = 0, total = 0;  ///< [s]
 };
 
+/// A wrap object skipped because a segment end point lay inside it (the path
+/// then ignores it in that frame): how often, per muscle and wrap object.
+struct WrapSkip {
+  std::string muscle, wrap_object;
+  int frames = 0;          ///< frames in which it was skipped
+  double first_time = 0;   ///< [s] the first of them
+};
+
 struct PipelineResult {
   std::string model_name;
   models::Storage inverse_dynamics;           ///< <coord>_moment / _force
@@ -48,6 +56,7 @@ struct PipelineResult {
   std::vector<std::string> warnings;
   int frames = 0;
   std::vector<double> path_failure_times;     ///< frames where a path did not converge
+  std::vector<WrapSkip> wrap_skips;           ///< per (muscle, wrap object) skipped at least once
   std::vector<double> so_failure_times;
   std::vector<std::string> so_failure_messages;
   bool so_ran = false;
