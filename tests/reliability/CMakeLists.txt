@@ -19,3 +19,10 @@ sinew_add_test(NAME input_errors_test SOURCES input_errors_test.cpp LIBS nlohman
 target_compile_definitions(input_errors_test PRIVATE SINEW_EXE="$<TARGET_FILE:sinew>")
 add_dependencies(input_errors_test sinew)
 sinew_add_test(NAME json_read_test SOURCES json_read_test.cpp LIBS sinew_models)
+
+# `sinew bench id --frames` (issue 24 scale anomaly) as a short smoke run: it must
+# run and print the per-frame figures; the 1e4/1e5 sizes are for the full run
+# (docs/benchmarks.md), not CI. Speed is not asserted here.
+add_test(NAME bench_id_frames_smoke COMMAND sinew bench id --frames 100,300 --json)
+set_tests_properties(bench_id_frames_smoke PROPERTIES TIMEOUT 300 LABELS bench
+  PASS_REGULAR_EXPRESSION "\"max_over_min_ms_per_frame\"")
