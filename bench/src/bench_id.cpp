@@ -33,8 +33,8 @@
 #include <vector>
 
 #include <sinew/bench/bench.hpp>
-#include <sinew/data_path.hpp>
 #include "bench_id_scaling.hpp"
+#include <sinew/data_path.hpp>
 #include "sinew/engine/engine.hpp"
 #include "sinew/engine/joint_reactions.hpp"
 #include "sinew/engine/kinematics.hpp"
@@ -228,7 +228,21 @@ int run(int argc, char** argv) {
   app.add_option("--reserves", reserves_file, "actuator file (reserves / residuals), as sinew id --reserves");
   app.add_option("--start", start, "first time [s]");
   app.add_option("--end", end, "last time [s]");
+  std::vector<int> scaling_frames;
+  bool with_so = false;
+  app.add_option("--frames", scaling_frames,
+                 "scaling mode: ms per frame for each N of the motion repeated to N frames (e.g. "
+                 "100,1000,10000,100000; SO off unless --with-so; bench_id_scaling.cpp)")
+      ->delimiter(',')
+      ->check(CLI::Range(6, 10000000));
+  app.add_flag("--with-so", with_so, "scaling mode: run static optimization too");
   CLI11_PARSE(app, argc, argv);
+
+  if (!scaling_frames.empty()) {
+    if (app.count("--motion") == 0) motion_file = dataPath("arm26/arm26_InverseKinematics.mot");
+    return sinew::bench::runIdScaling(sinew::models::readOsim(model_file), motion_file, scaling_frames,
+                                      app.count("--reps") ? reps : 1, with_so, json_out);
+  }
 
   if (!loads_file.empty() || !reserves_file.empty() || start || end) {
     se::PipelineOptions popt;
@@ -291,21 +305,8 @@ int run(int argc, char** argv) {
     for (const auto& r : runs) v.push_back(r.*field);
     return median(v);
   };
-  std::vector<int> scaling_frames;
-  bool with_so = false;
-  app.add_option("--frames", scaling_frames,
-                 "scaling mode: ms per frame for each N of the motion repeated to N frames (e.g. "
-                 "100,1000,10000,100000; SO off unless --with-so; bench_id_scaling.cpp)")
-      ->delimiter(',')
-      ->check(CLI::Range(6, 10000000));
-  app.add_flag("--with-so", with_so, "scaling mode: run static optimization too");
   auto perFrameMs = [&](double RepTiming::*field) { return 1e3 * med(field) / nf; };
   std::vector<double> share_total, share_so;
-  if (!scaling_frames.empty()) {
-    if (app.count("--motion") == 0) motion_file = dataPath("arm26/arm26_InverseKinematics.mot");
-    return sinew::bench::runIdScaling(sinew::models::readOsim(model_file), motion_file, scaling_frames,
-                                      app.count("--reps") ? reps : 1, with_so, json_out);
-  }
   for (const auto& r : runs) {
     share_total.push_back(r.ipopt / r.total);
     share_so.push_back(r.ipopt / r.so);
