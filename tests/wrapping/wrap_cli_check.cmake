@@ -1,0 +1,25 @@
+# `sinew wrap` on a scene whose cold start has no preferred side (the straight
+# line crosses a cylinder's axis): exit 0 in text and JSON mode, converged, and
+# the JSON names the rule that chose the side.
+#   cmake -DSINEW=<exe> -DSCENE=<scene.json> -DRULE=<expected rule> -P wrap_cli_check.cmake
+foreach(mode text json)
+  set(args wrap ${SCENE})
+  if(mode STREQUAL "json")
+    list(APPEND args --json)
+  endif()
+  execute_process(COMMAND ${SINEW} ${args} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "sinew ${args}: exit ${rc}, expected 0\n${out}${err}")
+  endif()
+  if(mode STREQUAL "text" AND NOT out MATCHES "status +converged")
+    message(FATAL_ERROR "sinew ${args}: expected 'status converged', got\n${out}")
+  endif()
+  if(mode STREQUAL "json")
+    foreach(want "\"status\": \"converged\"" "\"cold_start_rule\": \"${RULE}\"")
+      string(FIND "${out}" "${want}" at)
+      if(at LESS 0)
+        message(FATAL_ERROR "sinew ${args}: expected ${want} in the output, got\n${out}")
+      endif()
+    endforeach()
+  endif()
+endforeach()
