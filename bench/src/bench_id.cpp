@@ -4,15 +4,16 @@
 //   kinematics  q, q̇, q̈ from the quintic splines (OpenSim preprocessing done once, outside)
 //   paths       Engine::setFrame: 6 NGV-wrapped paths, lengths, speeds, exact moment arms
 //   id          Engine::calcInverseDynamics
-//   so          SO frame set-up (Thelen rigid-tendon forces) + one block Ipopt solve of all frames
+//   so          SO frame set-up (Thelen rigid-tendon forces) + the solve of all frames: the exact
+//               per-frame QP (p = 2, so_qp.hpp), Ipopt for frames it leaves (--so-solver ipopt: all)
 //   reactions   second pass as `sinew id` does it: setFrame (paths only), tensions,
 //               residual mobility forces, calcJointReactions for every joint
 // The stages are timed in this file's own loop (the same calls, in the same order, as
 // engine::runPipeline); runPipeline itself (which also fills the output tables) is
 // timed end to end as well: pipeline_ms / pipeline_timing_ms.
-// plus Ipopt's share (time inside OptimizeTNLP) and the 121-frame total.
+// plus the QP's and Ipopt's shares (time inside the QP pass / OptimizeTNLP) and the 121-frame total.
 // JSON keys: suite, model, motion, frames, reps, ms_per_frame {total, kinematics,
-// paths, id, so, ipopt, reactions} (medians over reps), total_ms (median wall of
+// paths, id, so, qp, ipopt, reactions} (medians over reps), qp_frames, total_ms (median wall of
 // all frames), total_cpu_ms (median thread CPU time), ipopt_share_of_total,
 // ipopt_share_of_so, ipopt_calls, so_failed_frames, pipeline_ms (median wall of
 // engine::runPipeline, kinematics preprocessing included), pipeline_timing_ms (its own
@@ -72,10 +73,10 @@ double median(std::vector<double> v) {
 }
 
 struct RepTiming {
-  double kinematics = 0, paths = 0, id = 0, so = 0, ipopt = 0, reactions = 0, total = 0, cpu = 0;
+  double kinematics = 0, paths = 0, id = 0, so = 0, qp = 0, ipopt = 0, reactions = 0, total = 0, cpu = 0;
   // Thread CPU time per pass (a CPU clock read costs µs here, too much per frame).
   double cpu_frames = 0, cpu_so_solve = 0, cpu_reactions = 0;
-  int ipopt_calls = 0, failed = 0;
+  int ipopt_calls = 0, failed = 0, qp_frames = 0;
 };
 
 struct Pipeline {
@@ -128,6 +129,8 @@ struct Pipeline {
     const double cpu2 = threadCpuSeconds();
     t.cpu_so_solve = cpu2 - cpu1;
     t.ipopt = res.ipopt_seconds;
+    t.qp = res.qp_seconds;
+    t.qp_frames = res.qp_frames;
     t.ipopt_calls = res.ipopt_calls;
     t.failed = static_cast<int>(res.failed_frames.size());
 
@@ -152,55 +155,111 @@ struct Pipeline {
 
 // Gait models (ground reactions, residual actuators, a time range): the whole
 // engine::runPipeline as `sinew id` runs it, per frame and per stage from its own
-// PipelineTiming, medians over reps (the stage loop above has no loads).
-int runPipelineMode(const sinew::models::Model& model, const std::string& model_file, const std::string& motion_file,
-                    const se::PipelineOptions& popt, int reps, bool json_out) {
-  const sinew::models::Motion motion = sinew::models::readMotion(motion_file, std::nullopt);
-  const char* names[7] = {"kinematics", "paths", "inverse_dynamics", "static_optimization", "ipopt", "reactions", "total"};
-  std::vector<double> fields[7], wall;
-  se::PipelineResult last = se::runPipeline(model, motion.table, motion.in_degrees, popt);  // warm-up
-  for (int r = 0; r < reps; ++r) {
-    const auto t0 = Clock::now();
-    last = se::runPipeline(model, motion.table, motion.in_degrees, popt);
-    wall.push_back(since(t0));
-    const se::PipelineTiming& pt = last.timing;
-    const double f[7] = {pt.kinematics, pt.paths, pt.inverse_dynamics, pt.static_optimization,
-                         pt.ipopt,      pt.reactions, pt.total};
-    for (int i = 0; i < 7; ++i) fields[i].push_back(f[i]);
+// PipelineTiming, medians over reps (the stage loop above has no loads). With
+// --so-solver both, each rep runs the default solver (exact QP) and then Ipopt
+// alone, so the two are measured under the same machine load.
+constexpr int kPipeFields = 8;
+const char* const kPipeNames[kPipeFields] = {"kinematics", "paths",     "inverse_dynamics", "static_optimization",
+                                             "qp",         "ipopt",     "reactions",        "total"};
+
+struct PipelineSeries {
+  std::vector<double> fields[kPipeFields], wall;
+  se::PipelineResult last;
+
+  void add(const se::PipelineResult& r, double wall_s) {
+    const se::PipelineTiming& pt = r.timing;
+    const double f[kPipeFields] = {pt.kinematics, pt.paths, pt.inverse_dynamics, pt.static_optimization,
+                                   pt.so_qp,      pt.ipopt, pt.reactions,        pt.total};
+    for (int i = 0; i < kPipeFields; ++i) fields[i].push_back(f[i]);
+    wall.push_back(wall_s);
+    last = r;
   }
-  const double nf = std::max(1, last.frames);
-  nlohmann::json j, per;
-  for (int i = 0; i < 7; ++i) per[names[i]] = 1e3 * median(fields[i]) / nf;
-  std::vector<double> share;
-  for (int r = 0; r < reps; ++r) share.push_back(fields[4][size_t(r)] / fields[6][size_t(r)]);
+  nlohmann::json summary() const {
+    const double nf = std::max(1, last.frames);
+    nlohmann::json j, per;
+    for (int i = 0; i < kPipeFields; ++i) per[kPipeNames[i]] = 1e3 * median(fields[i]) / nf;
+    std::vector<double> share_ipopt, share_qp;
+    for (size_t r = 0; r < wall.size(); ++r) {
+      share_qp.push_back(fields[4][r] / fields[7][r]);
+      share_ipopt.push_back(fields[5][r] / fields[7][r]);
+    }
+    j["ms_per_frame"] = per;
+    j["qp_share_of_total"] = median(share_qp);
+    j["ipopt_share_of_total"] = median(share_ipopt);
+    j["pipeline_ms"] = 1e3 * median(wall);
+    j["qp_frames"] = last.so_qp_frames;
+    j["so_failed_frames"] = last.so_failure_times.size();
+    j["path_failed_frames"] = last.path_failure_times.size();
+    j["max_newton_iterations"] = last.max_newton_iterations;
+    return j;
+  }
+};
+
+void printPipelineSeries(const char* title, const nlohmann::json& s, int frames) {
+  const auto& per = s["ms_per_frame"];
+  std::printf(" %s\n", title);
+  for (int i = 0; i < kPipeFields; ++i) {
+    const std::string n = kPipeNames[i];
+    if (n == "qp") {
+      std::printf("  %-20s %8.4f ms/frame   (%.0f%% of total; exact QP solved %d of %d frames)\n", "qp",
+                  per["qp"].get<double>(), 100 * s["qp_share_of_total"].get<double>(), s["qp_frames"].get<int>(),
+                  frames);
+    } else if (n == "ipopt") {
+      std::printf("  %-20s %8.4f ms/frame   (%.0f%% of total)\n", "ipopt", per["ipopt"].get<double>(),
+                  100 * s["ipopt_share_of_total"].get<double>());
+    } else {
+      std::printf("  %-20s %8.4f ms/frame\n", kPipeNames[i], per[n].get<double>());
+    }
+  }
+  std::printf("  SO failed frames: %d, path failures: %d, max Newton iterations %d\n",
+              s["so_failed_frames"].get<int>(), s["path_failed_frames"].get<int>(),
+              s["max_newton_iterations"].get<int>());
+}
+
+int runPipelineMode(const sinew::models::Model& model, const std::string& model_file, const std::string& motion_file,
+                    const se::PipelineOptions& popt, int reps, const std::string& so_solver, bool json_out) {
+  const sinew::models::Motion motion = sinew::models::readMotion(motion_file, std::nullopt);
+  se::PipelineOptions opt_default = popt, opt_ipopt = popt;
+  opt_default.so_ipopt_only = so_solver == "ipopt";
+  opt_ipopt.so_ipopt_only = true;
+  const bool both = so_solver == "both";
+  se::runPipeline(model, motion.table, motion.in_degrees, opt_default);  // warm-up
+  if (both) se::runPipeline(model, motion.table, motion.in_degrees, opt_ipopt);
+  PipelineSeries main_series, ipopt_series;
+  for (int r = 0; r < reps; ++r) {
+    auto t0 = Clock::now();
+    se::PipelineResult res = se::runPipeline(model, motion.table, motion.in_degrees, opt_default);
+    main_series.add(res, since(t0));
+    if (!both) continue;
+    t0 = Clock::now();
+    res = se::runPipeline(model, motion.table, motion.in_degrees, opt_ipopt);
+    ipopt_series.add(res, since(t0));
+  }
+  const int frames = main_series.last.frames;
+  nlohmann::json j = main_series.summary();
   j["suite"] = "id";
   j["mode"] = "pipeline";
   j["model"] = model_file;
   j["motion"] = motion_file;
-  j["frames"] = last.frames;
+  j["frames"] = frames;
   j["muscles"] = model.muscles.size();
   j["wrap_objects"] = model.wrap_objects.size();
   j["reps"] = reps;
-  j["ms_per_frame"] = per;
-  j["ipopt_share_of_total"] = median(share);
-  j["pipeline_ms"] = 1e3 * median(wall);
-  j["so_failed_frames"] = last.so_failure_times.size();
-  j["path_failed_frames"] = last.path_failure_times.size();
-  j["max_newton_iterations"] = last.max_newton_iterations;
+  j["so_solver"] = so_solver == "ipopt" ? "ipopt" : "auto";
+  if (both) j["ipopt_only"] = ipopt_series.summary();
   if (json_out) {
     std::cout << j.dump(2) << "\n";
     return 0;
   }
   std::printf("sinew bench id: %s, %d frames, %zu muscles, %zu wrap objects, %d reps (medians of engine::runPipeline)\n",
-              fs::path(model_file).filename().c_str(), last.frames, model.muscles.size(), model.wrap_objects.size(), reps);
-  for (int i = 0; i < 7; ++i) {
-    if (i == 4) continue;
-    std::printf("  %-20s %8.4f ms/frame\n", names[i], per[names[i]].get<double>());
+              fs::path(model_file).filename().c_str(), frames, model.muscles.size(), model.wrap_objects.size(), reps);
+  printPipelineSeries(so_solver == "ipopt" ? "SO by Ipopt alone:" : "SO by the exact QP (Ipopt for frames it leaves):",
+                      j, frames);
+  if (both) {
+    printPipelineSeries("SO by Ipopt alone (same reps, interleaved):", j["ipopt_only"], frames);
+    std::printf("  whole pipeline: %.4f vs %.4f ms/frame (QP vs Ipopt)\n", j["ms_per_frame"]["total"].get<double>(),
+                j["ipopt_only"]["ms_per_frame"]["total"].get<double>());
   }
-  std::printf("  %-20s %8.4f ms/frame   (%.0f%% of total)\n", "ipopt", per["ipopt"].get<double>(),
-              100 * j["ipopt_share_of_total"].get<double>());
-  std::printf("  SO failed frames: %zu, path failures: %zu, max Newton iterations %d\n", last.so_failure_times.size(),
-              last.path_failure_times.size(), last.max_newton_iterations);
   return 0;
 }
 
@@ -212,7 +271,7 @@ int run(int argc, char** argv) {
   int frames_per_block = 0;
   std::string model_file = dataPath("arm26/arm26.osim");
   std::string motion_file = dataPath("arm26/arm26_InverseKinematics_tutorial.mot");
-  std::string criterion = "physiological", passive = "off";
+  std::string criterion = "physiological", passive = "off", so_solver = "auto";
   app.add_flag("--json", json_out, "print the figures as JSON");
   app.add_option("--reps", reps, "repetitions (median reported)")->check(CLI::Range(1, 10000));
   app.add_option("--model", model_file, "model (.osim)");
@@ -222,6 +281,10 @@ int run(int argc, char** argv) {
   app.add_option("--criterion", criterion, "physiological|nonphysiological")
       ->check(CLI::IsMember({"physiological", "nonphysiological"}));
   app.add_option("--passive", passive, "on|off: passive fibre force in SO")->check(CLI::IsMember({"on", "off"}));
+  app.add_option("--so-solver", so_solver,
+                 "auto|ipopt|both: SO by the exact QP (exponent 2; Ipopt for frames it leaves) or by Ipopt alone; "
+                 "both (gait mode): the two interleaved, rep by rep")
+      ->check(CLI::IsMember({"auto", "ipopt", "both"}));
   std::string loads_file, reserves_file;
   std::optional<double> start, end;
   app.add_option("--external-loads", loads_file, "ExternalLoads XML (runs engine::runPipeline as sinew id does)");
@@ -257,7 +320,7 @@ int run(int argc, char** argv) {
       popt.reserves = f.coordinate;
       m.body_actuators.insert(m.body_actuators.end(), f.body.begin(), f.body.end());  // as sinew id --reserves
     }
-    return runPipelineMode(m, model_file, motion_file, popt, reps, json_out);
+    return runPipelineMode(m, model_file, motion_file, popt, reps, so_solver, json_out);
   }
 
   const sinew::models::Model model = sinew::models::readOsim(model_file);
@@ -277,6 +340,7 @@ int run(int argc, char** argv) {
       criterion == "physiological" ? se::SOCriterion::Physiological : se::SOCriterion::Nonphysiological;
   p.force_options.passive = passive == "on";
   p.so_options.frames_per_block = frames_per_block;
+  if (so_solver == "ipopt") p.so_options.solver = se::SOSolver::Ipopt;
 
   p.run();  // warm-up: path warm starts, allocations, Ipopt/MUMPS libraries paged in
   std::vector<RepTiming> runs;
@@ -286,6 +350,7 @@ int run(int argc, char** argv) {
   se::PipelineOptions popt;
   popt.physiological = p.force_options.criterion == se::SOCriterion::Physiological;
   popt.passive = p.force_options.passive;
+  popt.so_ipopt_only = so_solver == "ipopt";
   std::vector<double> pipe_wall, pipe_fields[7];
   const int pipe_reps = std::max(1, reps / 2);
   se::runPipeline(model, motion, in_degrees, popt);  // warm-up
@@ -322,7 +387,8 @@ int run(int argc, char** argv) {
   j["frames_per_block"] = frames_per_block;
   j["ms_per_frame"] = {{"total", perFrameMs(&RepTiming::total)},     {"kinematics", perFrameMs(&RepTiming::kinematics)},
                        {"paths", perFrameMs(&RepTiming::paths)},     {"id", perFrameMs(&RepTiming::id)},
-                       {"so", perFrameMs(&RepTiming::so)},           {"ipopt", perFrameMs(&RepTiming::ipopt)},
+                       {"so", perFrameMs(&RepTiming::so)},           {"qp", perFrameMs(&RepTiming::qp)},
+                       {"ipopt", perFrameMs(&RepTiming::ipopt)},
                        {"reactions", perFrameMs(&RepTiming::reactions)}};
   j["cpu_ms_per_frame"] = {{"total", perFrameMs(&RepTiming::cpu)},
                            {"frames_pass", perFrameMs(&RepTiming::cpu_frames)},
@@ -333,6 +399,8 @@ int run(int argc, char** argv) {
   j["ipopt_share_of_total"] = median(share_total);
   j["ipopt_share_of_so"] = median(share_so);
   j["ipopt_calls"] = runs.back().ipopt_calls;
+  j["qp_frames"] = runs.back().qp_frames;
+  j["so_solver"] = so_solver;
   j["so_failed_frames"] = runs.back().failed;
   j["pipeline_ms"] = 1e3 * median(pipe_wall);
   j["pipeline_reps"] = pipe_reps;
@@ -355,6 +423,8 @@ int run(int argc, char** argv) {
   std::printf("  %-11s %8.4f ms/frame   (target <= %.1f)\n", "total", m["total"].get<double>(), kTargetMsPerFrame);
   for (const char* s : {"kinematics", "paths", "id", "so", "reactions"})
     std::printf("  %-11s %8.4f ms/frame\n", s, m[s].get<double>());
+  std::printf("  %-11s %8.4f ms/frame   (exact QP: %d of %d frames)\n", "qp", m["qp"].get<double>(),
+              j["qp_frames"].get<int>(), static_cast<int>(nf));
   std::printf("  %-11s %8.4f ms/frame   (%.0f%% of total, %.0f%% of SO; %d Ipopt call(s))\n", "ipopt",
               m["ipopt"].get<double>(), 100 * j["ipopt_share_of_total"].get<double>(),
               100 * j["ipopt_share_of_so"].get<double>(), j["ipopt_calls"].get<int>());

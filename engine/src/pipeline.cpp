@@ -362,9 +362,13 @@ std::vector<Eigen::VectorXd> staticOptimization(const Engine& e, const SOProblem
   std::vector<Eigen::VectorXd> muscle_force(nf, Eigen::VectorXd::Zero(nm + nb));
   if (!(opt.run_static_optimization && nm > 0)) return muscle_force;
   auto ts = Clock::now();
-  const SOResult res = solveStaticOptimization(so);
+  SOOptions so_options;
+  if (opt.so_ipopt_only) so_options.solver = SOSolver::Ipopt;
+  const SOResult res = solveStaticOptimization(so, so_options);
   r.timing.static_optimization = since(ts);
   r.timing.ipopt = res.ipopt_seconds;
+  r.timing.so_qp = res.qp_seconds;
+  r.so_qp_frames = res.qp_frames;
   r.so_ran = true;
   std::vector<std::string> labels = e.muscleNames();
   (void)reserves;  // so.reserves: these, then the body actuators

@@ -11,6 +11,7 @@
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 
+#include "sinew/engine/so_qp.hpp"
 #include "static_optimization_nlp.hpp"
 
 namespace sinew::engine {
@@ -183,7 +184,49 @@ struct Solver {
   }
 };
 
+// p = 2: every frame as the exact box QP of so_qp.hpp, ½xᵀ(2I)x = Eq. (1), A x = b
+// from constraintSystem, bounds (3); warm-started with the previous frame's
+// multipliers. Returns the frames left for Ipopt (not solved, or over the
+// constraint tolerance).
+std::vector<int> solveFramesByQP(const SOProblem& pb, const SOOptions& opt, SOResult& out) {
+  const auto t0 = Clock::now();
+  const int nm = pb.numMuscles();
+  const int nr = static_cast<int>(pb.reserves.size());
+  BoxQP qp;
+  qp.d = Eigen::VectorXd::Constant(nm + nr, 2.0);
+  qp.lower.resize(nm + nr);
+  qp.upper.resize(nm + nr);
+  qp.lower.head(nm) = pb.a_min;
+  qp.upper.head(nm) = pb.a_max;
+  for (int r = 0; r < nr; ++r) {
+    qp.lower[nm + r] = pb.reserves[r].min_control;
+    qp.upper[nm + r] = pb.reserves[r].max_control;
+  }
+  QPWorkspace ws;
+  std::vector<int> left;
+  for (int k = 0; k < static_cast<int>(pb.frames.size()); ++k) {
+    pb.constraintSystem(pb.frames[k], qp.A, qp.b);
+    const QPResult q = solveBoxQP(qp, ws);
+    out.qp_iterations += q.iterations;
+    if (q.status == QPStatus::Solved) {
+      SOFrameResult r = frameResult(pb, k, q.x, Ipopt::Solve_Succeeded, q.iterations, opt);
+      r.solver = SOFrameSolver::QP;
+      r.solved_alone = true;
+      if (r.ok) {
+        out.frames[k] = std::move(r);
+        ++out.qp_frames;
+        continue;
+      }
+    }
+    left.push_back(k);
+  }
+  out.qp_seconds = secondsSince(t0);
+  return left;
+}
+
 }  // namespace
+
+const char* toString(SOFrameSolver s) { return s == SOFrameSolver::QP ? "qp" : "ipopt"; }
 
 std::string SOProblem::coordinateName(int j) const {
   if (j >= 0 && j < static_cast<int>(coordinate_names.size())) return coordinate_names[j];
@@ -334,17 +377,12 @@ Eigen::VectorXd minimumNormSolution(const SOProblem& pb, const SOFrame& fr) {
   return A.transpose() * y;
 }
 
-SOResult solveStaticOptimization(const SOProblem& problem, const SOOptions& options) {
-  const auto t_start = Clock::now();
-  problem.validate();
-  std::string why;
-  if (!options.isValid(&why)) throw SOInputError("static optimization options: " + why);
+namespace {
 
-  SOResult out;
-  const int F = static_cast<int>(problem.frames.size());
-  out.frames.resize(F);
-  if (F == 0) return out;
-
+// The frames in `frames` (increasing) with Ipopt: blocks of frames_per_block,
+// failing blocks bisected down to single frames.
+void solveFramesByIpopt(const SOProblem& problem, const SOOptions& options, const std::vector<int>& frames,
+                        SOResult& out) {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->RethrowNonIpoptException(false);
   Ipopt::OptionsList& o = *app->Options();
@@ -375,16 +413,37 @@ SOResult solveStaticOptimization(const SOProblem& problem, const SOOptions& opti
   if (app->Initialize(no_options_file) != Ipopt::Solve_Succeeded)
     throw SOInputError("static optimization: Ipopt failed to initialize");
 
-  Solver solver{problem, options, app, {}, out};
-  solver.x0.reserve(F);
-  for (int k = 0; k < F; ++k) solver.x0.push_back(startingPoint(problem, k, options.warm_start));
+  Solver solver{problem, options, app, std::vector<Eigen::VectorXd>(problem.frames.size()), out};
+  for (const int k : frames) solver.x0[k] = startingPoint(problem, k, options.warm_start);
 
+  const int F = static_cast<int>(frames.size());
   const int B = options.frames_per_block > 0 ? options.frames_per_block : F;
   for (int first = 0; first < F; first += B) {
-    std::vector<int> block;
-    for (int k = first; k < std::min(F, first + B); ++k) block.push_back(k);
+    std::vector<int> block(frames.begin() + first, frames.begin() + std::min(F, first + B));
     solver.solveBlock(block);
   }
+}
+
+}  // namespace
+
+SOResult solveStaticOptimization(const SOProblem& problem, const SOOptions& options) {
+  const auto t_start = Clock::now();
+  problem.validate();
+  std::string why;
+  if (!options.isValid(&why)) throw SOInputError("static optimization options: " + why);
+
+  SOResult out;
+  const int F = static_cast<int>(problem.frames.size());
+  out.frames.resize(F);
+  if (F == 0) return out;
+
+  std::vector<int> for_ipopt;
+  if (options.solver == SOSolver::Automatic && problem.exponent == 2.0) {
+    for_ipopt = solveFramesByQP(problem, options, out);
+  } else {
+    for (int k = 0; k < F; ++k) for_ipopt.push_back(k);
+  }
+  if (!for_ipopt.empty()) solveFramesByIpopt(problem, options, for_ipopt, out);
   for (int k = 0; k < F; ++k)
     if (!out.frames[k].ok) out.failed_frames.push_back(k);
   out.total_seconds = secondsSince(t_start);

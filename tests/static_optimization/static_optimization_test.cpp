@@ -122,21 +122,27 @@ TEST(StaticOptimization, MatchesClosedFormWhenNoBoundIsActive) {
   pb.a_min.setConstant(-10.0);  // no bound can be active: the closed form is the solution
   pb.a_max.setConstant(10.0);
   for (auto& f : pb.frames) f.f_passive << 5, 3, 2, 4, 1, 6;  // passive forces move to the right side
-  const se::SOResult res = se::solveStaticOptimization(pb, tightOptions());
-  ASSERT_TRUE(res.allOk());
-  EXPECT_EQ(res.ipopt_calls, 1);  // one block NLP for all frames
-  for (size_t k = 0; k < pb.frames.size(); ++k) {
-    const se::SOFrame& f = pb.frames[k];
-    // x = Aᵀ(AAᵀ)⁻¹b written out independently of minimumNormSolution.
-    const Eigen::MatrixXd A = f.R * f.f_active.asDiagonal();
-    const Eigen::VectorXd b = f.tau - f.R * f.f_passive;
-    const Eigen::VectorXd a = A.transpose() * (A * A.transpose()).ldlt().solve(b);
-    EXPECT_LT((res.frames[k].activation - a).cwiseAbs().maxCoeff(), 1e-6) << "frame " << k;
-    EXPECT_LT((se::minimumNormSolution(pb, f) - a).cwiseAbs().maxCoeff(), 1e-12);
-    EXPECT_LT(res.frames[k].constraint_violation, 1e-9);
-    EXPECT_NEAR(res.frames[k].cost, a.squaredNorm(), 1e-8);
-    // Reported tendon force includes the passive part.
-    EXPECT_LT((res.frames[k].force - (a.cwiseProduct(f.f_active) + f.f_passive)).cwiseAbs().maxCoeff(), 1e-6);
+  for (const se::SOSolver solver : {se::SOSolver::Automatic, se::SOSolver::Ipopt}) {
+    se::SOOptions options = tightOptions();
+    options.solver = solver;
+    const se::SOResult res = se::solveStaticOptimization(pb, options);
+    ASSERT_TRUE(res.allOk());
+    // Ipopt: one block NLP for all frames; default: the exact QP, Ipopt never started.
+    EXPECT_EQ(res.ipopt_calls, solver == se::SOSolver::Ipopt ? 1 : 0);
+    EXPECT_EQ(res.qp_frames, solver == se::SOSolver::Ipopt ? 0 : 30);
+    for (size_t k = 0; k < pb.frames.size(); ++k) {
+      const se::SOFrame& f = pb.frames[k];
+      // x = Aᵀ(AAᵀ)⁻¹b written out independently of minimumNormSolution.
+      const Eigen::MatrixXd A = f.R * f.f_active.asDiagonal();
+      const Eigen::VectorXd b = f.tau - f.R * f.f_passive;
+      const Eigen::VectorXd a = A.transpose() * (A * A.transpose()).ldlt().solve(b);
+      EXPECT_LT((res.frames[k].activation - a).cwiseAbs().maxCoeff(), 1e-6) << "frame " << k;
+      EXPECT_LT((se::minimumNormSolution(pb, f) - a).cwiseAbs().maxCoeff(), 1e-12);
+      EXPECT_LT(res.frames[k].constraint_violation, 1e-9);
+      EXPECT_NEAR(res.frames[k].cost, a.squaredNorm(), 1e-8);
+      // Reported tendon force includes the passive part.
+      EXPECT_LT((res.frames[k].force - (a.cwiseProduct(f.f_active) + f.f_passive)).cwiseAbs().maxCoeff(), 1e-6);
+    }
   }
 }
 
@@ -192,9 +198,10 @@ TEST(StaticOptimization, ExponentThreeSatisfiesStationarity) {
 TEST(StaticOptimization, BlockSolveEqualsPerFrameSolves) {
   const se::SOProblem pb = arm26LikeProblem(40, 5u, 6.0);
   se::SOOptions block = tightOptions();
-  se::SOOptions single = tightOptions();
+  block.solver = se::SOSolver::Ipopt;  // the block mechanics of the Ipopt path
+  se::SOOptions single = block;
   single.frames_per_block = 1;
-  se::SOOptions chunks = tightOptions();
+  se::SOOptions chunks = block;
   chunks.frames_per_block = 7;
   const se::SOResult rb = se::solveStaticOptimization(pb, block);
   const se::SOResult rs = se::solveStaticOptimization(pb, single);

@@ -29,11 +29,14 @@ struct PipelineOptions {
   /// OpenSim's one-sided (quadrant) and finite WrapCylinder (EngineOptions); off:
   /// quadrant as a start hint, infinite cylinders (smooth lengths).
   bool opensim_cylinders = false;
+  /// SO with Ipopt on every frame (the exact QP of so_qp.hpp is the default for exponent 2).
+  bool so_ipopt_only = false;
 };
 
 struct PipelineTiming {
   double kinematics = 0, paths = 0, inverse_dynamics = 0, static_optimization = 0, ipopt = 0,
          reactions = 0, total = 0;  ///< [s]
+  double so_qp = 0;                 ///< [s] of static_optimization in the exact QP pass
 };
 
 /// A wrap object skipped because a segment end point lay inside it (the path
@@ -60,6 +63,7 @@ struct PipelineResult {
   std::vector<double> so_failure_times;
   std::vector<std::string> so_failure_messages;
   bool so_ran = false;
+  int so_qp_frames = 0;                       ///< SO frames solved by the exact QP (the rest by Ipopt)
   double max_path_error = 0;
   int max_newton_iterations = 0;
   std::optional<double> lowpass_hz;

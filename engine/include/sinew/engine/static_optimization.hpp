@@ -17,6 +17,10 @@
 // few blocks of frames_per_block frames), which costs far less per frame than
 // one Ipopt call per frame. A block that fails is bisected until the failing
 // frames are isolated and solved alone; such frames are reported, never hidden.
+// With p = 2 (the default) each frame is first solved exactly by the dense
+// active-set QP solver of so_qp.hpp (warm-started frame to frame); Ipopt then
+// solves only the frames the QP did not (infeasible or iteration limit), so
+// failed frames are reported by Ipopt as before (SOOptions::solver).
 //
 // Body actuators (OpenSim PointActuator / TorqueActuator, e.g. pelvis
 // residuals) are reserves whose generalized force per unit actuation is a
@@ -113,7 +117,20 @@ struct SOProblem {
   Eigen::VectorXd reserveGeneralizedForce(const SOFrame& fr, const Eigen::VectorXd& reserve_force) const;
 };
 
+/// Which solver SO uses (SOOptions::solver).
+enum class SOSolver {
+  Automatic,  ///< exponent 2: exact QP per frame (so_qp.hpp), Ipopt for the frames it does not solve
+  Ipopt,      ///< Ipopt for every frame (the only choice for exponents other than 2)
+};
+
+/// Which solver produced a frame's result (SOFrameResult::solver).
+enum class SOFrameSolver { Ipopt, QP };
+
+/// "ipopt" / "qp".
+const char* toString(SOFrameSolver s);
+
 struct SOOptions {
+  SOSolver solver = SOSolver::Automatic;
   /// Ipopt `tol` (scaled KKT error). OpenSim's SO convergence criterion is 1e-4.
   double convergence_tolerance = 1e-4;
   /// Largest accepted |residual of (2)| per frame [N·m or N]; also Ipopt `constr_viol_tol`.
@@ -141,8 +158,10 @@ struct SOFrameResult {
   Eigen::VectorXd residual;         ///< (nc) left side of (2) minus tau, every coordinate (before folds)
   Eigen::VectorXd constraint_residual;  ///< residual of the equality constraints (after folds, equation rows)
   double cost = 0;                  ///< J of (1) for this frame
+  SOFrameSolver solver = SOFrameSolver::Ipopt;  ///< who produced this result
   int status = 0;                   ///< Ipopt ApplicationReturnStatus of the solve that produced it
-  int iterations = 0;               ///< Ipopt iterations of that solve (shared by a block)
+                                    ///< (Solve_Succeeded for a QP frame)
+  int iterations = 0;               ///< Ipopt iterations of that solve (shared by a block); QP: Newton steps
   double constraint_violation = 0;  ///< max_j |constraint_residual_j|, from the final x
   bool ok = false;                  ///< solver succeeded and violation <= constraint_tolerance
   bool solved_alone = false;        ///< came from a per-frame fallback solve
@@ -153,6 +172,9 @@ struct SOResult {
   std::vector<SOFrameResult> frames;
   std::vector<int> failed_frames;  ///< indices of frames with ok == false
   int ipopt_calls = 0;             ///< OptimizeTNLP calls (blocks + fallbacks)
+  int qp_frames = 0;               ///< frames solved by the QP (SOFrameSolver::QP)
+  int qp_iterations = 0;           ///< QP Newton steps over all frames (failed attempts included)
+  double qp_seconds = 0;           ///< wall time in the QP pass (constraint systems + solves)
   double ipopt_seconds = 0;        ///< wall time inside OptimizeTNLP (includes callbacks)
   double callback_seconds = 0;     ///< of which in our eval_* callbacks
   double total_seconds = 0;        ///< whole solveStaticOptimization call
