@@ -4,6 +4,45 @@
 
 namespace sinew::engine {
 
+namespace {
+
+// A frame by name, as OpenSim's JointReaction looks it up: "ground", a body, or
+// a joint-owned offset frame ("<joint>/<frame>" or the frame's own name when
+// unique). Sets rr.frame_body / rr.X_BA; returns the frame's name for labels.
+std::string resolveNamedFrame(const Engine& engine, const std::string& name, ResolvedReaction& rr) {
+  const Assembly& a = engine.assembly();
+  if (name == "ground") return "ground";
+  if (a.findBody(name) >= 0) {
+    rr.frame_body = a.bodyIndex(name, "express_in_frame");
+    return name;
+  }
+  const size_t slash = name.rfind('/');
+  const std::string joint = slash == std::string::npos ? "" : name.substr(0, slash);
+  const std::string leaf = slash == std::string::npos ? name : name.substr(slash + 1);
+  int found = 0;
+  std::string frames;
+  for (const JointInfo& J : a.joints()) {
+    for (int side = 0; side < 2; ++side) {
+      const std::string& fname = side ? J.child_frame_name : J.parent_frame_name;
+      if (fname.empty()) continue;
+      frames += (frames.empty() ? "" : ", ") + J.name + "/" + fname;
+      if (fname != leaf || (!joint.empty() && joint != J.name)) continue;
+      if (found++ == 0) {
+        rr.frame_body = side ? J.mobod : J.parent_mobod;
+        rr.X_BA = side ? J.X_B_offset : J.X_P_offset;
+      }
+    }
+  }
+  if (found == 1) return leaf;
+  if (found > 1)
+    throw InputError("joint reactions: express_in_frame '" + name + "' names " + std::to_string(found) +
+                     " joint frames: give it as <joint>/<frame>");
+  throw InputError("joint reactions: express_in_frame '" + name +
+                   "' is neither ground, child, parent, a body nor a joint frame (joint frames: " + frames + ")");
+}
+
+}  // namespace
+
 std::vector<ResolvedReaction> resolveReactions(const Engine& engine, const std::vector<ReactionRequest>& requests) {
   const auto& joints = engine.assembly().joints();
   std::vector<ResolvedReaction> out;
@@ -15,8 +54,15 @@ std::vector<ResolvedReaction> resolveReactions(const Engine& engine, const std::
     const JointInfo& J = joints[j];
     const std::string& body = r.on == ReactionBody::Child ? J.child_body : J.parent_body;
     std::string frame = "ground";
-    if (r.in == ReactionFrame::Child) frame = J.child_frame_name;
-    if (r.in == ReactionFrame::Parent) frame = J.parent_frame_name;
+    if (r.in == ReactionFrame::Child) {
+      rr.frame_body = J.mobod;
+      frame = J.child_body;
+    } else if (r.in == ReactionFrame::Parent) {
+      rr.frame_body = J.parent_mobod;
+      frame = J.parent_body;
+    } else if (r.in == ReactionFrame::Named) {
+      frame = resolveNamedFrame(engine, r.frame, rr);
+    }
     rr.label_prefix = J.name + "_on_" + body + "_in_" + frame;
     out.push_back(rr);
   };
@@ -78,9 +124,8 @@ void calcJointReactions(Engine& engine, const std::vector<ResolvedReaction>& rea
       F = -SimTK::shiftForceFromTo(F, p_G, pF_G);
       p_G = pF_G;
     }
-    SimTK::Transform X_GA;  // frame the result is expressed in
-    if (r.in == ReactionFrame::Child) X_GA = X_GB * J.X_B_offset;
-    if (r.in == ReactionFrame::Parent) X_GA = X_GP * J.X_P_offset;
+    // The frame the result is expressed in (position measured from its origin).
+    const SimTK::Transform X_GA = matter.getMobilizedBody(r.frame_body).getBodyTransform(s) * r.X_BA;
     const SimTK::Vec3 f = ~X_GA.R() * F[1];
     const SimTK::Vec3 m = ~X_GA.R() * F[0];
     const SimTK::Vec3 p = ~X_GA * p_G;

@@ -123,17 +123,27 @@ ActuatorForces::ActuatorForces(const Engine& engine, const models::Storage& forc
           c = engine.assembly().findCoordinate(label.substr(0, label.size() - s.size()));
       }
     }
+    int b = -1;
     if (m < 0 && c < 0) {
+      const auto& ba = engine.model().body_actuators;
+      for (size_t i = 0; i < ba.size() && b < 0; ++i)
+        if (ba[i].name == label) b = static_cast<int>(i);
+    }
+    if (m < 0 && c < 0 && b < 0) {
       std::string known;
       for (const auto& n : muscles) known += (known.empty() ? "" : ", ") + n;
       for (const auto& a : acts) known += ", " + a.name;
+      for (const auto& a : engine.model().body_actuators) known += ", " + a.name;
       throw InputError(source_ + ": column '" + label +
-                       "' is neither a muscle, a coordinate actuator nor a coordinate of the model (known: " +
-                       known + "; coordinates as <coord>, <coord>_moment, <coord>_force)");
+                       "' is neither a muscle, an actuator nor a coordinate of the model (known: " + known +
+                       "; coordinates as <coord>, <coord>_moment, <coord>_force)");
     }
     muscle_of_col_.push_back(m);
     coord_of_col_.push_back(c);
+    body_of_col_.push_back(b);
   }
+  nb_ = static_cast<int>(engine.model().body_actuators.size());
+  if (std::none_of(body_of_col_.begin(), body_of_col_.end(), [](int b) { return b >= 0; })) nb_ = 0;
   if (rows_.empty()) throw InputError(source_ + ": no data rows");
   for (size_t r = 0; r < rows_.size(); ++r)
     for (size_t j = 0; j < rows_[r].size(); ++j)
@@ -144,16 +154,25 @@ ActuatorForces::ActuatorForces(const Engine& engine, const models::Storage& forc
       }
 }
 
-void ActuatorForces::rowAt(size_t k, Eigen::VectorXd& tension, Eigen::VectorXd& generalized) const {
+void ActuatorForces::rowAt(size_t k, Eigen::VectorXd& tension, Eigen::VectorXd& generalized,
+                           Eigen::VectorXd& body) const {
   for (size_t j = 0; j < muscle_of_col_.size(); ++j) {
     if (muscle_of_col_[j] >= 0) tension[muscle_of_col_[j]] += rows_[k][j];
     if (coord_of_col_[j] >= 0) generalized[coord_of_col_[j]] += rows_[k][j];
+    if (body_of_col_[j] >= 0 && body_of_col_[j] < body.size()) body[body_of_col_[j]] += rows_[k][j];
   }
 }
 
 void ActuatorForces::at(double t, Eigen::VectorXd& tension, Eigen::VectorXd& generalized) const {
+  Eigen::VectorXd body;
+  at(t, tension, generalized, body);
+}
+
+void ActuatorForces::at(double t, Eigen::VectorXd& tension, Eigen::VectorXd& generalized,
+                        Eigen::VectorXd& body) const {
   tension.setZero(nm_);
   generalized.setZero(nc_);
+  body.setZero(nb_);
   if (rows_.empty()) return;
   const size_t n = time_.size();
   const double slack0 = n > 1 ? 0.5 * (time_[1] - time_[0]) : 1e-9;
@@ -164,17 +183,18 @@ void ActuatorForces::at(double t, Eigen::VectorXd& tension, Eigen::VectorXd& gen
        << "] s)";
     throw InputError(os.str());
   }
-  if (t <= time_.front()) return rowAt(0, tension, generalized);
-  if (t >= time_.back()) return rowAt(n - 1, tension, generalized);
+  if (t <= time_.front()) return rowAt(0, tension, generalized, body);
+  if (t >= time_.back()) return rowAt(n - 1, tension, generalized, body);
   const size_t hi = static_cast<size_t>(std::lower_bound(time_.begin(), time_.end(), t) - time_.begin());
-  if (time_[hi] == t) return rowAt(hi, tension, generalized);
+  if (time_[hi] == t) return rowAt(hi, tension, generalized, body);
   // Linear interpolation between rows (as OpenSim's Storage::getDataAtTime).
-  Eigen::VectorXd t0 = tension, g0 = generalized, t1 = tension, g1 = generalized;
-  rowAt(hi - 1, t0, g0);
-  rowAt(hi, t1, g1);
+  Eigen::VectorXd t0 = tension, g0 = generalized, b0 = body, t1 = tension, g1 = generalized, b1 = body;
+  rowAt(hi - 1, t0, g0, b0);
+  rowAt(hi, t1, g1, b1);
   const double w = (t - time_[hi - 1]) / (time_[hi] - time_[hi - 1]);
   tension = (1 - w) * t0 + w * t1;
   generalized = (1 - w) * g0 + w * g1;
+  body = (1 - w) * b0 + w * b1;
 }
 
 ReactionsResult runReactions(Engine& engine, const FrameKinematics& kin, const ActuatorForces& forces,
@@ -185,18 +205,20 @@ ReactionsResult runReactions(Engine& engine, const FrameKinematics& kin, const A
   s.labels = reactionLabels(reactions);
   s.in_degrees = false;
   s.header.push_back({"producer", "sinew reactions"});
-  Eigen::VectorXd T, tau, udot, loads;
+  Eigen::VectorXd T, tau, body, udot, loads;
   for (size_t k = 0; k < kin.time.size(); ++k) {
     const double t = kin.time[k];
     engine.setFrame(t, kin.q[k], kin.u[k], /*with_kinematics=*/false);
     if (forces.empty()) {
       T.setZero(engine.numMuscles());
       tau.setZero(engine.numCoordinates());
+      body.resize(0);
     } else {
-      forces.at(t, T, tau);
+      forces.at(t, T, tau, body);
     }
     engine.setMuscleTensions(T);
     engine.setMobilityForces(tau);
+    if (body.size() > 0) engine.setBodyActuatorForces(engine.model().body_actuators, body);  // residuals
     engine.calcForwardAccelerations(udot);  // gravity + muscles + generalized forces
     calcJointReactions(engine, reactions, loads);
     for (Eigen::Index i = 0; i < loads.size(); ++i)
@@ -237,10 +259,15 @@ std::vector<ReactionRequest> parseReactionRequests(const Engine& engine, const s
     if (o == "child") r.on = ReactionBody::Child;
     else if (o == "parent") r.on = ReactionBody::Parent;
     else throw InputError("--on: expected child or parent, got '" + o + "'");
+    // OpenSim's order: a frame of that name first, then the keywords child / parent.
+    const bool is_frame = engine.assembly().findBody(f) >= 0 || f.find('/') != std::string::npos;
     if (f == "ground") r.in = ReactionFrame::Ground;
-    else if (f == "child") r.in = ReactionFrame::Child;
-    else if (f == "parent") r.in = ReactionFrame::Parent;
-    else throw InputError("--in: expected ground, child or parent, got '" + f + "'");
+    else if (!is_frame && (f == "child" || f == "parent" || f == "Child" || f == "Parent"))
+      r.in = (f == "child" || f == "Child") ? ReactionFrame::Child : ReactionFrame::Parent;
+    else {
+      r.in = ReactionFrame::Named;
+      r.frame = f;
+    }
     out.push_back(r);
   }
   return out;

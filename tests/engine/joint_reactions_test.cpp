@@ -84,18 +84,32 @@ TEST(JointReactions, ParentSideIsEqualAndOppositeAndFramesRotate) {
   e.setMuscleTensions(T);
   const auto child_g = resolveReactions(e, {{"elbow", ReactionBody::Child, ReactionFrame::Ground}});
   const auto parent_g = resolveReactions(e, {{"elbow", ReactionBody::Parent, ReactionFrame::Ground}});
+  // OpenSim's express_in_frame: "child" = the base body of the joint's child frame,
+  // a joint-owned frame by path or name = that offset frame.
   const auto child_c = resolveReactions(e, {{"elbow", ReactionBody::Child, ReactionFrame::Child}});
+  const auto child_o = resolveReactions(e, {{"elbow", ReactionBody::Child, ReactionFrame::Named, "elbow/lower_offset"}});
+  const auto child_b = resolveReactions(e, {{"elbow", ReactionBody::Child, ReactionFrame::Named, "lower"}});
   EXPECT_EQ(child_g[0].label_prefix, "elbow_on_lower_in_ground");
   EXPECT_EQ(parent_g[0].label_prefix, "elbow_on_upper_in_ground");
-  EXPECT_EQ(child_c[0].label_prefix, "elbow_on_lower_in_lower_offset");
-  Eigen::VectorXd a, b, c;
+  EXPECT_EQ(child_c[0].label_prefix, "elbow_on_lower_in_lower");
+  EXPECT_EQ(child_o[0].label_prefix, "elbow_on_lower_in_lower_offset");
+  EXPECT_EQ(child_b[0].label_prefix, "elbow_on_lower_in_lower");
+  Eigen::VectorXd a, b, c, o, cb;
   calcJointReactions(e, child_g, a);
   calcJointReactions(e, parent_g, b);
   calcJointReactions(e, child_c, c);
+  calcJointReactions(e, child_o, o);
+  calcJointReactions(e, child_b, cb);
   EXPECT_GT(a.head<3>().norm(), 1.0);
   EXPECT_LT((a.head<6>() + b.head<6>()).norm(), 1e-12);  // pin: same centre on both sides
   EXPECT_LT((a.tail<3>() - b.tail<3>()).norm(), 1e-14);
   EXPECT_NEAR(a.head<3>().norm(), c.head<3>().norm(), 1e-12);
-  EXPECT_LT(c.tail<3>().norm(), 1e-14);  // the child frame's origin is the joint centre
+  EXPECT_NEAR(a.head<3>().norm(), o.head<3>().norm(), 1e-12);
+  EXPECT_LT(o.tail<3>().norm(), 1e-14);  // the child offset frame's origin is the joint centre
+  EXPECT_LT((c - cb).norm(), 1e-14);     // "child" = the child body by name
+  // In the body, p is the offset frame's origin in the body (the joint centre, body-fixed).
+  const auto& J = e.assembly().joints()[e.assembly().findJoint("elbow")];
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(c[6 + i], J.X_B_offset.p()[i], 1e-14);
+  EXPECT_THROW(resolveReactions(e, {{"elbow", ReactionBody::Child, ReactionFrame::Named, "nowhere"}}), InputError);
   EXPECT_THROW(resolveReactions(e, {{"knee", ReactionBody::Child, ReactionFrame::Ground}}), InputError);
 }

@@ -25,12 +25,17 @@
 namespace sinew::engine {
 
 enum class ReactionBody { Child, Parent };
-enum class ReactionFrame { Ground, Child, Parent };
+/// OpenSim JointReaction `express_in_frame`: `ground`; the keywords `child` /
+/// `parent`, which mean the *base body* of the joint's child / parent frame
+/// (OpenSim: joint.getChildFrame().findBaseFrame()); or `Named`: a body name
+/// or a joint-owned offset frame ("pin1/rod1_offset" or "rod1_offset").
+enum class ReactionFrame { Ground, Child, Parent, Named };
 
 struct ReactionRequest {
   std::string joint;
   ReactionBody on = ReactionBody::Child;
   ReactionFrame in = ReactionFrame::Ground;
+  std::string frame{};  ///< for ReactionFrame::Named
 };
 
 /// A request resolved against an Engine (indices and names checked).
@@ -38,18 +43,21 @@ struct ResolvedReaction {
   int joint = -1;  ///< into Assembly::joints()
   ReactionBody on = ReactionBody::Child;
   ReactionFrame in = ReactionFrame::Ground;
-  std::string label_prefix;  ///< "<joint>_on_<body>_in_<frame>"
+  SimTK::MobilizedBodyIndex frame_body{0};  ///< body the expressing frame is fixed to (0 = ground)
+  SimTK::Transform X_BA;                    ///< the expressing frame A in that body
+  std::string label_prefix;  ///< "<joint>_on_<body>_in_<frame>" (frame: ground, a body or an offset frame's name)
 };
 
 /// Checks names; "all" (single request) expands to every joint in tree order
-/// with the request's on/in. Throws InputError naming the unknown joint.
+/// with the request's on/in. Throws InputError naming the unknown joint or frame.
 std::vector<ResolvedReaction> resolveReactions(const Engine& engine, const std::vector<ReactionRequest>& requests);
 
 /// OpenSim column labels: prefix + _fx _fy _fz _mx _my _mz _px _py _pz (9 per reaction).
 std::vector<std::string> reactionLabels(const std::vector<ResolvedReaction>& reactions);
 
 /// Fills out (9 per reaction: force [N], moment [N·m] about the joint centre,
-/// joint-centre position [m], all in the reaction's frame). Realizes Acceleration.
+/// joint-centre position [m] measured from the expressing frame's origin, all in
+/// that frame). Realizes Acceleration.
 void calcJointReactions(Engine& engine, const std::vector<ResolvedReaction>& reactions, Eigen::VectorXd& out);
 
 }  // namespace sinew::engine

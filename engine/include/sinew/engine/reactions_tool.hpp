@@ -42,7 +42,7 @@ FrameKinematics kinematicsFromMotion(const Engine& engine, const models::Storage
 /// Actuator forces from a forces storage (e.g. <model>_StaticOptimization_force.sto),
 /// mapped onto the Engine: column = muscle name -> tension [N]; column =
 /// coordinate-actuator name (model's actuators or `extra_actuators`) -> its force
-/// on its coordinate; column = coordinate name, "<coord>_moment" or "<coord>_force"
+/// on its coordinate; body-actuator name (model.body_actuators) -> its actuation; column = coordinate name, "<coord>_moment" or "<coord>_force"
 /// -> generalized force. Unknown column -> InputError naming file and column.
 class ActuatorForces {
  public:
@@ -53,15 +53,19 @@ class ActuatorForces {
   /// interpolated between rows; t outside the rows by more than half the first /
   /// last step -> InputError naming the file.
   void at(double t, Eigen::VectorXd& tension, Eigen::VectorXd& generalized) const;
+  /// Also the actuations [N or N·m] of the model's body actuators (PointActuator /
+  /// TorqueActuator columns, e.g. pelvis residuals), model.body_actuators order.
+  void at(double t, Eigen::VectorXd& tension, Eigen::VectorXd& generalized, Eigen::VectorXd& body) const;
   bool empty() const { return rows_.empty(); }
+  bool hasBodyActuators() const { return nb_ > 0; }
 
  private:
-  void rowAt(size_t k, Eigen::VectorXd& tension, Eigen::VectorXd& generalized) const;
+  void rowAt(size_t k, Eigen::VectorXd& tension, Eigen::VectorXd& generalized, Eigen::VectorXd& body) const;
   std::string source_;
-  int nm_ = 0, nc_ = 0;
+  int nm_ = 0, nc_ = 0, nb_ = 0;
   std::vector<double> time_;
   std::vector<std::vector<double>> rows_;
-  std::vector<int> muscle_of_col_, coord_of_col_;  // -1 if not that kind
+  std::vector<int> muscle_of_col_, coord_of_col_, body_of_col_;  // -1 if not that kind
 };
 
 struct ReactionsResult {

@@ -1,0 +1,302 @@
+// Running an OpenSim tool setup with Sinew's engine (see run_tool.hpp).
+#include <sinew/engine/engine.hpp>
+#include <sinew/engine/errors.hpp>
+#include <sinew/engine/pipeline.hpp>
+#include <sinew/engine/reactions_tool.hpp>
+#include <sinew/models/errors.hpp>
+#include <sinew/models/external_loads.hpp>
+#include <sinew/models/io.hpp>
+#include <sinew/models/model.hpp>
+#include <sinew/models/storage.hpp>
+#include <sinew/tools/run_tool.hpp>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <sstream>
+
+namespace sinew::tools {
+
+namespace fs = std::filesystem;
+using Note = std::function<void(const std::string&)>;
+
+namespace {
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+std::string fmt(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+// The rows of `s` inside [t0, t1] (1e-9 s slack), every `step`-th of them
+// (OpenSim's step_interval counts from the first recorded frame).
+models::Storage window(const models::Storage& s, std::optional<double> t0, std::optional<double> t1, int step) {
+  models::Storage out = s;
+  out.time.clear();
+  out.data.clear();
+  int k = 0;
+  for (size_t r = 0; r < s.time.size(); ++r) {
+    const double t = s.time[r];
+    if ((t0 && t < *t0 - 1e-9) || (t1 && t > *t1 + 1e-9)) continue;
+    if (k++ % step) continue;
+    out.time.push_back(t);
+    out.data.push_back(s.data[r]);
+  }
+  return out;
+}
+
+// The model with the setup's force sets (OpenSim: replace_force_set replaces the
+// model's whole ForceSet, muscles included; else the files' forces are appended).
+models::Model loadModel(const ToolSetup& s, engine::PipelineOptions& opt, const Note& note) {
+  models::Model model = models::readOsim(s.model_file);
+  note("model: " + s.model_file + " (" + std::to_string(model.muscles.size()) + " muscles)");
+  if (s.replace_force_set) {
+    model.muscles.clear();
+    model.actuators.clear();
+    model.body_actuators.clear();
+    note("replace_force_set = true: the model's forces (muscles included) are replaced by force_set_files");
+  }
+  for (const auto& f : s.force_set_files) {
+    models::ActuatorFile af = models::readActuatorFile(f, model);
+    note("force_set_files: " + f + " (" + std::to_string(af.coordinate.size()) + " coordinate, " +
+         std::to_string(af.body.size()) + " body actuators)");
+    opt.reserves.insert(opt.reserves.end(), af.coordinate.begin(), af.coordinate.end());
+    model.body_actuators.insert(model.body_actuators.end(), af.body.begin(), af.body.end());
+  }
+  if (!s.external_loads_file.empty()) {
+    opt.external_loads = models::readExternalLoads(s.external_loads_file);
+    models::checkExternalLoads(*opt.external_loads, model);
+    note("external_loads_file: " + s.external_loads_file + " (" + std::to_string(opt.external_loads->forces.size()) +
+         " forces)");
+  }
+  return model;
+}
+
+// Coordinates (filtered as the setup says) or a states file (as it is).
+models::Motion loadKinematics(const ToolSetup& s, engine::PipelineOptions& opt, const Note& note) {
+  if (!s.speeds_file.empty()) note("speeds_file ignored: speeds are the derivative of the spline of q");
+  if (!s.coordinates_file.empty()) {
+    models::Motion m = models::readMotion(s.coordinates_file);
+    opt.lowpass_hz = s.lowpass_hz;
+    note("coordinates_file: " + s.coordinates_file + (m.in_degrees ? " (degrees)" : " (radians)") +
+         ", low-pass " + (s.lowpass_hz ? fmt(*s.lowpass_hz) + " Hz" : std::string("none")));
+    if (m.notice) note("notice: " + *m.notice);
+    return m;
+  }
+  models::Motion m = models::readMotion(s.states_file);
+  opt.lowpass_hz.reset();
+  note("states_file: " + s.states_file + " (used as it is: lowpass_cutoff_frequency_for_coordinates applies to a "
+       "coordinates_file only)");
+  return m;
+}
+
+// OpenSim's tools analyse the part of [initial_time, final_time] the kinematics
+// cover (InverseDynamicsTool::run compares with the first and last rows).
+void clampToData(const ToolSetup& s, const models::Storage& kin, engine::PipelineOptions& opt, const Note& note) {
+  opt.start_time = s.initial_time;
+  opt.end_time = s.final_time;
+  if (kin.time.empty()) return;
+  const double t0 = kin.time.front(), t1 = kin.time.back();
+  if (opt.start_time && *opt.start_time < t0) {
+    note("initial time " + fmt(*opt.start_time) + " s is before the kinematics' first row: starts at " + fmt(t0) +
+         " s, as OpenSim");
+    opt.start_time = t0;
+  }
+  if (opt.end_time && *opt.end_time > t1) {
+    note("final time " + fmt(*opt.end_time) + " s is after the kinematics' last row: ends at " + fmt(t1) +
+         " s, as OpenSim");
+    opt.end_time = t1;
+  }
+}
+
+// Writes `tables` (name -> table) into a temporary sibling of `dir`, then renames
+// each into `dir` (which may hold other files, as OpenSim's results folders do).
+std::vector<std::string> writeTables(const std::string& dir,
+                                     const std::vector<std::pair<std::string, models::Storage>>& tables) {
+  const fs::path out(dir);
+  const fs::path tmp = out.string() + ".sinew-tmp-" + std::to_string(::getpid());
+  std::vector<std::string> names;
+  try {
+    fs::remove_all(tmp);
+    fs::create_directories(tmp);
+    for (const auto& [name, t] : tables) models::writeStorage(t, (tmp / name).string());
+    fs::create_directories(out);
+    for (const auto& [name, t] : tables) {
+      models::renameIntoPlace((tmp / name).string(), (out / name).string());
+      names.push_back(name);
+    }
+    fs::remove_all(tmp);
+  } catch (const fs::filesystem_error& e) {
+    std::error_code ec;
+    fs::remove_all(tmp, ec);
+    throw models::WriteError("writing results to '" + out.string() + "': " + e.what());
+  } catch (...) {
+    std::error_code ec;
+    fs::remove_all(tmp, ec);
+    throw;
+  }
+  return names;
+}
+
+void printIgnored(const ToolSetup& s, const Note& note) {
+  for (const auto& i : s.ignored) note("ignored: " + i);
+  if (!s.unknown.empty()) {
+    std::string u;
+    for (const auto& n : s.unknown) u += (u.empty() ? "" : ", ") + n;
+    note("warning: properties Sinew does not know (not used): " + u);
+  }
+}
+
+RunToolResult runInverseDynamicsTool(const ToolSetup& s, const std::string& dir, const Note& note) {
+  engine::PipelineOptions opt;
+  const models::Model model = loadModel(s, opt, note);
+  const models::Motion m = loadKinematics(s, opt, note);
+  bool excludes_muscles = false;
+  for (const auto& f : s.forces_to_exclude) excludes_muscles |= lower(f) == "muscles";
+  if (!excludes_muscles)
+    note("forces_to_exclude does not name Muscles: Sinew's inverse dynamics never includes muscle forces "
+         "(OpenSim would include the muscles' passive forces)");
+  clampToData(s, m.table, opt, note);
+  opt.run_static_optimization = false;
+  opt.reactions.clear();
+  const engine::PipelineResult r = engine::runPipeline(model, m.table, m.in_degrees, opt);
+  RunToolResult out;
+  out.results_directory = dir;
+  out.frames = r.frames;
+  out.path_failed_frames = static_cast<int>(r.path_failure_times.size());
+  out.files = writeTables(dir, {{s.output_gen_force_file, r.inverse_dynamics}});
+  return out;
+}
+
+// One JointReaction analysis: reactions_tool semantics (q, u from the spline of q
+// or the states; accelerations by forward dynamics with the given forces).
+models::Storage runJointReaction(const ToolSetup& s, const AnalysisSetup& a, const models::Model& model,
+                                 const engine::PipelineOptions& opt, const models::Motion& m,
+                                 const models::Storage* so_force, const Note& note) {
+  engine::Engine e(model);
+  if (opt.external_loads) e.setExternalLoads(*opt.external_loads);
+  auto join = [](const std::vector<std::string>& v) {
+    std::string r;
+    for (const auto& x : v) r += (r.empty() ? "" : ",") + x;
+    return r;
+  };
+  const auto requests = engine::parseReactionRequests(e, join(a.joint_names), join(a.apply_on_bodies),
+                                                      join(a.express_in_frame));
+  const auto reactions = engine::resolveReactions(e, requests);
+  const engine::FrameKinematics kin = s.coordinates_file.empty()
+                                          ? engine::kinematicsFromStates(e, m.table)
+                                          : engine::kinematicsFromMotion(e, m.table, m.in_degrees, opt.lowpass_hz);
+  engine::ActuatorForces forces;
+  if (!a.forces_file.empty()) {
+    forces = engine::ActuatorForces(e, models::readStorage(a.forces_file), opt.reserves);
+    note(a.name + ": forces_file " + a.forces_file);
+  } else if (so_force) {
+    forces = engine::ActuatorForces(e, *so_force, opt.reserves);
+    note(a.name + ": no forces_file: the forces of this run's static optimization");
+  } else {
+    note(a.name + ": no forces_file: muscle and actuator forces zero (gravity, external loads)");
+  }
+  return engine::runReactions(e, kin, forces, reactions).reactions;
+}
+
+RunToolResult runAnalyzeTool(const ToolSetup& s, const std::string& dir, const Note& note) {
+  engine::PipelineOptions opt;
+  models::Model model = loadModel(s, opt, note);
+  const models::Motion m = loadKinematics(s, opt, note);
+  const AnalysisSetup* so = nullptr;
+  bool need_pipeline = false;
+  for (const auto& a : s.analyses) {
+    if (!a.on) {
+      note(a.name + ": off");
+      continue;
+    }
+    if (a.type == "StaticOptimization") {
+      if (so) throw models::ParseError(s.setup_file + ": more than one StaticOptimization analysis");
+      so = &a;
+    }
+    if (a.type != "JointReaction") need_pipeline = true;
+  }
+  if (so) {
+    if (!so->use_model_force_set)
+      throw models::ParseError(s.setup_file + ": " + so->name +
+                               ".use_model_force_set = false is not supported (expected true: SO over the model's "
+                               "muscles and actuators)");
+    opt.physiological = so->use_muscle_physiology;
+    opt.exponent = so->activation_exponent;
+    if (so->convergence_criterion || so->max_iterations)
+      note(so->name + ": optimizer_convergence_criterion / optimizer_max_iterations ignored (Sinew's solver "
+           "tolerances are fixed)");
+    note(so->name + ": activation_exponent " + fmt(opt.exponent) + ", use_muscle_physiology " +
+         (opt.physiological ? "true" : "false"));
+  }
+  opt.run_static_optimization = so != nullptr;
+  clampToData(s, m.table, opt, note);
+  opt.reactions.clear();
+
+  RunToolResult out;
+  out.results_directory = dir;
+  std::vector<std::pair<std::string, models::Storage>> tables;
+  std::optional<engine::PipelineResult> r;
+  if (need_pipeline) {
+    r = engine::runPipeline(model, m.table, m.in_degrees, opt);
+    out.frames = r->frames;
+    out.so_failed_frames = static_cast<int>(r->so_failure_times.size());
+    out.path_failed_frames = static_cast<int>(r->path_failure_times.size());
+    for (const auto& w : r->warnings) note("warning: " + w);
+  }
+  const std::string pre = s.name.empty() ? "" : s.name + "_";
+  for (const auto& a : s.analyses) {
+    if (!a.on) continue;
+    auto add = [&](const std::string& suffix, const models::Storage& t) {
+      tables.push_back({pre + a.name + "_" + suffix + ".sto", window(t, a.start_time, a.end_time, a.step_interval)});
+    };
+    if (a.type == "StaticOptimization") {
+      add("activation", r->so_activation);
+      add("force", r->so_force);
+    } else if (a.type == "MuscleAnalysis") {
+      add("Length", r->length);
+      add("LengtheningSpeed", r->lengthening_speed);
+      add("FiberLength", r->fiber_length);
+      add("PennationAngle", r->pennation_angle);
+      for (const auto& ma : r->moment_arms) add(ma.name, ma);
+    } else if (a.type == "InverseDynamics") {
+      tables.push_back({pre + a.name + ".sto", window(r->inverse_dynamics, a.start_time, a.end_time, a.step_interval)});
+    } else if (a.type == "JointReaction") {
+      const models::Storage* so_force = r && r->so_ran ? &r->so_force : nullptr;
+      models::Storage jr = runJointReaction(s, a, model, opt, m, so_force, note);
+      add("ReactionLoads", window(jr, s.initial_time, s.final_time, 1));
+    }
+  }
+  if (tables.empty()) note("no analysis is on: nothing to write");
+  else out.files = writeTables(dir, tables);
+  if (!out.frames && !tables.empty()) out.frames = static_cast<int>(tables.front().second.rows());
+  return out;
+}
+
+}  // namespace
+
+RunToolResult runTool(const ToolSetup& s, const RunToolOptions& options, const Note& note) {
+  const std::string dir = options.results_directory ? *options.results_directory : s.results_directory;
+  if (dir.empty()) throw models::ParseError(s.setup_file + ": results_directory is empty");
+  note(s.element + " '" + s.name + "' from " + s.setup_file + " -> " + dir);
+  printIgnored(s, note);
+  switch (s.kind) {
+    case ToolKind::InverseDynamics:
+      return runInverseDynamicsTool(s, dir, note);
+    case ToolKind::Analyze:
+      return runAnalyzeTool(s, dir, note);
+    case ToolKind::Forward:
+      break;
+  }
+  throw models::ParseError(s.setup_file + ": ForwardTool is not supported by `sinew run-tool` yet (use `sinew "
+                           "simulate --model ... --controls ... --initial-states ...`)");
+}
+
+}  // namespace sinew::tools
