@@ -4,6 +4,7 @@
 
 #include <sinew/batch/batch.hpp>
 #include <sinew/engine/errors.hpp>
+#include <sinew/models/output_lock.hpp>
 
 #include <glob.h>
 #include <signal.h>
@@ -12,6 +13,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -123,6 +125,16 @@ int run(int argc, char** argv) {
   opt.in_process = in_process;
   opt.report = !no_report;
   opt.stop = &g_stop;
+  // One writer per output folder: a second `sinew batch` on the same --out used
+  // to delete the first one's running trials as leftovers (issue 24). Under
+  // mpirun every rank runs this command, so the folder is not locked there.
+  std::optional<sinew::models::OutputDirLock> lock;
+#ifdef SINEW_WITH_MPI
+  if (!sinew::batch::launchedByMpirun()) lock.emplace(out);
+#else
+  lock.emplace(out);
+#endif
+  if (lock && lock->notice()) std::fprintf(stderr, "notice: %s\n", lock->notice()->c_str());
   const bool tty = ::isatty(2);
   if (!quiet)
     opt.progress = [tty](int done, int total, int failed, int skipped, double elapsed) {

@@ -7,10 +7,13 @@
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>
+#include <sys/wait.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -266,6 +269,43 @@ TEST_F(InputErrors, WrapSkipsAreCountedPrintedAndMarked) {
       EXPECT_EQ(r.out.find("wrap skipped"), std::string::npos) << r.out;
     }
   }
+}
+
+// Defect 3: a second `sinew batch` on the same --out made the first lose a trial
+// ("cannot rename: Directory not empty", exit 2). Now one writer per folder.
+TEST_F(InputErrors, SecondBatchWriterOnTheSameOutIsRefused) {
+  const fs::path out = root_ / "batch";
+  const std::string manifest = kData + "/arm26/batch/manifest.csv";
+  RunResult first;
+  std::thread a([&] {
+    first = runSinew(kExe, {"batch", "--manifest", manifest, "--out", out.string(), "--in-process", "--no-report"},
+                     (root_ / "first").string());
+  });
+  const fs::path lock = out / ".sinew-lock";
+  for (int i = 0; i < 400 && !fs::exists(lock); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  const bool saw_lock = fs::exists(lock);
+  const RunResult second = run({"batch", "--manifest", manifest, "--out", out.string(), "--in-process", "--no-report"});
+  a.join();
+  ASSERT_TRUE(saw_lock) << "the first batch never held " << lock << "\n" << first.err;
+  expectRejected(second, {out.string() + ": in use by another sinew (pid ", "choose another --out", ".sinew-lock"});
+  EXPECT_EQ(first.exit_code, 0) << first.err;
+  EXPECT_EQ(first.err.find("cannot rename"), std::string::npos) << first.err;
+  EXPECT_FALSE(fs::exists(lock)) << "lock left behind";
+}
+
+TEST_F(InputErrors, StaleBatchLockIsTakenOver) {
+  const pid_t dead = ::fork();  // a pid that is certainly not running any more
+  if (dead == 0) ::_exit(0);
+  ::waitpid(dead, nullptr, 0);
+  const fs::path out = root_ / "batch";
+  fs::create_directories(out);
+  write("batch/.sinew-lock", "pid " + std::to_string(dead) + "\nsince 2026-01-01 00:00:00 UTC\n");
+  const std::string manifest = write("one.csv", "trial,model,motion,end\nt1," + kModel + "," + kMotion + ",0.05\n");
+  const RunResult r = run({"batch", "--manifest", manifest, "--out", out.string(), "--in-process", "--no-report"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("stale lock of pid " + std::to_string(dead)), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(out / "t1" / "summary.json"));
+  EXPECT_FALSE(fs::exists(out / ".sinew-lock"));
 }
 
 }  // namespace
