@@ -83,7 +83,10 @@ FrameKinematics kinematicsFromMotion(const Engine& engine, const models::Storage
   const CoordinateTrajectories kin(motion, engine.coordinateNames(), rotational, in_degrees, opt);
   FrameKinematics k;
   Eigen::VectorXd q, qd, qdd;
-  for (double t : motion.time) {
+  // The processed rows inside the motion, as OpenSim's AnalyzeTool steps through the
+  // (filtered, and then resampled when non-uniform) coordinates: the motion's rows
+  // for uniformly sampled or unfiltered motions.
+  for (double t : kin.sampleTimes()) {
     kin.eval(t, q, qd, qdd);
     k.time.push_back(t);
     k.q.push_back(q);

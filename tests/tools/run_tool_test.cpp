@@ -246,6 +246,39 @@ TEST(RunTool, JointReactionExpressInFrameKeywordsAreBaseBodies) {
   }
 }
 
+TEST(RunTool, Gait2392StaticOptimizationThenJointReactionSetups) {
+  // The joint-reaction tutorial's two setups (adapted to the files here, see their
+  // comments): SO writes the force file the JR setup names by a Windows path.
+  Stage st("gait2392-so-jr");
+  const std::string G = "gait/gait2392/";
+  for (const char* f : {"subject01_simbody.osim", "subject01_walk1_ik.mot", "subject01_walk1_grf.xml",
+                        "subject01_walk1_grf.mot", "gait2392_SO_Residual_Actuators.xml"})
+    st.put(G + f, f);
+  const std::string so_setup = st.put(G + "run_tool/setup_static_optimization.xml", "run_tool/so.xml");
+  const std::string jr_setup = st.put(G + "run_tool/setup_JointReaction.xml", "run_tool/jr.xml");
+  const auto so = runSetup(so_setup);
+  EXPECT_EQ(so.so_failed_frames, 0);  // every frame solved with the tutorial's residuals
+  const fs::path so_dir = st.dir / "run_tool" / "ResultsStaticOptimization";
+  const Storage force = sinew::models::readStorage((so_dir / "subject01_StaticOptimization_force.sto").string());
+  EXPECT_EQ(force.rows(), 7u);  // 0.5 .. 1.6 s, every 10th frame
+  for (const char* residual : {"FX", "FY", "FZ", "MX", "MY", "MZ"}) EXPECT_GE(column(force, residual), 0) << residual;
+  std::vector<std::string> notes;
+  const auto jr = runSetup(jr_setup, &notes);
+  ASSERT_EQ(jr.files.size(), 1u);
+  const Storage loads = sinew::models::readStorage((st.dir / "run_tool/ResultsJointReaction" / jr.files[0]).string());
+  EXPECT_EQ(loads.time, force.time);  // the SO frames
+  const int hr = column(loads, "hip_r_on_femur_r_in_femur_r_fx"), hl = column(loads, "hip_l_on_pelvis_in_pelvis_fx");
+  ASSERT_GE(hr, 0);
+  ASSERT_GE(hl, 0);
+  ASSERT_GE(column(loads, "ground_pelvis_on_pelvis_in_ground_fx"), 0);
+  for (const auto& row : loads.data) {
+    const double fr = std::hypot(row[hr], row[hr + 1], row[hr + 2]), fl = std::hypot(row[hl], row[hl + 1], row[hl + 2]);
+    EXPECT_GT(fr + fl, 300.0);  // the hips carry at least half the body weight (~720 N) in walking
+    EXPECT_LT(fr, 20000.0);
+    EXPECT_LT(fl, 20000.0);
+  }
+}
+
 TEST(RunTool, BadSetupsNameTheSetupAndProperty) {
   Stage st("bad");
   st.put("arm26/arm26.osim", "arm26.osim");

@@ -190,9 +190,25 @@ models::Storage runJointReaction(const ToolSetup& s, const AnalysisSetup& a, con
   const auto requests = engine::parseReactionRequests(e, join(a.joint_names), join(a.apply_on_bodies),
                                                       join(a.express_in_frame));
   const auto reactions = engine::resolveReactions(e, requests);
-  const engine::FrameKinematics kin = s.coordinates_file.empty()
+  const engine::FrameKinematics all = s.coordinates_file.empty()
                                           ? engine::kinematicsFromStates(e, m.table)
                                           : engine::kinematicsFromMotion(e, m.table, m.in_degrees, opt.lowpass_hz);
+  // The frames OpenSim records: inside the tool's and the analysis's time range, every step_interval-th.
+  engine::FrameKinematics kin;
+  int k = 0;
+  for (size_t i = 0; i < all.time.size(); ++i) {
+    const double t = all.time[i];
+    auto outside = [&](std::optional<double> lo, std::optional<double> hi) {
+      return (lo && t < *lo - 1e-9) || (hi && t > *hi + 1e-9);
+    };
+    if (outside(opt.start_time, opt.end_time) || outside(a.start_time, a.end_time)) continue;
+    if (k++ % a.step_interval) continue;
+    kin.time.push_back(t);
+    kin.q.push_back(all.q[i]);
+    kin.u.push_back(all.u[i]);
+  }
+  if (kin.time.empty())
+    throw engine::InputError(s.setup_file + ": " + a.name + ": no kinematics rows inside its time range");
   engine::ActuatorForces forces;
   if (!a.forces_file.empty()) {
     forces = engine::ActuatorForces(e, models::readStorage(a.forces_file), opt.reserves);
@@ -270,8 +286,8 @@ RunToolResult runAnalyzeTool(const ToolSetup& s, const std::string& dir, const N
       tables.push_back({pre + a.name + ".sto", window(r->inverse_dynamics, a.start_time, a.end_time, a.step_interval)});
     } else if (a.type == "JointReaction") {
       const models::Storage* so_force = r && r->so_ran ? &r->so_force : nullptr;
-      models::Storage jr = runJointReaction(s, a, model, opt, m, so_force, note);
-      add("ReactionLoads", window(jr, s.initial_time, s.final_time, 1));
+      const models::Storage jr = runJointReaction(s, a, model, opt, m, so_force, note);  // frames already chosen
+      tables.push_back({pre + a.name + "_ReactionLoads.sto", jr});
     }
   }
   if (tables.empty()) note("no analysis is on: nothing to write");

@@ -34,8 +34,9 @@ struct FrameKinematics {
 /// Throws InputError naming the file and the missing coordinate column.
 FrameKinematics kinematicsFromStates(const Engine& engine, const models::Storage& states);
 
-/// From a motion storage: one frame per motion row, q and u from the quintic
-/// splines of CoordinateTrajectories (no filter unless `lowpass_hz`).
+/// From a motion storage: one frame per processed row (the motion's rows; with a
+/// filter on a non-uniformly sampled motion, OpenSim's resampled rows), q and u
+/// from the quintic splines of CoordinateTrajectories (no filter unless `lowpass_hz`).
 FrameKinematics kinematicsFromMotion(const Engine& engine, const models::Storage& motion, bool in_degrees,
                                      std::optional<double> lowpass_hz);
 
