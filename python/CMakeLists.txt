@@ -28,7 +28,8 @@ find_package(pybind11 CONFIG REQUIRED)
 
 set(SINEW_PY_PKG_DIR ${CMAKE_BINARY_DIR}/python/sinew)
 file(GLOB SINEW_PY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-pybind11_add_module(sinew_python MODULE ${SINEW_PY_SOURCES})
+# NO_EXTRAS: no LTO (the static libraries are not LTO objects; it only slows the link).
+pybind11_add_module(sinew_python MODULE NO_EXTRAS ${SINEW_PY_SOURCES})
 set_target_properties(sinew_python PROPERTIES
   OUTPUT_NAME _sinew
   LIBRARY_OUTPUT_DIRECTORY ${SINEW_PY_PKG_DIR})
@@ -36,10 +37,10 @@ target_include_directories(sinew_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_definitions(sinew_python PRIVATE SINEW_PY_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
   SINEW_PY_VERSION="${PROJECT_VERSION}")
 # The libraries are static: compile them position independent for the extension.
-set_target_properties(sinew_batch sinew_batch_records sinew_report sinew_forward sinew_engine sinew_models
+set_target_properties(sinew_tools sinew_batch sinew_batch_records sinew_report sinew_forward sinew_engine sinew_models
   sinew_muscles sinew_wrapping PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # SUNDIALS / Ipopt before Simbody (top-level CMakeLists) come through sinew_engine.
-target_link_libraries(sinew_python PRIVATE sinew_batch sinew_forward sinew_engine nlohmann_json::nlohmann_json
+target_link_libraries(sinew_python PRIVATE sinew_tools sinew_batch sinew_forward sinew_engine nlohmann_json::nlohmann_json
   Threads::Threads)
 
 # The pure-Python part, copied next to the extension at build time.

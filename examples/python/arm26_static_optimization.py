@@ -2,8 +2,8 @@
 """Static optimization of the OpenSim arm26 tutorial motion, Sinew vs OpenSim.
 
 Runs the `sinew id` pipeline in memory (6 Hz low-pass, physiological SO,
-activation exponent 2: the tutorial's setup) on the bundled arm26 model and
-motion, and plots Sinew's muscle activations against the ones OpenSim stored
+activation exponent 2: the tutorial's setup) on arm26 (the copy with
+min_control 0 that OpenSim's tutorial results were made with) and its motion, and plots Sinew's muscle activations against the ones OpenSim stored
 (data/arm26/reference-opensim-tutorial/StaticOptimization/PhysiologicalResults)
 into a PNG, one panel per muscle, with the RMS difference in each title.
 
@@ -15,9 +15,7 @@ README's target), so that ctest checks the numbers, not only the drawing.
 import argparse
 import math
 import os
-import re
 import sys
-import tempfile
 
 import matplotlib
 
@@ -30,26 +28,15 @@ import sinew  # noqa: E402
 RMS_TARGET = 0.025  # README "SO vs OpenSim tutorial (physiological)": worst RMS activation
 
 
-def tutorial_model(directory):
-    """arm26.osim with min_control 0 on every muscle: OpenSim's stored tutorial
-    activations go below the model's minimum_activation 0.01 (TRIlong 2e-5), so
-    OpenSim ran that SO with min_control 0. Returns the path of the copy."""
-    with open(sinew.data_path("arm26/arm26.osim")) as f:
-        text = f.read()
-    text = re.sub(r'(<Thelen2003Muscle name="[^"]+">)', r"\1<min_control>0</min_control>", text)
-    path = os.path.join(directory, "arm26.osim")
-    with open(path, "w") as f:
-        f.write(text)
-    return path
-
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", default="arm26_static_optimization.png", help="PNG to write")
     args = ap.parse_args()
 
-    with tempfile.TemporaryDirectory() as tmp:
-        model = sinew.Model(tutorial_model(tmp))
+    # arm26 with min_control 0: OpenSim's stored activations go below the bundled
+    # model's minimum_activation 0.01 (TRIlong 2e-5), so OpenSim ran that SO with
+    # min_control 0 (docs/arm26_model.md §10); this copy of arm26 has it.
+    model = sinew.Model(sinew.data_path("arm26/versions/core_Tests_shared_v20303.osim"))
     result = sinew.id(model, motion=sinew.data_path("arm26/arm26_InverseKinematics.mot"), lowpass=6.0)
     ours = result.tables["StaticOptimization_activation"]
     ref = sinew.read_table(sinew.data_path(

@@ -22,6 +22,7 @@ kinematics   q, qdot, qddot of a motion at the frames ``sinew id`` analyses
 wrap         one NGV wrapping scene (``sinew wrap --json``)
 simulate     forward simulation (``sinew simulate``)
 batch        many id trials in worker processes (``sinew batch``)
+run_tool     an OpenSim setup file (``sinew run-tool``)
 Table        a result table (time, columns, data; to_pandas)
 read_table   read a .sto / .mot file into a Table
 IdResult     what id returns (tables, summary, write)
@@ -39,11 +40,14 @@ per process, because Ipopt's MUMPS solver is not thread-safe; use ``batch``
 import os as _os
 from collections import namedtuple as _namedtuple
 
-from ._sinew import Error, Model, data_path, wrap, __version__  # noqa: F401
+from ._sinew import Error, Model, data_path, run_tool, wrap, __version__  # noqa: F401
 from . import _sinew
 
+for _f in (Error, Model, data_path, run_tool, wrap):  # help() and tracebacks show sinew.X, not sinew._sinew.X
+    _f.__module__ = __name__
+
 __all__ = ["Error", "Model", "Table", "IdResult", "Kinematics", "id", "kinematics", "wrap", "simulate",
-           "batch", "read_table", "data_path", "__version__"]
+           "batch", "run_tool", "read_table", "data_path", "__version__"]
 
 
 class Table:

@@ -231,6 +231,11 @@ json summaryJson(const IdSetup& a, const engine::PipelineResult& r) {
   json wa = json::array();
   for (const auto& as : r.assignments) wa.push_back(as.describe());
   s["wrap_assignments"] = wa;
+  json skips = json::array();  // wrap objects skipped: a segment end point inside them (issue 24)
+  for (const auto& k : r.wrap_skips)
+    skips.push_back({{"muscle", k.muscle}, {"wrap_object", k.wrap_object}, {"frames", k.frames},
+                     {"first_time", k.first_time}});
+  s["wrap_skips"] = skips;
   s["warnings"] = r.warnings;
   s["out"] = nullptr;
   s["timing_s"] = {{"kinematics", r.timing.kinematics},

@@ -98,7 +98,7 @@ void checkSameFrames(const FrameArray& a, const FrameArray& b, const std::string
                         (b.single ? " (1-D)" : ""));
 }
 
-py::array_t<double> muscleLengths(PyModel& m, const py::handle& q_obj) {
+py::array_t<double> muscleLengths(PyModel& m, const py::object& q_obj) {
   const FrameArray q = readFrames(q_obj, "q", m.coordinates(), &m.defaultQ(), kQUnit);
   const long nm = static_cast<long>(m.muscles().size()), nc = q.cols;
   py::array_t<double> out = newArray(resultShape(q, {nm}));
@@ -115,7 +115,7 @@ py::array_t<double> muscleLengths(PyModel& m, const py::handle& q_obj) {
   return out;
 }
 
-py::array_t<double> lengtheningSpeeds(PyModel& m, const py::handle& q_obj, const py::handle& qd_obj) {
+py::array_t<double> lengtheningSpeeds(PyModel& m, const py::object& q_obj, const py::object& qd_obj) {
   const FrameArray q = readFrames(q_obj, "q", m.coordinates(), &m.defaultQ(), kQUnit);
   const std::vector<double> zeros(m.coordinates().size(), 0.0);
   const FrameArray qd = readFrames(qd_obj, "qdot", m.coordinates(), &zeros, kQdotUnit);
@@ -134,7 +134,7 @@ py::array_t<double> lengtheningSpeeds(PyModel& m, const py::handle& q_obj, const
   return out;
 }
 
-py::array_t<double> momentArms(PyModel& m, const py::handle& q_obj) {
+py::array_t<double> momentArms(PyModel& m, const py::object& q_obj) {
   const FrameArray q = readFrames(q_obj, "q", m.coordinates(), &m.defaultQ(), kQUnit);
   const long nm = static_cast<long>(m.muscles().size()), nc = q.cols;
   py::array_t<double> out = newArray(resultShape(q, {nc, nm}));
@@ -152,8 +152,8 @@ py::array_t<double> momentArms(PyModel& m, const py::handle& q_obj) {
   return out;
 }
 
-py::array_t<double> inverseDynamics(PyModel& m, const py::handle& q_obj, const py::handle& qd_obj,
-                                    const py::handle& qdd_obj) {
+py::array_t<double> inverseDynamics(PyModel& m, const py::object& q_obj, const py::object& qd_obj,
+                                    const py::object& qdd_obj) {
   const FrameArray q = readFrames(q_obj, "q", m.coordinates(), &m.defaultQ(), kQUnit);
   const std::vector<double> zeros(m.coordinates().size(), 0.0);
   const FrameArray qd = readFrames(qd_obj, "qdot", m.coordinates(), &zeros, kQdotUnit);

@@ -12,6 +12,8 @@
 #include <sinew/forward/wrap_scene.hpp>
 #include <sinew/models/model.hpp>
 #include <sinew/models/storage.hpp>
+#include <sinew/tools/run_tool.hpp>
+#include <sinew/tools/setup.hpp>
 
 #include <signal.h>
 
@@ -79,7 +81,12 @@ py::object wrap(const py::object& scene) {
   {
     py::gil_scoped_release nogil;
     wrapping::WarmStart warm;
-    out = forward::wrapResultToJson(wrapping::solvePath(pb, warm, {}));
+    const wrapping::PathSolution sol = wrapping::solvePath(pb, warm, {});
+    out = forward::wrapResultToJson(sol);
+    // As apps/cmd_wrap.cpp: which rule chose the wrap sides of the cold start.
+    out["cold_start_rule"] = wrapping::toString(sol.cold_start_rule);
+    for (std::size_t i = 0; i < sol.obstacles.size(); ++i)
+      out["obstacles"][i]["cold_start_rule"] = wrapping::toString(sol.obstacles[i].cold_start_rule);
   }
   return jsonToPython(out);
 }
@@ -237,6 +244,34 @@ py::dict simulateModel(const py::object& model_obj, const py::object& controls_o
 }
 
 // ---------------------------------------------------------------------------
+// run_tool
+// ---------------------------------------------------------------------------
+
+// `sinew run-tool SETUP [--out DIR]` (apps/cmd_run_tool.cpp); the notes it prints are returned.
+py::dict runTool(const py::object& setup_obj, const py::object& out_obj) {
+  const std::string setup_file = pathArg(setup_obj, "run_tool(setup)");
+  const std::optional<std::string> out = optionalPathArg(out_obj, "out");
+  std::vector<std::string> notes;
+  tools::RunToolResult r;
+  {
+    py::gil_scoped_release nogil;
+    const tools::ToolSetup setup = tools::readSetup(setup_file);
+    tools::RunToolOptions opt;
+    opt.results_directory = out;
+    std::lock_guard<std::mutex> lock(pipelineMutex());
+    r = tools::runTool(setup, opt, [&notes](const std::string& n) { notes.push_back(n); });
+  }
+  py::dict d;
+  d["results_directory"] = r.results_directory;
+  d["files"] = r.files;
+  d["frames"] = r.frames;
+  d["so_failed_frames"] = r.so_failed_frames;
+  d["path_failed_frames"] = r.path_failed_frames;
+  d["notes"] = notes;
+  return d;
+}
+
+// ---------------------------------------------------------------------------
 // batch
 // ---------------------------------------------------------------------------
 
@@ -339,6 +374,16 @@ Raises sinew.Error naming the JSON field for a bad scene.)doc");
         py::arg("start"), py::arg("end"), py::arg("tendon"), py::arg("activations"), py::arg("so_force_model"),
         py::arg("so_passive"), py::arg("fiber_lengths_from_states"), py::arg("reserve_forces"), py::arg("reserves"),
         py::arg("accuracy"), py::arg("out"), "Muscle-driven simulation (internal: see sinew.simulate).");
+  m.def("run_tool", &runTool, py::arg("setup"), py::arg("out") = py::none(),
+        R"doc(Run an OpenSim tool setup file, as `sinew run-tool SETUP.xml [--out DIR]` (docs/run_tool.md).
+
+setup: InverseDynamicsTool or AnalyzeTool (StaticOptimization, JointReaction,
+MuscleAnalysis, InverseDynamics) .xml; its paths resolve against its folder.
+out: results folder (default: the setup's results_directory). Writes OpenSim's
+result files, named as OpenSim names them. Returns a dict: results_directory,
+files (names written), frames, so_failed_frames, path_failed_frames, notes
+(what is used and what is ignored, the lines the CLI prints). Raises
+sinew.Error naming the setup, line and property on bad input (nothing written).)doc");
   m.def("_read_storage",
         [](const py::object& path) {
           const std::string p = pathArg(path, "read_table(path)");

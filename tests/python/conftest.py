@@ -6,7 +6,6 @@ CLI comparisons run (they are skipped without it).
 """
 import os
 import pathlib
-import re
 
 import pytest
 
@@ -44,12 +43,9 @@ def cli():
     return exe
 
 
+
 @pytest.fixture(scope="session")
-def arm26_tutorial_model(tmp_path_factory):
-    """arm26 with min_control 0 on every muscle, as OpenSim ran its stored tutorial SO
-    (tests/static_optimization/static_optimization_arm26_test.cpp uses a_min = 0 for the same reason)."""
-    text = (DATA / "arm26" / "arm26.osim").read_text()
-    text = re.sub(r'(<Thelen2003Muscle name="[^"]+">)', r"\1<min_control>0</min_control>", text)
-    p = tmp_path_factory.mktemp("arm26") / "arm26.osim"
-    p.write_text(text)
-    return str(p)
+def arm26_tutorial_model():
+    """arm26 with min_control 0, as OpenSim ran its stored tutorial SO (docs/arm26_model.md §10;
+    the same copy tests/tools/run_tool_test.cpp uses)."""
+    return str(DATA / "arm26" / "versions" / "core_Tests_shared_v20303.osim")

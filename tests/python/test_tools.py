@@ -78,6 +78,13 @@ def test_batch_in_process(arm26_path, data, tmp_path):
     again = sinew.batch(model=arm26_path, motions=[mot], out=str(tmp_path / "b"), jobs=1, in_process=True,
                         report=False)
     assert again["trials"][0]["status"] == "skipped"
+    # Worker processes (forked from this interpreter; they never return into Python).
+    mots = [mot, str(data / "arm26" / "batch" / "shm10_el010_090_f075.mot")]
+    forked = sinew.batch(model=arm26_path, motions=mots, out=str(tmp_path / "w"), jobs=2, report=False)
+    assert [t["status"] for t in forked["trials"]] == ["ok", "ok"]
+    with open(os.path.join(t["out"], "inverse_dynamics.sto"), "rb") as a, \
+            open(os.path.join(forked["trials"][0]["out"], "inverse_dynamics.sto"), "rb") as b:
+        assert a.read() == b.read()  # same trial, in-process or in a worker: same bytes
     with pytest.raises(sinew.Error, match="either manifest"):
         sinew.batch(out=str(tmp_path / "c"))
 
@@ -88,3 +95,21 @@ def test_read_table(arm26_motion):
     assert t.data.shape == (121, len(t.columns))
     with pytest.raises(sinew.Error, match="nope.sto"):
         sinew.read_table("nope.sto")
+
+
+def test_run_tool_same_files_as_cli(cli, data, tmp_path):
+    """OpenSim's ID test setup (model and motion beside it), through sinew.run_tool and `sinew run-tool`."""
+    import shutil
+    stage = tmp_path / "stage"
+    stage.mkdir()
+    shutil.copy(data / "arm26" / "arm26.osim", stage / "arm26.osim")
+    shutil.copy(data / "arm26" / "arm26_InverseKinematics_tutorial.mot", stage / "arm26_InverseKinematics.mot")
+    shutil.copy(data / "arm26" / "setups" / "core_ID_tests_arm26_Setup_InverseDynamics.xml", stage / "setup.xml")
+    subprocess.run([cli, "run-tool", str(stage / "setup.xml"), "--out", str(tmp_path / "cli")], check=True,
+                   stdout=subprocess.DEVNULL)
+    r = sinew.run_tool(stage / "setup.xml", out=tmp_path / "py")
+    assert r["files"] == ["arm26_InverseDynamics.sto"] and r["frames"] > 100 and r["notes"]
+    for n in r["files"]:
+        assert filecmp.cmp(tmp_path / "cli" / n, tmp_path / "py" / n, shallow=False), n
+    with pytest.raises(sinew.Error, match="nope.xml"):
+        sinew.run_tool(str(tmp_path / "nope.xml"))
