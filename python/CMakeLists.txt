@@ -14,7 +14,9 @@ find_package(Python3 QUIET COMPONENTS Interpreter Development.Module)
 if(Python3_FOUND)
   find_package(pybind11 CONFIG QUIET)
 endif()
-if(Python3_FOUND AND pybind11_FOUND)
+# Not under SINEW_SANITIZE: an ASan-instrumented extension cannot be loaded into
+# the uninstrumented system interpreter (the ASan runtime must come first).
+if(Python3_FOUND AND pybind11_FOUND AND NOT SINEW_SANITIZE)
   set(_sinew_py_default ON)
 else()
   set(_sinew_py_default OFF)
