@@ -15,7 +15,7 @@ namespace {
 
 int run(int argc, char** argv) {
   CLI::App app("Runs an OpenSim tool setup file as `opensim-cmd run-tool` does: InverseDynamicsTool; AnalyzeTool "
-               "with StaticOptimization, JointReaction, MuscleAnalysis, InverseDynamics. Paths resolve against the "
+               "with StaticOptimization, JointReaction, MuscleAnalysis, InverseDynamics; ForwardTool. Paths resolve against the "
                "setup's folder; result files are named and placed as OpenSim writes them "
                "(<results_directory>/<tool>_<analysis>_*.sto). What is used and what is ignored is printed.",
                argv[0]);
@@ -39,6 +39,6 @@ int run(int argc, char** argv) {
 }
 
 const bool registered = sinew::app::registerCommand(
-    {"run-tool", "run an OpenSim setup file (InverseDynamicsTool, AnalyzeTool: SO, JR, MuscleAnalysis)", &run});
+    {"run-tool", "run an OpenSim setup file (InverseDynamicsTool, AnalyzeTool: SO, JR, MuscleAnalysis; ForwardTool)", &run});
 
 }  // namespace

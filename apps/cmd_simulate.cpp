@@ -84,6 +84,11 @@ int runModel(const std::string& model_file, const std::string& controls_file, co
   if (!initial_file.empty())
     forward::initialStateFromStorage(eng, models::readStorage(initial_file), start, q, u, a,
                                     fiber_from_states ? &opt.initial_fiber_lengths : nullptr);
+  if (!initial_file.empty())
+    std::printf("initial      %s: q, u, activations; fibre lengths %s\n", initial_file.c_str(),
+                fiber_from_states ? "from the file, as they are (--fiber-lengths-from-states; OpenSim "
+                                    "solve_for_equilibrium_for_auxiliary_states = false)"
+                                  : "at tendon-fibre equilibrium (default; --fiber-lengths-from-states keeps the file's)");
   if (activations) a = controls.at(start);
   const forward::MuscleForwardResult r = forward::simulateMuscleDriven(eng, controls, q, u, a, opt);
   std::error_code ec;

@@ -3,4 +3,4 @@
 file(GLOB SINEW_TOOLS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(sinew_tools ${SINEW_TOOLS_SOURCES})
 target_include_directories(sinew_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(sinew_tools PUBLIC sinew_engine pugixml::pugixml)
+target_link_libraries(sinew_tools PUBLIC sinew_forward sinew_engine pugixml::pugixml)

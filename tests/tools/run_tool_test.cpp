@@ -279,6 +279,47 @@ TEST(RunTool, Gait2392StaticOptimizationThenJointReactionSetups) {
   }
 }
 
+TEST(RunTool, Arm26ForwardSetupKeepsTheInitialStatesAsTheyAre) {
+  // OpenSim's forward test setup: controls from a ControlSetController, the initial
+  // states file's fibre lengths used as they are (solve_for_equilibrium... false).
+  Stage st("arm26-forward");
+  st.put("arm26/versions/core_Forward_tests_v20302.osim", "arm26.osim");
+  st.put("arm26/arm26_InitialStates.sto", "arm26_InitialStates.sto");
+  st.put("arm26/reference-opensim-tutorial/StaticOptimization/PhysiologicalResults/arm26_StaticOptimization_controls.xml",
+         "arm26_StaticOptimization_controls.xml");
+  std::string xml;
+  {
+    std::ifstream in(kData + "/arm26/setups/core_Forward_tests_arm26_Setup_Forward.xml");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    xml = ss.str();
+  }
+  // 0.1 s of the 1 s run keeps the test short; everything else unchanged.
+  const std::string key = "<final_time>";
+  const size_t a = xml.find(key), b = xml.find("</final_time>");
+  ASSERT_NE(a, std::string::npos);
+  xml = xml.substr(0, a + key.size()) + "0.1" + xml.substr(b);
+  const std::string setup = st.write("setup.xml", xml);
+  std::vector<std::string> notes;
+  const auto r = runSetup(setup, &notes);
+  ASSERT_EQ(r.files.size(), 1u);
+  EXPECT_EQ(r.files[0], "arm26_states.sto");
+  const Storage states = sinew::models::readStorage((st.dir / "Results" / "arm26_states.sto").string());
+  const Storage init = sinew::models::readStorage(kData + "/arm26/arm26_InitialStates.sto");
+  ASSERT_GT(states.rows(), 5u);
+  EXPECT_NEAR(states.time.back(), 0.1, 1e-9);
+  for (const char* m : {"TRIlong", "TRIlat", "BIClong", "BRA"}) {
+    const int c = column(states, std::string("/forceset/") + m + "/fiber_length");
+    const int f = column(init, std::string(m) + ".fiber_length");
+    ASSERT_GE(c, 0) << m;
+    ASSERT_GE(f, 0) << m;
+    EXPECT_NEAR(states.data[0][c], init.data[0][f], 1e-12) << m;  // TRIlat 0.1138 m, not the equilibrium 0.0707
+  }
+  bool said = false;
+  for (const auto& n : notes) said |= n.find("fibre lengths as they are") != std::string::npos;
+  EXPECT_TRUE(said);
+}
+
 TEST(RunTool, BadSetupsNameTheSetupAndProperty) {
   Stage st("bad");
   st.put("arm26/arm26.osim", "arm26.osim");

@@ -22,6 +22,10 @@ namespace sinew::tools {
 namespace fs = std::filesystem;
 using Note = std::function<void(const std::string&)>;
 
+namespace detail {
+RunToolResult runForwardTool(const ToolSetup& s, const std::string& dir, const Note& note);  // forward_tool.cpp
+}
+
 namespace {
 
 std::string lower(std::string s) {
@@ -311,8 +315,7 @@ RunToolResult runTool(const ToolSetup& s, const RunToolOptions& options, const N
     case ToolKind::Forward:
       break;
   }
-  throw models::ParseError(s.setup_file + ": ForwardTool is not supported by `sinew run-tool` yet (use `sinew "
-                           "simulate --model ... --controls ... --initial-states ...`)");
+  return detail::runForwardTool(s, dir, note);
 }
 
 }  // namespace sinew::tools

@@ -93,10 +93,9 @@ class Reader {
 };
 
 const std::set<std::string>& commonIgnored() {
-  static const std::set<std::string> s{"output_precision", "defaults", "input_directory", "ControllerSet",
+  static const std::set<std::string> s{"output_precision", "defaults", "input_directory",
                                        "maximum_number_of_integrator_steps", "maximum_integrator_step_size",
-                                       "minimum_integrator_step_size", "integrator_error_tolerance",
-                                       "solve_for_equilibrium_for_auxiliary_states", "coordinates_in_degrees",
+                                       "minimum_integrator_step_size", "coordinates_in_degrees",
                                        "use_specified_dt", "print_result_files"};
   return s;
 }
@@ -131,9 +130,19 @@ bool readCommon(const Reader& r, const pugi::xml_node& n, ToolSetup& s) {
   else if (tag == "states_file") s.states_file = r.file(n);
   else if (tag == "speeds_file") s.speeds_file = r.file(n);
   else if (tag == "lowpass_cutoff_frequency_for_coordinates") s.lowpass_hz = lowpass(r, n);
-  else if (commonIgnored().count(tag)) {
-    if (tag == "ControllerSet" && n.child("objects").first_child())
-      s.ignored.push_back("ControllerSet (controllers are not used by Sinew's analyses)");
+  else if (tag == "solve_for_equilibrium_for_auxiliary_states") s.solve_for_equilibrium = r.boolean(n);
+  else if (tag == "integrator_error_tolerance") s.integrator_error_tolerance = r.number(n);
+  else if (tag == "ControllerSet") {
+    // OpenSim 4 ForwardTool: the controls come from a ControlSetController's controls_file.
+    for (const auto& c : n.child("objects").children()) {
+      if (c.type() != pugi::node_element) continue;
+      const pugi::xml_node f = c.child("controls_file");
+      if (std::string(c.name()) == "ControlSetController" && f && s.kind == ToolKind::Forward)
+        s.controls_file = r.file(f);
+      else
+        s.ignored.push_back(std::string("ControllerSet: ") + c.name() + " (not used by this tool in Sinew)");
+    }
+  } else if (commonIgnored().count(tag)) {
   } else return false;
   return true;
 }
@@ -265,6 +274,8 @@ ToolSetup readSetup(const std::string& path) {
     }
   }
   if (s.model_file.empty()) throw ParseError(r.where(tool) + ": model_file is empty (expected an .osim file)");
+  if (s.kind == ToolKind::Forward && s.controls_file.empty())
+    throw ParseError(r.where(tool) + ": no controls (expected controls_file or a ControlSetController's controls_file)");
   if (s.kind != ToolKind::Forward && s.coordinates_file.empty() && s.states_file.empty())
     throw ParseError(r.where(tool) + ": neither coordinates_file nor states_file is given");
   return s;

@@ -7,6 +7,7 @@
 //                          <tool>_MuscleAnalysis_{Length,LengtheningSpeed,FiberLength,
 //                            PennationAngle,MomentArm_<coord>}.sto,
 //                          <tool>_InverseDynamics.sto
+//   ForwardTool         -> <tool>_states.sto
 // The mapping of every property to Sinew's behaviour is in docs/run_tool.md.
 #pragma once
 
