@@ -320,6 +320,57 @@ TEST(RunTool, Arm26ForwardSetupKeepsTheInitialStatesAsTheyAre) {
   EXPECT_TRUE(said);
 }
 
+// Every arm26 setup of opensim-core's tests and the tutorial, each staged with the
+// model copy and motion it was written for (docs/arm26_model.md §10), runs.
+struct SetupCase {
+  const char* setup;
+  const char* model;      ///< file in data/arm26 staged as the setup's model_file
+  const char* model_as;
+  const char* motion;     ///< staged as arm26_InverseKinematics.mot
+  std::vector<std::string> files;
+};
+
+TEST(RunTool, EveryPublicArm26SetupRuns) {
+  const std::vector<SetupCase> cases = {
+      {"core_ID_tests_arm26_Setup_InverseDynamics.xml", "versions/core_ID_tests_v10901.osim", "arm26.osim",
+       "arm26_InverseKinematics.mot", {"arm26_InverseDynamics.sto"}},
+      {"core_Analyze_tests_arm26_Setup_InverseDynamics.xml", "versions/core_Analyze_tests_v30000.osim", "arm26.osim",
+       "arm26_InverseKinematics.mot", {"arm26_InverseDynamics.sto"}},
+      {"core_Analyze_tests_arm26_Setup_StaticOptimization.xml", "versions/core_Analyze_tests_v30000.osim",
+       "arm26.osim", "arm26_InverseKinematics.mot",
+       {"arm26_StaticOptimization_activation.sto", "arm26_StaticOptimization_force.sto"}},
+      {"core_Analyze_tests_arm26_bounds_Setup_StaticOptimization.xml", "versions/core_Analyze_tests_bounds_v20300.osim",
+       "arm26_bounds.osim", "arm26_InverseKinematics.mot",  // the tool is named arm26_bounds
+       {"arm26_bounds_StaticOptimization_activation.sto", "arm26_bounds_StaticOptimization_force.sto"}},
+      {"tutorial_arm26_Setup_InverseDynamics.xml", "arm26.osim", "arm26.osim", "arm26_InverseKinematics_tutorial.mot",
+       {"arm26_InverseDynamics.sto"}},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.setup);
+    Stage st("all");
+    st.put(std::string("arm26/") + c.model, c.model_as);
+    st.put(std::string("arm26/") + c.motion, "arm26_InverseKinematics.mot");
+    const std::string setup = st.put(std::string("arm26/setups/") + c.setup, "setup.xml");
+    std::vector<std::string> notes;
+    sinew::tools::RunToolResult r;
+    ASSERT_NO_THROW(r = runSetup(setup, &notes));
+    EXPECT_EQ(r.files, c.files);
+    EXPECT_EQ(r.so_failed_frames, 0);
+    EXPECT_GT(r.frames, 20);
+    for (const auto& f : r.files) {
+      const Storage t = sinew::models::readStorage(r.results_directory + "/" + f);
+      EXPECT_GT(t.rows(), 20u) << f;
+    }
+  }
+  // CMC: a clear error, not a crash.
+  try {
+    sinew::tools::readSetup(kData + "/arm26/setups/core_CMC_tests_arm26_Setup_CMC.xml");
+    ADD_FAILURE() << "CMC setup accepted";
+  } catch (const sinew::models::ParseError& e) {
+    EXPECT_NE(std::string(e.what()).find("ComputedMuscleControl is not supported (yet)"), std::string::npos) << e.what();
+  }
+}
+
 TEST(RunTool, BadSetupsNameTheSetupAndProperty) {
   Stage st("bad");
   st.put("arm26/arm26.osim", "arm26.osim");
