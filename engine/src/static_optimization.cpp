@@ -210,8 +210,7 @@ std::vector<int> solveFramesByQP(const SOProblem& pb, const SOOptions& opt, SORe
     out.qp_iterations += q.iterations;
     if (q.status == QPStatus::Solved) {
       SOFrameResult r = frameResult(pb, k, q.x, Ipopt::Solve_Succeeded, q.iterations, opt);
-      r.solver = SOFrameSolver::QP;
-      r.solved_alone = true;
+      r.solver = SOFrameSolver::QP;  // solved_alone stays false: it marks Ipopt's per-frame fallback
       if (r.ok) {
         out.frames[k] = std::move(r);
         ++out.qp_frames;
