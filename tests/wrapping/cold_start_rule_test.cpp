@@ -13,7 +13,7 @@
 // - continuity: on one side the shortest length is 1-Lipschitz in each end point,
 //   both move by |df| R, so |L(f1) - L(f2)| <= 2 |f1 - f2| R (+ kSymTol).
 // - kPointTol = 1e-6 m for contact points: the contact point moves by O(|df| R)
-//   per offset step (at most 2e-8 m from f = 1e-6 to 0 here).
+//   per offset step (2e-7 m from f = 1e-5 to 0 here, times a geometric factor).
 #include <sinew/wrapping/path.hpp>
 #include <sinew/wrapping/surfaces_shapes.hpp>
 
