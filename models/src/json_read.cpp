@@ -60,7 +60,10 @@ nlohmann::json readJsonFile(const std::string& path) { return parseJsonText(read
 
 std::string describeJson(const nlohmann::json& v, std::size_t max_chars) {
   std::string prefix;
-  if (!appendPrefix(v, prefix, max_chars)) prefix = prefix.substr(0, max_chars) + "...";
+  if (!appendPrefix(v, prefix, max_chars)) {
+    if (prefix.size() > max_chars) prefix.resize(max_chars);
+    prefix += "...";
+  }
   return std::string(v.type_name()) + " " + prefix;
 }
 

@@ -48,7 +48,9 @@ bool tryCreate(const std::string& path) {
   }
   const std::time_t now = std::time(nullptr);
   char when[64] = "";
-  std::strftime(when, sizeof when, "%Y-%m-%d %H:%M:%S UTC", std::gmtime(&now));
+  std::tm utc{};
+  ::gmtime_r(&now, &utc);
+  std::strftime(when, sizeof when, "%Y-%m-%d %H:%M:%S UTC", &utc);
   const std::string text = "pid " + std::to_string(static_cast<long>(::getpid())) + "\nsince " + when + "\n";
   const bool ok = ::write(fd, text.data(), text.size()) == static_cast<ssize_t>(text.size());
   ::close(fd);
