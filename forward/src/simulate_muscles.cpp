@@ -3,6 +3,7 @@
 #include <sinew/forward/simulate.hpp>
 #include <sinew/forward/simulate_muscles.hpp>
 #include <sinew/muscles/thelen2003.hpp>
+#include <sinew/muscles/thelen2003_deprecated.hpp>
 #include <sinew/muscles/thelen2003_elastic.hpp>
 
 #include <pugixml.hpp>
@@ -202,6 +203,10 @@ struct MuscleOde {
   const MuscleForwardOptions& opt;
   std::vector<muscles::ThelenParams> params;
   std::vector<char> elastic;  // per muscle: fibre length is a state
+  // Per muscle: Thelen2003Muscle_Deprecated (its elastic-tendon dynamics from
+  // muscles/thelen2003_deprecated.hpp; with a rigid tendon the Thelen2003 curves).
+  std::vector<char> deprecated;
+  std::vector<muscles::ThelenDeprecatedParams> dparams;
   int nc, nm;
   int evaluations = 0;
   double paths_seconds = 0;
@@ -213,6 +218,8 @@ struct MuscleOde {
       const auto it = std::find_if(e.model().muscles.begin(), e.model().muscles.end(),
                                    [&](const models::Muscle& m) { return m.name == name; });
       params.push_back(muscles::thelenParamsFrom(it->params));
+      deprecated.push_back(it->type == models::MuscleType::Thelen2003Deprecated);
+      dparams.push_back(muscles::thelenDeprecatedParamsFrom(it->params));
       elastic.push_back(o.tendon == TendonModel::Elastic ||
                         (o.tendon == TendonModel::AsModel && !params.back().ignore_tendon_compliance));
     }
@@ -227,7 +234,11 @@ struct MuscleOde {
   double tendonEnergy(const Eigen::VectorXd& y) const {
     double E = 0;
     for (int i = 0; i < nm; ++i)
-      if (elastic[std::size_t(i)]) {
+      if (elastic[std::size_t(i)] && deprecated[std::size_t(i)]) {
+        const double lf = y[iL() + i], L = engine.muscleLengths()[i];
+        const double ca = std::cos(muscles::deprecated::pennationAngle(dparams[std::size_t(i)], lf));
+        E += muscles::deprecated::tendonEnergy(dparams[std::size_t(i)], L - lf * ca);
+      } else if (elastic[std::size_t(i)]) {
         const muscles::ElasticTendonState st = muscles::calcElasticTendonState(
             params[std::size_t(i)], engine.muscleLengths()[i], y[iL() + i], y[iA() + i]);
         E += muscles::calcTendonElasticEnergy(params[std::size_t(i)], st.tendon_length);
@@ -252,6 +263,18 @@ struct MuscleOde {
       const double a = muscles::clampActivation(p, a_raw);
       const double L = engine.muscleLengths()[i], Ldot = engine.muscleLengtheningSpeeds()[i];
       dy[iA() + i] = opt.activation_dynamics ? muscles::calcActivationDerivative(p, y[iA() + i], e[i]) : 0.0;
+      if (elastic[std::size_t(i)] && deprecated[std::size_t(i)]) {
+        // Thelen2003Muscle_Deprecated: constant time constants, no activation clamp,
+        // fibre velocity from its damped inverse f-v (OpenSim computeActuation).
+        const muscles::ThelenDeprecatedParams& dp = dparams[std::size_t(i)];
+        if (opt.activation_dynamics) dy[iA() + i] = muscles::deprecated::activationDerivative(dp, a_raw, e[i]);
+        const muscles::deprecated::State st = muscles::deprecated::calcState(dp, L, Ldot, y[iL() + i], a_raw);
+        tension[i] = st.tendon_force;
+        dy[iL() + i] = st.fiber_velocity;
+        power += -tension[i] * Ldot;
+        if (st.cos_pennation > 1e-12) fiber_power += -st.tendon_force * st.fiber_velocity / st.cos_pennation;
+        continue;
+      }
       if (elastic[std::size_t(i)]) {
         // Thelen2003 elastic tendon: tension = tendon force, dl_f/dt from the inverse
         // force-velocity relation (OpenSim Thelen2003Muscle::calcMuscleDynamicsInfo).
@@ -323,6 +346,8 @@ MuscleForwardResult simulateMuscleDriven(Engine& engine, const MuscleSignals& co
     const bool given = opt.initial_fiber_lengths.size() == nm && std::isfinite(opt.initial_fiber_lengths[i]);
     y[ode.iL() + i] = !ode.elastic[std::size_t(i)] ? muscles::calcRigidTendonKinematics(p, L, Ldot).fiber_length
                       : given                      ? opt.initial_fiber_lengths[i]
+                      : ode.deprecated[std::size_t(i)]
+                          ? muscles::deprecated::equilibriumFiberLength(ode.dparams[std::size_t(i)], L, y[ode.iA() + i])
                                : muscles::calcEquilibriumFiberLength(p, L, Ldot, y[ode.iA() + i]);
   }
   const double Et0 = ode.tendonEnergy(y);

@@ -23,7 +23,11 @@ json paramsJson(const MuscleParams& p, MuscleType type) {
             {"default_fiber_length", p.default_fiber_length},
             {"ignore_tendon_compliance", p.ignore_tendon_compliance},
             {"ignore_activation_dynamics", p.ignore_activation_dynamics}};
-  if (type == MuscleType::Thelen2003) {
+  if (type == MuscleType::Thelen2003Deprecated) {
+    j["Vmax0"] = p.Vmax0;
+    j["damping"] = p.damping;
+  }
+  if (type == MuscleType::Thelen2003 || type == MuscleType::Thelen2003Deprecated) {
     j["FmaxTendonStrain"] = p.FmaxTendonStrain;
     j["FmaxMuscleStrain"] = p.FmaxMuscleStrain;
     j["KshapeActive"] = p.KshapeActive;

@@ -1,4 +1,4 @@
-// .osim forces: Thelen2003Muscle and Millard2012EquilibriumMuscle (parameters,
+// .osim forces: Thelen2003Muscle, Thelen2003Muscle_Deprecated and Millard2012EquilibriumMuscle (parameters,
 // GeometryPath path points and path wraps) and CoordinateActuator. Property
 // names of every format version are accepted (pennation_angle and Vmax of
 // 1.x/2.x files; MusclePointSet/MuscleWrapSet of 1.x files). Properties the
@@ -206,7 +206,10 @@ Muscle readMuscle(XmlContext& ctx, const pugi::xml_node& el, const Model& model)
   const std::string type = el.name();
   m.name = el.attribute("name").value();
   if (m.name.empty()) ctx.fail(el, "expected a name attribute on the muscle");
-  m.type = type == "Thelen2003Muscle" ? MuscleType::Thelen2003 : MuscleType::Millard2012Equilibrium;
+  m.type = type == "Thelen2003Muscle"              ? MuscleType::Thelen2003
+           : type == "Thelen2003Muscle_Deprecated" ? MuscleType::Thelen2003Deprecated
+                                                   : MuscleType::Millard2012Equilibrium;
+  const bool deprecated = m.type == MuscleType::Thelen2003Deprecated;
   const std::string owner = type + " '" + m.name + "'";
   std::set<std::string> handled;
   PropertyReader r{ctx, el, handled};
@@ -234,12 +237,41 @@ Muscle readMuscle(XmlContext& ctx, const pugi::xml_node& el, const Model& model)
   r.number({"max_contraction_velocity", "Vmax"}, p.max_contraction_velocity);
   r.number({"activation_time_constant"}, p.activation_time_constant);
   r.number({"deactivation_time_constant"}, p.deactivation_time_constant);
+  if (deprecated) p.minimum_activation = 0;  // ActivationFiberLengthMuscle_Deprecated: no activation floor
   r.number({"minimum_activation"}, p.minimum_activation);
   r.number({"default_activation"}, p.default_activation);
   r.flag("ignore_tendon_compliance", p.ignore_tendon_compliance);
   r.flag("ignore_activation_dynamics", p.ignore_activation_dynamics);
 
-  if (m.type == MuscleType::Thelen2003) {
+  if (deprecated) {
+    // Thelen2003Muscle_Deprecated (OpenSim Actuators/Thelen2003Muscle_Deprecated.cpp constructProperties).
+    r.number({"Vmax0"}, p.Vmax0);
+    r.number({"damping"}, p.damping);
+    r.number({"FmaxTendonStrain"}, p.FmaxTendonStrain);
+    r.number({"FmaxMuscleStrain"}, p.FmaxMuscleStrain);
+    r.number({"KshapeActive"}, p.KshapeActive);
+    r.number({"KshapePassive"}, p.KshapePassive);
+    r.number({"Af"}, p.Af);
+    r.number({"Flen"}, p.Flen);
+    r.number({"default_fiber_length"}, p.default_fiber_length);
+    r.check("Vmax0", p.Vmax0, 0, inf, true);
+    r.check("damping", p.damping, 0, inf);
+    r.check("FmaxTendonStrain", p.FmaxTendonStrain, 0, inf, true);
+    r.check("FmaxMuscleStrain", p.FmaxMuscleStrain, 0, inf, true);
+    r.check("KshapeActive", p.KshapeActive, 0, inf, true);
+    r.check("KshapePassive", p.KshapePassive, 0, inf, true);
+    r.check("Af", p.Af, 0, inf, true);
+    r.check("Flen", p.Flen, 1, inf, true);
+    for (const char* ignored : {"ignore_tendon_compliance", "ignore_activation_dynamics", "maximum_pennation_angle"}) {
+      handled.insert(ignored);
+      if (el.child(ignored))
+        ctx.warn(owner + ": <" + ignored + "> is not a Thelen2003Muscle_Deprecated property (ignored, as OpenSim)");
+    }
+    p.ignore_tendon_compliance = false;
+    p.ignore_activation_dynamics = false;
+    ctx.warn(owner + ": the deprecated formulation is used by forward simulation (sinew simulate); static "
+             "optimization and muscle analysis use the Thelen2003Muscle rigid-tendon curves for it");
+  } else if (m.type == MuscleType::Thelen2003) {
     r.number({"FmaxTendonStrain"}, p.FmaxTendonStrain);
     r.number({"FmaxMuscleStrain"}, p.FmaxMuscleStrain);
     r.number({"KshapeActive"}, p.KshapeActive);
@@ -362,7 +394,7 @@ void readForceSet(XmlContext& ctx, const pugi::xml_node& force_set, Model& model
   for (const pugi::xml_node& el : setObjects(force_set)) {
     const std::string type = el.name();
     const std::string name = el.attribute("name").value();
-    if (type == "Thelen2003Muscle" || type == "Millard2012EquilibriumMuscle") {
+    if (type == "Thelen2003Muscle" || type == "Thelen2003Muscle_Deprecated" || type == "Millard2012EquilibriumMuscle") {
       if (!names.insert(name).second) ctx.fail(el, "duplicate force name '" + name + "'");
       model.muscles.push_back(readMuscle(ctx, el, model));
     } else if (type == "CoordinateActuator") {
@@ -374,7 +406,7 @@ void readForceSet(XmlContext& ctx, const pugi::xml_node& force_set, Model& model
     } else {
       ctx.warn("ForceSet: ignored <" + type + "> '" + name +
                "' (unsupported force type: it applies no force in sinew; supported: Thelen2003Muscle, "
-               "Millard2012EquilibriumMuscle, CoordinateActuator, PointActuator, TorqueActuator)");
+               "Thelen2003Muscle_Deprecated, Millard2012EquilibriumMuscle, CoordinateActuator, PointActuator, TorqueActuator)");
     }
   }
 }

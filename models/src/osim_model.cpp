@@ -359,6 +359,7 @@ const char* muscleTypeName(MuscleType t) {
   switch (t) {
     case MuscleType::Thelen2003: return "Thelen2003Muscle";
     case MuscleType::Millard2012Equilibrium: return "Millard2012EquilibriumMuscle";
+    case MuscleType::Thelen2003Deprecated: return "Thelen2003Muscle_Deprecated";
   }
   return "?";
 }

@@ -149,7 +149,9 @@ struct PathWrap {
   std::array<int, 2> range{-1, -1};  // 1-based path-point indices; -1 -1 = whole path
 };
 
-enum class MuscleType { Thelen2003, Millard2012Equilibrium };
+// Thelen2003Deprecated: OpenSim's Thelen2003Muscle_Deprecated (2.x/3.x formulation;
+// muscles/thelen2003_deprecated.hpp).
+enum class MuscleType { Thelen2003, Millard2012Equilibrium, Thelen2003Deprecated };
 
 // Hill muscle parameters; defaults are OpenSim 4.x class defaults
 // (docs/arm26_model.md §5) used when the file omits a property.
@@ -177,6 +179,9 @@ struct MuscleParams {
   // Millard2012EquilibriumMuscle only (0 for Thelen2003Muscle).
   double fiber_damping = 0;                    // default 0.1
   double tendon_strain_at_one_norm_force = 0;  // TendonForceLengthCurve, default 0.049
+  // Thelen2003Muscle_Deprecated only (Vmax is max_contraction_velocity).
+  double Vmax0 = 5.0;     // max shortening velocity at zero activation [l_opt / s]
+  double damping = 0.05;  // normalised parallel damping of the fibre
 };
 
 struct Muscle {
