@@ -2,6 +2,7 @@ sinew_add_test(NAME simulate_test
   SOURCES simulate_scene_test.cpp simulate_pendulum_test.cpp simulate_arm26_test.cpp thelen_elastic_test.cpp
   LIBS sinew_forward)
 target_include_directories(simulate_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+sinew_add_test(NAME thelen_deprecated_forward_test SOURCES thelen_deprecated_forward_test.cpp LIBS sinew_forward)
 
 # CLI checks: the viewer page in headless Chromium (frame count from summary.json,
 # no console errors) and SIGINT/SIGTERM stopping a run with complete outputs.
