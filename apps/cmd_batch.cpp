@@ -97,7 +97,7 @@ int run(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    return sinew::app::parseFailure(app, e);
   }
   if (manifest.empty() == (model.empty() || motions.empty()))
     throw sinew::app::UsageError("give either --manifest M.csv or both --model M and --motions 'glob'");

@@ -119,7 +119,7 @@ int run(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    return sinew::app::parseFailure(app, e);
   }
   const sinew::models::Model model = sinew::models::readOsim(a.o.model_file);
   fs::create_directories(a.o.out_dir);

@@ -246,7 +246,7 @@ int run(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    return sinew::app::parseFailure(app, e);
   }
   a.lowpass_given = app.count("--lowpass") > 0;
   return runId(a);

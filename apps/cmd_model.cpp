@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <string>
 
+#include "cli_common.hpp"
 #include "command.hpp"
 #include "sinew/models/model.hpp"
 #include "sinew/models/model_json.hpp"
@@ -132,7 +133,7 @@ int run(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    return sinew::app::parseFailure(app, e);
   }
   sm::Model model = sm::readOsim(file);
   if (!actuator_file.empty()) {

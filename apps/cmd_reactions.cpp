@@ -49,7 +49,7 @@ int run(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    return sinew::app::parseFailure(app, e);
   }
   if (states_file.empty() && motion_file.empty()) throw sinew::app::UsageError("one of --states or --motion is required");
   if (!states_file.empty() && lowpass != "none")

@@ -10,6 +10,7 @@
 #include <string>
 
 #include <sinew/report/calibration_report.hpp>
+#include "cli_common.hpp"
 #include "command.hpp"
 
 namespace {
@@ -24,7 +25,7 @@ int run(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    return sinew::app::parseFailure(app, e);
   }
   const std::string path = std::filesystem::exists(std::filesystem::path(dir) / "calibration.json")
                                ? sinew::report::writeCalibrationReport(dir)

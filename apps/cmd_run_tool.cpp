@@ -26,7 +26,7 @@ int run(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    return sinew::app::parseFailure(app, e);
   }
   const sinew::tools::ToolSetup setup = sinew::tools::readSetup(setup_file);
   sinew::tools::RunToolOptions opt;

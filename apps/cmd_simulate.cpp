@@ -146,7 +146,7 @@ int run(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    return sinew::app::parseFailure(app, e);
   }
   if (!model.empty()) {
     if (controls.empty()) throw sinew::engine::InputError("--model needs --controls");

@@ -146,7 +146,7 @@ int run(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    return sinew::app::parseFailure(app, e);
   }
   namespace fs = std::filesystem;
   const fs::path paths = fs::is_directory(dir) ? fs::path(dir) / "paths.json" : fs::path(dir);

@@ -5,9 +5,11 @@
 #include <cstring>
 #include <exception>
 #include <string>
+#include <vector>
 
 #include <sinew/error.hpp>
 
+#include "cli_common.hpp"
 #include "command.hpp"
 
 namespace sinew::app {
@@ -37,10 +39,19 @@ static void printUsage() {
 }
 
 int main(int argc, char** argv) {
+  std::vector<char*> argv_v(argv, argv + argc);
+  if (argc >= 2 && (!std::strcmp(argv[1], "--version") || !std::strcmp(argv[1], "-V"))) argv_v[1] = const_cast<char*>("version");
+  // `sinew help <command>` = `sinew <command> --help`
+  std::string help_flag = "--help";
+  if (argc == 3 && !std::strcmp(argv[1], "help")) {
+    argv_v = {argv[0], argv[2], help_flag.data()};
+    argc = 3;
+  }
+  argv = argv_v.data();
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h") ||
       !std::strcmp(argv[1], "help")) {
     printUsage();
-    return argc < 2 ? 2 : 0;
+    return argc < 2 ? sinew::app::kExitUsage : 0;
   }
   const std::string name = argv[1];
   for (const auto& c : sinew::app::commands()) {
@@ -51,6 +62,9 @@ int main(int argc, char** argv) {
     for (int i = 2; i < argc; ++i) args.push_back(argv[i]);
     try {
       return c.run(static_cast<int>(args.size()), args.data());
+    } catch (const sinew::app::UsageError& e) {  // a bad option value: the message names the option
+      std::fprintf(stderr, "sinew %s: error: %s (see 'sinew %s --help')\n", name.c_str(), e.what(), name.c_str());
+      return sinew::app::kExitUsage;
     } catch (const sinew::Error& e) {  // every module's errors: the message names file, element or option
       std::fprintf(stderr, "sinew %s: error: %s\n", name.c_str(), e.what());
       return 1;
@@ -59,7 +73,14 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
-  std::fprintf(stderr, "sinew: unknown command '%s'\n\n", name.c_str());
+  std::string near;
+  for (const auto& c : sinew::app::commands()) {
+    size_t common = 0;  // a near miss: same first letters or one inside the other
+    while (common < name.size() && common < c.name.size() && name[common] == c.name[common]) ++common;
+    if (common >= 2 || (name.size() > 2 && c.name.find(name) != std::string::npos)) near = c.name;
+  }
+  std::fprintf(stderr, "sinew: error: unknown command '%s'%s\n\n", name.c_str(),
+               near.empty() ? "" : ("; did you mean `" + near + "`?").c_str());
   printUsage();
-  return 2;
+  return sinew::app::kExitUsage;
 }

@@ -1,0 +1,59 @@
+// `sinew` argument errors in the project's format ("sinew <cmd>: error: ..."),
+// with a suggestion for near misses and the documented exit statuses
+// (0 ok, 1 input error, 2 usage, 3 solver failure).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "spawn.hpp"
+
+namespace {
+
+using sinew::reliability::runSinew;
+
+std::string scratch(const std::string& tag) {
+  return (std::filesystem::temp_directory_path() / ("sinew-cli-" + tag + "-" + std::to_string(::getpid()))).string();
+}
+
+TEST(Cli, MistypedOptionIsAUsageErrorWithASuggestion) {
+  const auto r = runSinew(SINEW_EXE, {"id", "--moton", "x.mot"}, scratch("moton"));
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.err.rfind("sinew id: error: ", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find("did you mean `--motion`?"), std::string::npos) << r.err;
+}
+
+TEST(Cli, MissingPositionalAndBadValueAreUsageErrors) {
+  const auto a = runSinew(SINEW_EXE, {"run-tool"}, scratch("runtool"));
+  EXPECT_EQ(a.exit_code, 2) << a.err;
+  EXPECT_EQ(a.err.rfind("sinew run-tool: error: ", 0), 0u) << a.err;
+  const auto b = runSinew(SINEW_EXE, {"id", "--lowpass", "abc", "--out", scratch("lp")}, scratch("lowpass"));
+  EXPECT_EQ(b.exit_code, 2) << b.err;
+  EXPECT_NE(b.err.find("sinew id: error: --lowpass"), std::string::npos) << b.err;
+}
+
+TEST(Cli, UnknownCommandSuggestsTheNearestOne) {
+  const auto r = runSinew(SINEW_EXE, {"idd"}, scratch("idd"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("unknown command 'idd'; did you mean `id`?"), std::string::npos) << r.err;
+}
+
+TEST(Cli, VersionAndHelpCommand) {
+  const auto v = runSinew(SINEW_EXE, {"--version"}, scratch("version"));
+  EXPECT_EQ(v.exit_code, 0);
+  EXPECT_EQ(v.out.rfind("sinew 0.1.0", 0), 0u) << v.out;
+  const auto h = runSinew(SINEW_EXE, {"help", "id"}, scratch("help"));
+  EXPECT_EQ(h.exit_code, 0) << h.err;
+  EXPECT_NE(h.out.find("--motion"), std::string::npos) << h.out;
+  const auto n = runSinew(SINEW_EXE, {}, scratch("none"));
+  EXPECT_EQ(n.exit_code, 2);
+}
+
+TEST(Cli, InputErrorsExitWithOne) {
+  const auto r = runSinew(SINEW_EXE, {"model", "/nonexistent/model.osim"}, scratch("input"));
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_EQ(r.err.rfind("sinew model: error: ", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find("/nonexistent/model.osim"), std::string::npos) << r.err;
+}
+
+}  // namespace
