@@ -31,7 +31,7 @@ int run(int argc, char** argv) {
                "generalized forces). Writes <out>/JointReaction_ReactionLoads.sto, one row per input row.",
                argv[0]);
   std::string model_file, states_file, motion_file, forces_file, reserves_file, in_degrees;
-  std::string joints = "all", on = "child", in = "ground", lowpass = "none", out_dir = "sinew_reactions_results";
+  std::string joints = "all", on = "child", in = "ground", lowpass = "6", out_dir = "sinew_reactions_results";
   app.add_option("--model", model_file, "OpenSim model (.osim)")->required();
   auto* st = app.add_option("--states", states_file, "states (.sto): coordinate values and speeds");
   auto* mo = app.add_option("--motion", motion_file, "coordinates (.mot/.sto)");
@@ -42,7 +42,8 @@ int run(int argc, char** argv) {
   app.add_option("--joints", joints, "all or j1,j2,...")->capture_default_str();
   app.add_option("--on", on, "child|parent[,...]")->capture_default_str();
   app.add_option("--in", in, "ground|child|parent[,...]")->capture_default_str();
-  app.add_option("--lowpass", lowpass, "motion low-pass cutoff [Hz] or 'none'")->capture_default_str();
+  app.add_option("--lowpass", lowpass, "motion low-pass cutoff [Hz] or 'none' (default 6, as sinew id)")
+      ->capture_default_str();
   app.add_option("--in-degrees", in_degrees, "yes|no: override the motion's angle unit")
       ->check(CLI::IsMember({"yes", "no"}));
   app.add_option("--out", out_dir, "output directory")->capture_default_str()->check(sinew::app::checkOutputPath);
@@ -52,7 +53,7 @@ int run(int argc, char** argv) {
     return sinew::app::parseFailure(app, e);
   }
   if (states_file.empty() && motion_file.empty()) throw sinew::app::UsageError("one of --states or --motion is required");
-  if (!states_file.empty() && lowpass != "none")
+  if (!states_file.empty() && app.count("--lowpass") && lowpass != "none")
     throw sinew::app::UsageError("--lowpass applies to --motion only (states are used as they are)");
 
   const sinew::models::Model model = sinew::models::readOsim(model_file);
@@ -71,7 +72,10 @@ int run(int argc, char** argv) {
     const auto& motion = m.table;
     const bool degrees = m.in_degrees;
     if (m.notice) std::printf("notice: %s\n", m.notice->c_str());
-    kin = sinew::engine::kinematicsFromMotion(engine, motion, degrees, parseLowpass(lowpass));
+    const auto lp = parseLowpass(lowpass);
+    std::printf("low-pass: %s%s\n", lp ? (std::to_string(*lp) + " Hz").c_str() : "none",
+                app.count("--lowpass") ? "" : " (default, as sinew id; --lowpass none for the raw motion)");
+    kin = sinew::engine::kinematicsFromMotion(engine, motion, degrees, lp);
   }
   sinew::engine::ActuatorForces forces;
   if (!forces_file.empty()) forces = sinew::engine::ActuatorForces(engine, sinew::models::readStorage(forces_file), extra);

@@ -56,4 +56,28 @@ TEST(Cli, InputErrorsExitWithOne) {
   EXPECT_NE(r.err.find("/nonexistent/model.osim"), std::string::npos) << r.err;
 }
 
+TEST(Cli, ReactionsFilterTheMotionAsSinewIdByDefault) {
+  // One default for both commands (6 Hz), printed: the same motion gave reactions 0.11 N apart.
+  const std::string data = SINEW_DATA_DIR;
+  const std::vector<std::string> base{"reactions", "--model", data + "/arm26/arm26.osim", "--motion",
+                                      data + "/arm26/arm26_InverseKinematics_tutorial.mot"};
+  auto run = [&](const std::string& tag, const std::vector<std::string>& extra) {
+    std::vector<std::string> a = base;
+    const std::string out = scratch("rx-" + tag);
+    std::filesystem::remove_all(out);
+    a.insert(a.end(), {"--out", out});
+    a.insert(a.end(), extra.begin(), extra.end());
+    const auto r = runSinew(SINEW_EXE, a, out + "-log");
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    const std::string text = sinew::reliability::slurp(out + "/JointReaction_ReactionLoads.sto");
+    std::filesystem::remove_all(out);
+    return std::make_pair(r.out, text);
+  };
+  const auto d = run("default", {}), six = run("six", {"--lowpass", "6"}), none = run("none", {"--lowpass", "none"});
+  EXPECT_NE(d.first.find("low-pass: 6.000000 Hz (default"), std::string::npos) << d.first;
+  EXPECT_FALSE(d.second.empty());
+  EXPECT_EQ(d.second, six.second);
+  EXPECT_NE(d.second, none.second);
+}
+
 }  // namespace
