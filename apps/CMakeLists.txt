@@ -14,3 +14,4 @@ target_link_libraries(sinew PRIVATE sinew_tools sinew_batch sinew_bench sinew_fo
 if(TARGET CLI11::CLI11)
   target_link_libraries(sinew PRIVATE CLI11::CLI11)
 endif()
+install(TARGETS sinew RUNTIME DESTINATION bin)
