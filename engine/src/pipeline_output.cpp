@@ -6,13 +6,55 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
 namespace sinew::engine {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+// Puts the complete result set `tmp` (a sibling of `out`, same file system) in
+// place of `out` (issue 24: moving the files one by one left a mixed set when
+// one rename failed). No `out` yet: one rename. An existing `out` is moved aside
+// first, `tmp` renamed onto it, then the entries of the old folder that are not
+// results of this run (other files the user keeps there) moved back in and the
+// rest (the previous results) removed; if the switch fails the old folder is
+// renamed back, so `out` holds either the previous or the new complete set. A
+// folder that cannot be renamed (a symlink, the current directory, a mount
+// point) gets the files one by one, as before.
+void switchResultSet(const fs::path& tmp, const fs::path& out, const std::vector<std::string>& names) {
+  std::error_code ec;
+  if (!fs::exists(fs::symlink_status(out, ec))) {
+    if (out.has_parent_path()) fs::create_directories(out.parent_path());
+    models::renameIntoPlace(tmp.string(), out.string());
+    return;
+  }
+  const fs::path old = out.string() + ".sinew-old-" + std::to_string(::getpid());
+  if (fs::is_symlink(fs::symlink_status(out, ec)) || std::rename(out.c_str(), old.c_str()) != 0) {
+    for (const auto& n : names) models::renameIntoPlace((tmp / n).string(), (out / n).string());
+    fs::remove_all(tmp);
+    return;
+  }
+  if (std::rename(tmp.c_str(), out.c_str()) != 0) {
+    const int e = errno;
+    std::rename(old.c_str(), out.c_str());  // the previous set back in place
+    throw models::WriteError(out.string() + ": cannot switch the new results in (" + std::strerror(e) +
+                             "); previous results kept");
+  }
+  for (const auto& entry : fs::directory_iterator(old)) {
+    const std::string n = entry.path().filename().string();
+    if (std::find(names.begin(), names.end(), n) == names.end()) fs::rename(entry.path(), out / n);
+  }
+  fs::remove_all(old, ec);
+}
+
+}  // namespace
 
 std::vector<std::string> writePipelineOutputs(const PipelineResult& r, const std::string& dir, bool csv,
                                               const std::string& summary_json) {
@@ -52,9 +94,7 @@ std::vector<std::string> writePipelineOutputs(const PipelineResult& r, const std
       if (!js) throw models::WriteError((tmp / "summary.json").string() + ": write failed");
     }
     names.push_back("summary.json");
-    fs::create_directories(out);
-    for (const auto& n : names) models::renameIntoPlace((tmp / n).string(), (out / n).string());
-    fs::remove_all(tmp);
+    switchResultSet(tmp, out, names);
   } catch (const fs::filesystem_error& e) {
     std::error_code ec;
     fs::remove_all(tmp, ec);

@@ -308,4 +308,31 @@ TEST_F(InputErrors, StaleBatchLockIsTakenOver) {
   EXPECT_FALSE(fs::exists(out / ".sinew-lock"));
 }
 
+// Defect 4: `sinew id` moved its files into --out one by one, so when one rename
+// failed (summary.json blocked by a directory of that name) the other 11 new
+// files were already in place beside the old ones. Now the whole set is
+// switched in; files of the user's in --out stay.
+TEST_F(InputErrors, IdResultSetIsSwitchedInWhole) {
+  const fs::path out = root_ / "out";
+  auto id = [&](const std::string& end) {
+    return run({"id", "--model", kModel, "--motion", kMotion, "--no-so", "--end", end, "--out", out.string()});
+  };
+  ASSERT_EQ(id("0.1").exit_code, 0);
+  const std::string old_id = slurp((out / "inverse_dynamics.sto").string());
+  fs::remove(out / "summary.json");
+  fs::create_directories(out / "summary.json" / "inside");  // blocks a file-by-file rename
+  write("out/notes.txt", "the user's own file");
+  const RunResult r = id("0.05");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::is_regular_file(out / "summary.json"));
+  const auto s = nlohmann::json::parse(slurp((out / "summary.json").string()));
+  EXPECT_LT(s.at("frames").get<int>(), 13);
+  EXPECT_NE(slurp((out / "inverse_dynamics.sto").string()), old_id) << "old inverse dynamics left in place";
+  EXPECT_EQ(slurp((out / "notes.txt").string()), "the user's own file");
+  for (const auto& e : fs::directory_iterator(root_)) {
+    const std::string n = e.path().filename().string();
+    EXPECT_EQ(n.find(".sinew-"), std::string::npos) << "temporary left: " << e.path();
+  }
+}
+
 }  // namespace
