@@ -22,6 +22,7 @@ RunToolResult runForwardTool(const ToolSetup& s, const std::string& dir,
                              const std::function<void(const std::string&)>& note) {
   const models::Model model = models::readOsim(s.model_file);
   note("model: " + s.model_file + " (" + std::to_string(model.muscles.size()) + " muscles)");
+  for (const auto& w : model.warnings) note("warning: " + w);
   if (!s.force_set_files.empty() || !s.external_loads_file.empty())
     throw models::ParseError(s.setup_file + ": ForwardTool with force_set_files or external_loads_file is not "
                              "supported yet (expected the model's muscles driven by controls only)");

@@ -61,6 +61,7 @@ models::Storage window(const models::Storage& s, std::optional<double> t0, std::
 models::Model loadModel(const ToolSetup& s, engine::PipelineOptions& opt, const Note& note) {
   models::Model model = models::readOsim(s.model_file);
   note("model: " + s.model_file + " (" + std::to_string(model.muscles.size()) + " muscles)");
+  for (const auto& w : model.warnings) note("warning: " + w);
   if (s.replace_force_set) {
     model.muscles.clear();
     model.actuators.clear();
