@@ -107,7 +107,7 @@ TEST(Storage, EveryBundledStorageFileReads) {
     EXPECT_FALSE(s.labels.empty());
     ++n;
   }
-  EXPECT_EQ(n - n_batch, 10u);  // 4 inputs + 6 reference results
+  EXPECT_EQ(n - n_batch, 11u);  // 4 inputs + 6 reference results + the deprecated-Thelen forward standard
   EXPECT_GE(n_batch, 20u);      // data/arm26/batch: at least 20 synthesized motions
 }
 
