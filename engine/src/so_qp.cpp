@@ -129,7 +129,7 @@ LineSearch lineSearch(const BoxQP& qp, const Iterate& it, const Eigen::VectorXd&
   }
   // θ' is linear on [kinks[lo], kinks[hi]]: its root there is exact.
   const double s0 = slope(kinks[lo]), s1 = slope(kinks[hi]);
-  ls.t = kinks[lo] + (kinks[hi] - kinks[lo]) * (s0 / (s0 - s1));
+  ls.t = s0 > s1 ? kinks[lo] + (kinks[hi] - kinks[lo]) * (s0 / (s0 - s1)) : kinks[hi];
   return ls;
 }
 
@@ -230,7 +230,10 @@ QPResult solveBoxQP(const BoxQP& qp, QPWorkspace& ws, const QPOptions& opt) {
     }
     if (r.iterations >= opt.max_iterations) break;
     ++r.iterations;
-    const Eigen::VectorXd delta = newtonStep(qp, it, opt, floor);
+    Eigen::VectorXd delta = newtonStep(qp, it, opt, floor);
+    // θ is concave: the Newton step must ascend (gᵀΔ = gᵀS⁻¹g > 0). When rounding in
+    // an ill-conditioned S breaks that, take the gradient step instead (gᵀg > 0).
+    if (!(it.g.dot(delta) > 0.0)) delta = it.g;
     const LineSearch ls = lineSearch(qp, it, delta);
     if (ls.unbounded) {
       kktCheck(qp, it, lambda, r);
