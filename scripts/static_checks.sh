@@ -17,9 +17,9 @@ cppcheck --quiet --std=c++17 --language=c++ --enable=warning,performance,portabi
   --inline-suppr --suppressions-list=.cppcheck-suppressions --error-exitcode=1 -j "$JOBS" \
   -I core/include -I wrapping/include -I muscles/include -I models/include -I engine/include \
   -I forward/include -I batch/include -I report/include -I calibration/include -I calibration/tool \
-  -I bench/include -I apps \
+  -I bench/include -I tools/include -I apps \
   wrapping/src muscles/src models/src engine/src forward/src batch/src report/src calibration/src \
-  calibration/tool bench/src apps
+  calibration/tool bench/src tools/src apps
 echo "cppcheck: clean ($((SECONDS - t0)) s)"
 
 t0=$SECONDS
@@ -28,11 +28,11 @@ files=(wrapping/src/*/*.cpp muscles/src/*.cpp models/src/*.cpp batch/src/records
        calibration/src/{ceres_run,chain,multistart,ngv_fit,osim_edit,osim_output,path_structure,solve}.cpp
        calibration/tool/*.cpp apps/cli_common.cpp apps/cmd_{batch,bench,calibrate,id,model,reactions,report,simulate,version,wrap}.cpp
        bench/src/bench_{calibrate,simulate}.cpp
-       apps/main.cpp forward/src/wrap_scene.cpp forward/src/wrap_shapes_numeric.cpp)
+       apps/main.cpp forward/src/wrap_scene.cpp forward/src/wrap_shapes_numeric.cpp tools/src/setup.cpp)
 if [ "${1:-}" != "--no-simbody" ]; then
   files=(wrapping/src/*/*.cpp muscles/src/*.cpp models/src/*.cpp engine/src/*.cpp forward/src/*.cpp
          batch/src/*/*.cpp batch/src/run/mpi/*.cpp report/src/*.cpp calibration/src/*.cpp calibration/tool/*.cpp
-         bench/src/*.cpp apps/*.cpp)
+         bench/src/*.cpp tools/src/*.cpp apps/*.cpp)
 fi
 # clang-tidy exits non-zero on a finding; the log decides (under pipefail a
 # `... | grep && exit 1` would let a failing clang-tidy hide its findings).

@@ -80,7 +80,7 @@ class Reader {
   std::string file(const pugi::xml_node& n) const {
     const std::string t = text(n);
     if (t.empty() || lower(t) == "unassigned") return "";
-    const std::string p = resolveSetupPath(setup_, t);
+    std::string p = resolveSetupPath(setup_, t);
     std::error_code ec;
     if (!fs::is_regular_file(p, ec))
       throw ParseError(where(n) + ": file '" + t + "' not found (resolved against the setup's folder: " + p + ")");
