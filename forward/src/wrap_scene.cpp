@@ -11,6 +11,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 namespace sinew::forward {
@@ -117,8 +118,50 @@ Eigen::Matrix3d bodyFixedXYZ(const Eigen::Vector3d& a) {
       .toRotationMatrix();
 }
 
+namespace {
+
+// Keys a wrap scene may hold (docs/commands.md, `sinew wrap`): a misspelled key is
+// an error listing the known ones, never silently ignored.
+void checkKeys(const nlohmann::json& obj, const std::set<std::string>& known, const std::string& where) {
+  for (auto it = obj.begin(); it != obj.end(); ++it) {
+    if (known.count(it.key())) continue;
+    std::string list;
+    for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+    throw SceneError(where + ": unknown key '" + it.key() + "' (known: " + list + ")");
+  }
+}
+
+// Obstacle keys per built-in shape, besides the common ones; shapes registered
+// elsewhere are not checked.
+const std::set<std::string>* obstacleKeys(const std::string& shape) {
+  static const std::map<std::string, std::set<std::string>> keys = [] {
+    const std::set<std::string> common{"shape", "position", "orientation", "hint", "linear_velocity",
+                                       "angular_velocity", "name"};
+    const std::map<std::string, std::set<std::string>> own{
+        {"sphere", {"radius"}},
+        {"cylinder", {"radius"}},
+        {"ellipsoid", {"radii", "tolerance"}},
+        {"torus", {"major_radius", "minor_radius", "tolerance"}},
+        {"elliptic_torus", {"major_radius", "tube_radii", "tolerance"}},
+        {"patch", {"domain", "degree", "coefficients", "points", "points_file", "tolerance"}},
+        {"implicit_ellipsoid", {"radii", "tolerance"}},
+        {"superellipsoid", {"radii", "exponent", "tolerance"}}};
+    std::map<std::string, std::set<std::string>> all;
+    for (const auto& [name, k] : own) {
+      all[name] = common;
+      all[name].insert(k.begin(), k.end());
+    }
+    return all;
+  }();
+  const auto it = keys.find(shape);
+  return it == keys.end() ? nullptr : &it->second;
+}
+
+}  // namespace
+
 wrapping::PathProblem parseWrapScene(const nlohmann::json& scene, const std::string& source) {
   if (!scene.is_object()) throw SceneError(source + ": expected a JSON object at the top level");
+  checkKeys(scene, {"origin", "insertion", "origin_velocity", "insertion_velocity", "obstacles"}, source);
   wrapping::PathProblem pb;
   pb.origin_G = sceneVector3(scene, "origin", source);
   pb.insertion_G = sceneVector3(scene, "insertion", source);
@@ -141,6 +184,7 @@ wrapping::PathProblem parseWrapScene(const nlohmann::json& scene, const std::str
         for (const auto& n : wrapShapeNames()) known += (known.empty() ? "" : ", ") + n;
         throw SceneError(where + ".shape: unknown shape '" + shape + "' (known: " + known + ")");
       }
+      if (const auto* keys = obstacleKeys(shape)) checkKeys(o, *keys, where);
       wrapping::Obstacle ob;
       try {
         ob.surface = it->second(o, where);

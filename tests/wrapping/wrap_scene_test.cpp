@@ -65,6 +65,20 @@ TEST(WrapScene, UnknownShape) {
   expectSceneError(j, {"obstacles[1]", "shape", "cone", "cylinder", "sphere"});
 }
 
+TEST(WrapScene, MisspelledKeysAreErrorsListingTheKnownOnes) {
+  // "orientaton" used to be ignored silently (the obstacle kept the identity orientation).
+  json j = goodScene();
+  j["obstacles"][0]["orientaton"] = j["obstacles"][0]["orientation"];
+  j["obstacles"][0].erase("orientation");
+  expectSceneError(j, {"obstacles[0]", "unknown key 'orientaton'", "orientation", "radius", "hint"});
+  json t = goodScene();
+  t["insertion_velocty"] = json::array({0, 0, 0});
+  expectSceneError(t, {"scene.json", "unknown key 'insertion_velocty'", "insertion_velocity", "obstacles"});
+  json n = goodScene();
+  n["obstacles"][1]["radii"] = json::array({1, 1, 1});  // a key of another shape
+  expectSceneError(n, {"obstacles[1]", "unknown key 'radii'"});
+}
+
 TEST(WrapScene, NegativeRadius) {
   json j = goodScene();
   j["obstacles"][0]["radius"] = -0.5;
