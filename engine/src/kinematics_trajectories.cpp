@@ -162,6 +162,14 @@ CoordinateTrajectories::CoordinateTrajectories(const models::Storage& motion,
       if (const int u = coordinateColumn(motion, source_, name, "speed"); u >= 0)
         speeds[i] = columnValues(motion, source_, static_cast<size_t>(u));
   }
+  {
+    std::vector<char> used(motion.labels.size(), 0);
+    for (const std::string& name : coordinates)
+      for (const char* leaf : {"value", "speed"})
+        if (const int c = coordinateColumn(motion, source_, name, leaf); c >= 0) used[static_cast<size_t>(c)] = 1;
+    for (size_t c = 0; c < motion.labels.size(); ++c)
+      if (!used[c]) unused_.push_back(motion.labels[c]);
+  }
   speed_from_motion_.resize(coordinates.size());
   for (size_t i = 0; i < coordinates.size(); ++i) speed_from_motion_[i] = speeds[i].has_value();
   times_ = motion.time;

@@ -460,6 +460,14 @@ PipelineResult runPipeline(const models::Model& model, const models::Storage& mo
     r.warnings.push_back("the motion has no column for coordinate(s) " + names +
                          ": held at their default values, as OpenSim's inverse dynamics tool does");
   }
+  if (!kin.unusedColumns().empty()) {
+    const auto& u = kin.unusedColumns();
+    std::string names;
+    for (size_t i = 0; i < u.size() && i < 6; ++i) names += (names.empty() ? "" : ", ") + u[i];
+    if (u.size() > 6) names += ", ...";
+    r.warnings.push_back(std::to_string(u.size()) + " motion column(s) are not coordinates of the model and are not "
+                         "used: " + names);
+  }
   const std::vector<double> times = frameTimes(kin, motion, opt);
   const size_t nf = times.size();
   r.frames = static_cast<int>(nf);

@@ -196,6 +196,20 @@ TEST(KinematicsPipeline, DegreesConvertedOnlyForRotationalColumns) {
   EXPECT_FALSE(k.lowpassHz().has_value());
 }
 
+TEST(KinematicsPipeline, ColumnsThatAreNoCoordinateAreListedOnce) {
+  // An extra .mot column (a marker) used to be ignored without a word.
+  const std::vector<double> t = uniformTimes(20, 0.01);
+  const std::vector<double> v(20, 0.3);
+  const Storage s = makeStorage(t, {"knee_angle", "marker_tx", "/jointset/hip/hip_flexion/value",
+                                    "/jointset/hip/hip_flexion/speed"}, {v, v, v, v});
+  const e::CoordinateTrajectories k(s, {"knee_angle", "hip_flexion"}, {true, true}, false,
+                                    e::KinematicsOptions{std::nullopt});
+  EXPECT_EQ(k.unusedColumns(), std::vector<std::string>{"marker_tx"});  // value and speed columns are used
+  const e::CoordinateTrajectories all(makeStorage(t, {"knee_angle"}, {v}), {"knee_angle"}, {true}, false,
+                                      e::KinematicsOptions{std::nullopt});
+  EXPECT_TRUE(all.unusedColumns().empty());
+}
+
 TEST(KinematicsPipeline, FilteredSlowSignalKeepsShapeAndDerivatives) {
   const double dt = 1.0 / 120.0;
   const std::vector<double> t = uniformTimes(121, dt);

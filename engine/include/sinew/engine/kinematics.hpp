@@ -131,6 +131,9 @@ class CoordinateTrajectories {
   const std::vector<std::string>& names() const;     ///< coordinate names (dim size())
   /// Coordinates the motion had no column for (held at KinematicsOptions::default_values).
   const std::vector<std::string>& missingCoordinates() const { return missing_; }
+  /// Motion columns that are neither a coordinate's value nor its speed (e.g.
+  /// markers or ground reactions in an IK file): not used; the caller says so once.
+  const std::vector<std::string>& unusedColumns() const { return unused_; }
   std::optional<double> lowpassHz() const;           ///< cutoff actually used (nullopt = none)
   /// Whether coordinate i's q̇ comes from the motion's speed column.
   bool speedFromMotion(int i) const;
@@ -169,6 +172,7 @@ class CoordinateTrajectories {
 
   std::vector<std::string> names_;
   std::vector<std::string> missing_;
+  std::vector<std::string> unused_;
   std::optional<double> lowpass_hz_;
   std::string source_;
   double start_time_ = 0, end_time_ = 0;
