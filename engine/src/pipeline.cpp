@@ -360,6 +360,10 @@ std::vector<Eigen::VectorXd> staticOptimization(const Engine& e, const SOProblem
   const int nm = e.numMuscles();
   const int nb = so.numColumnReserves();
   std::vector<Eigen::VectorXd> muscle_force(nf, Eigen::VectorXd::Zero(nm + nb));
+  if (opt.run_static_optimization && nm == 0) {
+    r.warnings.push_back("static optimization not run: the model has no muscles" +
+                         std::string(so.reserves.empty() && nb == 0 ? "" : " (its reserve/residual actuators are not used)"));
+  }
   if (!(opt.run_static_optimization && nm > 0)) return muscle_force;
   auto ts = Clock::now();
   SOOptions so_options;

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "spawn.hpp"
 
@@ -78,6 +79,26 @@ TEST(Cli, ReactionsFilterTheMotionAsSinewIdByDefault) {
   EXPECT_FALSE(d.second.empty());
   EXPECT_EQ(d.second, six.second);
   EXPECT_NE(d.second, none.second);
+}
+
+TEST(Cli, ReservesOnAModelWithoutMusclesAreNotDroppedSilently) {
+  const std::string data = SINEW_DATA_DIR;
+  std::string osim = sinew::reliability::slurp(data + "/arm26/arm26.osim");
+  const size_t a = osim.find("<ForceSet"), b = osim.find("</ForceSet>");
+  ASSERT_NE(a, std::string::npos);
+  ASSERT_NE(b, std::string::npos);
+  osim.erase(a, b + std::string("</ForceSet>").size() - a);  // no muscles left
+  const std::string dir = scratch("nomuscles");
+  std::filesystem::create_directories(dir);
+  { std::ofstream(dir + "/arm26_nomuscles.osim") << osim; }
+  const auto r = runSinew(SINEW_EXE,
+                          {"id", "--model", dir + "/arm26_nomuscles.osim", "--reserves",
+                           data + "/arm26/arm26_Reserve_Actuators.xml", "--out", dir + "/out"},
+                          dir + "/log");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("static optimization not run: the model has no muscles (its reserve/residual actuators "
+                       "are not used)"), std::string::npos) << r.out;
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
