@@ -171,16 +171,24 @@ int run(int argc, char** argv) {
   int flagged = 0;
   for (const auto& t : s.trials)
     for (const auto& j : t.joints) flagged += j.reserve_flag ? 1 : 0;
-  std::printf("sinew batch: %zu trials (%d ok, %d skipped, %d failed) with %s in %.2f s -> %s\n",
-              s.trials.size(), static_cast<int>(s.trials.size()) - s.failed - s.skipped, s.skipped, s.failed,
-              workers.c_str(), s.wall_s, out.c_str());
+  const int solver = s.solverFailures();
+  int solver_ran = 0;  // of them, trials that ran now (not resumed)
+  for (const auto& t : s.trials)
+    solver_ran += t.status == sinew::batch::TrialResult::Status::Ok && (t.so_failures || t.path_failures);
+  std::printf("sinew batch: %zu trials (%d ok, %d solver-failures, %d skipped, %d failed) with %s in %.2f s -> %s\n",
+              s.trials.size(), static_cast<int>(s.trials.size()) - s.failed - s.skipped - solver_ran, solver,
+              s.skipped, s.failed, workers.c_str(), s.wall_s, out.c_str());
   if (flagged) std::printf("  %d trial-joint(s) with max |reserve| > 10%% of the peak joint moment\n", flagged);
   for (const auto& t : s.trials)
     if (t.status == sinew::batch::TrialResult::Status::Failed)
       std::printf("  FAILED %s: %s\n", t.trial.id.c_str(), t.error.c_str());
+    else if (t.so_failures || t.path_failures)
+      std::printf("  SOLVER FAILURES %s: %d static-optimization frame(s), %d frame(s) with a non-converged path\n",
+                  t.trial.id.c_str(), t.so_failures, t.path_failures);
   std::printf("  summary: %s/summary.csv, %s/summary.json%s\n", out.c_str(), out.c_str(),
               no_report ? "" : (", report: " + out + "/report.html").c_str());
-  return s.failed ? 2 : 0;
+  // As sinew id: 3 when a trial ran but some of its frames failed to solve.
+  return s.failed ? 2 : solver ? 3 : 0;
 }
 
 const bool registered = sinew::app::registerCommand(

@@ -318,8 +318,8 @@ def batch(manifest=None, *, out, model=None, motions=None, reserves=None, start=
     unless force=True. jobs: worker processes (default: CPU count); in_process:
     run the trials one after another in this process.
 
-    Returns a dict: trials [{trial, status ('ok', 'failed', 'skipped'), error,
-    frames, so_failures, path_failures, wall_s, out}], failed, skipped, wall_s, out.
+    Returns a dict: trials [{trial, status ('ok', 'solver-failures', 'failed', 'skipped'), error,
+    frames, so_failures, path_failures, wall_s, out}], failed, skipped, solver_failures, wall_s, out.
     A failing trial is recorded, not raised. Ctrl-C (main thread) stops after the
     running trials (finished ones kept) and raises KeyboardInterrupt.
     """

@@ -335,7 +335,9 @@ py::dict runBatch(const py::object& manifest, const py::object& model, const py:
   for (const auto& t : s.trials) {
     py::dict r;
     r["trial"] = t.trial.id;
-    r["status"] = statusName(t.status);
+    r["status"] = t.status == batch::TrialResult::Status::Ok && (t.so_failures || t.path_failures)
+                      ? "solver-failures"  // as the CLI's summary files
+                      : statusName(t.status);
     r["error"] = t.error;
     r["frames"] = t.frames;
     r["so_failures"] = t.so_failures;
@@ -348,6 +350,7 @@ py::dict runBatch(const py::object& manifest, const py::object& model, const py:
   d["trials"] = rows;
   d["failed"] = s.failed;
   d["skipped"] = s.skipped;
+  d["solver_failures"] = s.solverFailures();
   d["wall_s"] = s.wall_s;
   d["interrupted"] = s.interrupted;
   d["out"] = out_dir;

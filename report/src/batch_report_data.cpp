@@ -34,7 +34,7 @@ fs::path findEnding(const fs::path& dir, const std::string& suffix) {
 }
 
 TrialResult::Status statusFrom(const std::string& s, const std::string& where) {
-  if (s == "ok") return TrialResult::Status::Ok;
+  if (s == "ok" || s == "solver-failures") return TrialResult::Status::Ok;  // the counts say which
   if (s == "skipped") return TrialResult::Status::Skipped;
   if (s == "failed") return TrialResult::Status::Failed;
   throw ReportError(where + ": unknown trial status '" + s + "'");

@@ -111,12 +111,13 @@ void summaryTable(std::ostringstream& o, const std::vector<ReportTrial>& trials)
 }  // namespace
 
 std::string renderPage(const std::vector<ReportTrial>& trials, const std::string& charts) {
-  int ok = 0, failed = 0, resumed = 0, flagged = 0, so_fail = 0;
+  int ok = 0, failed = 0, resumed = 0, flagged = 0, so_fail = 0, solver_trials = 0;
   std::ostringstream flags, notes;
   for (const auto& t : trials) {
     const auto s = t.result.status;
     (s == TrialResult::Status::Failed ? failed : s == TrialResult::Status::Skipped ? resumed : ok)++;
     so_fail += t.result.so_failures;
+    solver_trials += s != TrialResult::Status::Failed && (t.result.so_failures || t.result.path_failures);
     for (const auto& j : t.result.joints)
       if (j.reserve_flag) {
         ++flagged;
@@ -129,8 +130,8 @@ std::string renderPage(const std::vector<ReportTrial>& trials, const std::string
   std::ostringstream o;
   o << pageHead("sinew batch report", kStyle) << "<h1>sinew batch: joint reactions over " << trials.size()
     << " trials</h1>\n"
-    << "<p class=\"stats\">" << ok << " ran, " << resumed << " resumed, " << failed << " failed; " << so_fail
-    << " static-optimization frame failures; " << flagged
+    << "<p class=\"stats\">" << ok << " ran, " << resumed << " resumed, " << failed << " failed; " << solver_trials
+    << " trial(s) with solver failures (" << so_fail << " static-optimization frame failures); " << flagged
     << " trial-joint(s) with reserves &gt; 10 %.</p>\n<p class=\"note\">Pipeline per trial as <code>sinew id</code>: "
        "kinematics (low-pass), NGV muscle paths, inverse dynamics, static optimization (Ipopt), joint reactions. "
        "Sections: <a href=\"#table\">summary table</a> · <a href=\"#peaks\">peak forces</a> · "

@@ -101,4 +101,23 @@ TEST(Cli, ReservesOnAModelWithoutMusclesAreNotDroppedSilently) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Cli, BatchCountsSolverFailuresAsTheirOwnStatus) {
+  // This trial has 7 failed static-optimization frames (no reserves): it was counted "ok", exit 0.
+  const std::string data = SINEW_DATA_DIR;
+  const std::string out = scratch("batch-solver");
+  std::filesystem::remove_all(out);
+  const auto r = runSinew(SINEW_EXE,
+                          {"batch", "--model", data + "/arm26/arm26.osim", "--motions",
+                           data + "/arm26/batch/shp15_el020_125_f100.mot", "--out", out, "--in-process", "--no-report"},
+                          out + "-log");
+  EXPECT_EQ(r.exit_code, 3) << r.out << r.err;  // as sinew id
+  EXPECT_NE(r.out.find("(0 ok, 1 solver-failures, 0 skipped, 0 failed)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("SOLVER FAILURES shp15_el020_125_f100: 7 static-optimization frame(s)"), std::string::npos)
+      << r.out;
+  const std::string js = sinew::reliability::slurp(out + "/summary.json");
+  EXPECT_NE(js.find("\"solver_failures\": 1"), std::string::npos) << js;
+  EXPECT_NE(js.find("\"status\": \"solver-failures\""), std::string::npos) << js;
+  std::filesystem::remove_all(out);
+}
+
 }  // namespace

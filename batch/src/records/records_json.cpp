@@ -79,8 +79,11 @@ void readMetrics(const std::string& path, TrialResult& res) {
 
 namespace {
 
-const char* statusName(TrialResult::Status s) {
-  return s == TrialResult::Status::Ok ? "ok" : s == TrialResult::Status::Failed ? "failed" : "skipped";
+// A trial that ran but has failed static-optimization frames or non-converged
+// paths is its own status, as `sinew id` exits 3 for it.
+const char* statusName(const TrialResult& t) {
+  if (t.status == TrialResult::Status::Ok && (t.so_failures > 0 || t.path_failures > 0)) return "solver-failures";
+  return t.status == TrialResult::Status::Ok ? "ok" : t.status == TrialResult::Status::Failed ? "failed" : "skipped";
 }
 
 std::string csvCell(std::string s) {
@@ -102,11 +105,12 @@ void writeBatchSummary(const BatchSummary& s, const std::string& dir) {
   js["total"] = s.trials.size();
   js["failed"] = s.failed;
   js["skipped"] = s.skipped;
+  js["solver_failures"] = s.solverFailures();
   js["wall_s"] = s.wall_s;
   js["trials"] = json::array();
   char buf[512];
   for (const auto& t : s.trials) {
-    json jt = {{"trial", t.trial.id},        {"status", statusName(t.status)}, {"model", t.trial.model},
+    json jt = {{"trial", t.trial.id},        {"status", statusName(t)}, {"model", t.trial.model},
                {"motion", t.trial.motion},   {"frames", t.frames},             {"so_failures", t.so_failures},
                {"path_failures", t.path_failures}, {"wall_s", t.wall_s}, {"cpu_s", t.cpu_s}};
     if (!t.error.empty()) jt["error"] = t.error;
@@ -114,12 +118,12 @@ void writeBatchSummary(const BatchSummary& s, const std::string& dir) {
     js["trials"].push_back(jt);
     if (t.joints.empty()) {
       std::snprintf(buf, sizeof buf, "%s,%s,,,,,,,,,,,%d,%d,%d,%.3f,", csvCell(t.trial.id).c_str(),
-                    statusName(t.status), t.so_failures, t.path_failures, t.frames, t.wall_s);
+                    statusName(t), t.so_failures, t.path_failures, t.frames, t.wall_s);
       csv << buf << csvCell(t.error) << "\n";
     }
     for (const auto& m : t.joints) {
       std::snprintf(buf, sizeof buf, "%s,%s,%s,%s,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%d,%d,%d,%d,%.3f,",
-                    csvCell(t.trial.id).c_str(), statusName(t.status), csvCell(m.joint).c_str(),
+                    csvCell(t.trial.id).c_str(), statusName(t), csvCell(m.joint).c_str(),
                     csvCell(m.reaction).c_str(), m.peak_force, m.peak_force_time, m.peak_force_bw, m.mean_force,
                     m.peak_moment, m.max_reserve, m.reserve_share, m.reserve_flag ? 1 : 0, t.so_failures,
                     t.path_failures, t.frames, t.wall_s);

@@ -74,6 +74,13 @@ struct BatchSummary {
   int failed = 0, skipped = 0;
   double wall_s = 0;
   int interrupted = 0;                ///< *stop when stopped early (then unfinished trials are Failed)
+  /// Trials that ran (Ok or Skipped = resumed) with failed SO frames or non-converged
+  /// paths: status "solver-failures" in the summary files.
+  int solverFailures() const {
+    int n = 0;
+    for (const auto& t : trials) n += t.status != TrialResult::Status::Failed && (t.so_failures || t.path_failures);
+    return n;
+  }
 };
 
 /// Reads OUT/<r.trial.id>/batch_metrics.json into r (frames, failure counts,
