@@ -119,6 +119,14 @@ std::vector<ReportTrial> readReportTrials(const fs::path& out) {
   } catch (const std::exception& e) {
     throw ReportError(sp.string() + ": malformed JSON (" + e.what() + ")");
   }
+  if (!js.is_object() || !js.contains("trials") || !js.at("trials").is_array()) {
+    const bool id_run = js.is_object() && js.contains("static_optimization") && js.contains("motion");
+    throw ReportError(sp.string() + ": not a `sinew batch` summary (expected a \"trials\" list" +
+                      std::string(id_run ? "; this is a `sinew id` result folder: its tables are the .sto files, "
+                                           "`sinew report` draws batch folders"
+                                         : "") +
+                      ")");
+  }
   std::vector<ReportTrial> trials;
   try {
     for (const auto& jt : js.at("trials")) {

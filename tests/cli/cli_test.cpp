@@ -120,4 +120,17 @@ TEST(Cli, BatchCountsSolverFailuresAsTheirOwnStatus) {
   std::filesystem::remove_all(out);
 }
 
+TEST(Cli, ReportOnAnIdFolderSaysWhatItIs) {
+  // Was: "unexpected content ([json.exception.out_of_range.403] key 'trials' not found)".
+  const std::string dir = scratch("report-id");
+  std::filesystem::create_directories(dir);
+  { std::ofstream(dir + "/summary.json") << R"({"model": "m.osim", "motion": "q.mot", "static_optimization": {}})"; }
+  const auto r = runSinew(SINEW_EXE, {"report", dir}, dir + "-log");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("not a `sinew batch` summary"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("this is a `sinew id` result folder"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("json.exception"), std::string::npos) << r.err;
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
