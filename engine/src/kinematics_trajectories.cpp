@@ -40,6 +40,33 @@ size_t findIndex(const std::vector<double>& times, double t) {
 // speed): /jointset/<joint>/<coord>/<leaf> or any shorter tail of it
 // (<joint>/<coord>/<leaf>, <coord>/<leaf>) — the forms OpenSim's
 // TableUtilities::findStateLabelIndex accepts for 4.0 and its betas.
+// A rotational column read as radians that lies far outside its coordinate's range
+// (more than 1 rad beyond it, or beyond 4π) while the same numbers read as degrees
+// would fit the range (0.2 rad slack) is almost surely in degrees with a wrong
+// or missing inDegrees flag: an error before any work, naming column and amount.
+void checkAngleUnits(const std::string& source, const std::vector<std::string>& names, const std::vector<bool>& rotational,
+                     bool in_degrees, const KinematicsOptions& options, const std::vector<std::vector<double>>& cols) {
+  if (in_degrees || options.ranges.size() != names.size()) return;
+  constexpr double kDeg = 180.0 / M_PI;
+  for (size_t i = 0; i < names.size() && i < cols.size(); ++i) {
+    if (!rotational[i] || cols[i].empty()) continue;
+    const auto [mn, mx] = std::minmax_element(cols[i].begin(), cols[i].end());
+    const double lo = *mn, hi = *mx, peak = std::max(std::abs(lo), std::abs(hi));
+    const auto [r0, r1] = options.ranges[i];
+    const bool has_range = r0 > -1e299 && r1 < 1e299 && r1 > r0;
+    const double beyond = has_range ? std::max({r0 - lo, hi - r1, 0.0}) : 0.0;
+    const bool fits_as_degrees = has_range ? (lo / kDeg >= r0 - 0.2 && hi / kDeg <= r1 + 0.2) : peak / kDeg <= 2 * M_PI;
+    if (!((peak > 4 * M_PI || beyond > 1.0) && fits_as_degrees)) continue;
+    std::ostringstream msg;
+    msg << source << ": column '" << names[i] << "' reaches " << (std::abs(hi) >= std::abs(lo) ? hi : lo)
+        << " rad (" << (std::abs(hi) >= std::abs(lo) ? hi : lo) * kDeg << " deg)";
+    if (has_range) msg << ", " << beyond << " rad outside its range [" << r0 << ", " << r1 << "] rad";
+    msg << "; the motion is read as radians, but its numbers fit the range as degrees: the unit flag is the likely "
+           "cause (inDegrees=no in the header, or a .sto without it; --in-degrees yes reads degrees)";
+    throw KinematicsError(msg.str());
+  }
+}
+
 bool isStatePathOf(const std::string& label, const std::string& coord, const std::string& leaf) {
   const std::string tail = coord + "/" + leaf;
   if (label == tail) return true;
@@ -170,6 +197,7 @@ CoordinateTrajectories::CoordinateTrajectories(const models::Storage& motion,
     for (size_t c = 0; c < motion.labels.size(); ++c)
       if (!used[c]) unused_.push_back(motion.labels[c]);
   }
+  checkAngleUnits(source_, coordinates, rotational, in_degrees, options, cols);
   speed_from_motion_.resize(coordinates.size());
   for (size_t i = 0; i < coordinates.size(); ++i) speed_from_motion_[i] = speeds[i].has_value();
   times_ = motion.time;

@@ -73,7 +73,10 @@ CoordinateTrajectories trajectories(const Engine& e, const models::Storage& moti
   for (const auto& c : e.assembly().coordinates()) rotational.push_back(c.rotational);
   KinematicsOptions kopt;
   kopt.lowpass_hz = opt.lowpass_hz;
-  for (const auto& c : e.assembly().coordinates()) kopt.default_values.push_back(c.default_value);
+  for (const auto& c : e.assembly().coordinates()) {
+    kopt.default_values.push_back(c.default_value);
+    kopt.ranges.emplace_back(c.range_min, c.range_max);
+  }
   return CoordinateTrajectories(motion, e.coordinateNames(), rotational, in_degrees, kopt);
 }
 

@@ -133,4 +133,23 @@ TEST(Cli, ReportOnAnIdFolderSaysWhatItIs) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Cli, AMotionInDegreesReadAsRadiansIsCaughtBeforeAnyWork) {
+  // Was: elbow ~90 rad, 31 s of work, then 110 lines of Ipopt Maximum_Iterations_Exceeded and exit 3.
+  const std::string data = SINEW_DATA_DIR;
+  const std::string out = scratch("units");
+  const auto r = runSinew(SINEW_EXE,
+                          {"id", "--motion", data + "/arm26/arm26_InverseKinematics_tutorial.mot", "--in-degrees", "no",
+                           "--out", out},
+                          out + "-log");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("arm26_InverseKinematics_tutorial.mot: column 'r_"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("outside its range"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("the unit flag is the likely cause"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  // The same file with its own unit decides nothing wrong.
+  const auto ok = runSinew(SINEW_EXE, {"id", "--no-so", "--out", out}, out + "-log2");
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  std::filesystem::remove_all(out);
+}
+
 }  // namespace

@@ -87,9 +87,9 @@ def test_motion_in_memory_equals_file(arm26, arm26_motion):
     for key, tab in from_file.tables.items():
         np.testing.assert_array_equal(tab.data, from_table.tables[key].data, err_msg=key)
         np.testing.assert_array_equal(tab.data, from_dict.tables[key].data, err_msg=key)
-    # The same motion read as radians is a different motion.
-    wrong = sinew.id(arm26, as_dict, static_optimization=False)
-    assert not np.array_equal(wrong.tables["inverse_dynamics"].data, from_file.tables["inverse_dynamics"].data)
+    # The same numbers read as radians lie far outside the elbow's range: rejected with the unit hint.
+    with pytest.raises(sinew.Error, match="the unit flag is the likely cause"):
+        sinew.id(arm26, as_dict, static_optimization=False)
 
 
 def test_to_pandas(arm26, arm26_motion):

@@ -24,6 +24,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -52,6 +53,11 @@ struct KinematicsOptions {
   /// the motion has no column for it (OpenSim's ID tool assumes the default
   /// value). Empty: a missing column is an error.
   std::vector<double> default_values{};
+  /// Per coordinate: its range [min, max] (rad or m; empty = unchecked). A motion
+  /// read as radians whose rotational column lies far outside its range (or beyond
+  /// 4π) while the same numbers as degrees fit it is rejected: the unit flag is
+  /// then the likely cause (see checkAngleUnits in kinematics_trajectories.cpp).
+  std::vector<std::pair<double, double>> ranges{};
 };
 
 // ---------------------------------------------------------------------------
