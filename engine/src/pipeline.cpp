@@ -317,7 +317,9 @@ void muscleAnalysis(const Engine& e, const std::vector<muscles::ThelenParams>& p
   addRow(r.lengthening_speed, t, Ld);
   addRow(r.fiber_length, t, w.fl);
   addRow(r.pennation_angle, t, w.pen);
-  for (int j = 0; j < nc; ++j) addRow(r.moment_arms[j], t, e.momentArms().row(j).transpose());
+  const Eigen::VectorXd none;  // a model without muscles: .row() of an n x 0 matrix offsets a null pointer (UB)
+  for (int j = 0; j < nc; ++j)
+    addRow(r.moment_arms[j], t, e.numMuscles() > 0 ? Eigen::VectorXd(e.momentArms().row(j).transpose()) : none);
   addRow(r.wrapping_diagnostics, t, w.diag);
 }
 
