@@ -243,25 +243,32 @@ Muscle readMuscle(XmlContext& ctx, const pugi::xml_node& el, const Model& model)
   r.flag("ignore_tendon_compliance", p.ignore_tendon_compliance);
   r.flag("ignore_activation_dynamics", p.ignore_activation_dynamics);
 
-  if (deprecated) {
-    // Thelen2003Muscle_Deprecated (OpenSim Actuators/Thelen2003Muscle_Deprecated.cpp constructProperties).
-    r.number({"Vmax0"}, p.Vmax0);
-    r.number({"damping"}, p.damping);
+  // The Thelen 2003 curve properties both Thelen formulations share (Thelen 2003 Eqs. 1-3).
+  auto readThelenCurves = [&] {
     r.number({"FmaxTendonStrain"}, p.FmaxTendonStrain);
     r.number({"FmaxMuscleStrain"}, p.FmaxMuscleStrain);
     r.number({"KshapeActive"}, p.KshapeActive);
     r.number({"KshapePassive"}, p.KshapePassive);
     r.number({"Af"}, p.Af);
     r.number({"Flen"}, p.Flen);
-    r.number({"default_fiber_length"}, p.default_fiber_length);
-    r.check("Vmax0", p.Vmax0, 0, inf, true);
-    r.check("damping", p.damping, 0, inf);
+  };
+  auto checkThelenCurves = [&] {
     r.check("FmaxTendonStrain", p.FmaxTendonStrain, 0, inf, true);
     r.check("FmaxMuscleStrain", p.FmaxMuscleStrain, 0, inf, true);
     r.check("KshapeActive", p.KshapeActive, 0, inf, true);
     r.check("KshapePassive", p.KshapePassive, 0, inf, true);
     r.check("Af", p.Af, 0, inf, true);
     r.check("Flen", p.Flen, 1, inf, true);
+  };
+  if (deprecated) {
+    // Thelen2003Muscle_Deprecated (OpenSim Actuators/Thelen2003Muscle_Deprecated.cpp constructProperties).
+    r.number({"Vmax0"}, p.Vmax0);
+    r.number({"damping"}, p.damping);
+    readThelenCurves();
+    r.number({"default_fiber_length"}, p.default_fiber_length);
+    r.check("Vmax0", p.Vmax0, 0, inf, true);
+    r.check("damping", p.damping, 0, inf);
+    checkThelenCurves();
     for (const char* ignored : {"ignore_tendon_compliance", "ignore_activation_dynamics", "maximum_pennation_angle"}) {
       handled.insert(ignored);
       if (el.child(ignored))
@@ -272,21 +279,11 @@ Muscle readMuscle(XmlContext& ctx, const pugi::xml_node& el, const Model& model)
     ctx.warn(owner + ": the deprecated formulation is used by forward simulation (sinew simulate); static "
              "optimization and muscle analysis use the Thelen2003Muscle rigid-tendon curves for it");
   } else if (m.type == MuscleType::Thelen2003) {
-    r.number({"FmaxTendonStrain"}, p.FmaxTendonStrain);
-    r.number({"FmaxMuscleStrain"}, p.FmaxMuscleStrain);
-    r.number({"KshapeActive"}, p.KshapeActive);
-    r.number({"KshapePassive"}, p.KshapePassive);
-    r.number({"Af"}, p.Af);
-    r.number({"Flen"}, p.Flen);
+    readThelenCurves();
     r.number({"fv_linear_extrap_threshold"}, p.fv_linear_extrap_threshold);
     r.number({"maximum_pennation_angle"}, p.maximum_pennation_angle);
     r.number({"default_fiber_length"}, p.default_fiber_length);
-    r.check("FmaxTendonStrain", p.FmaxTendonStrain, 0, inf, true);
-    r.check("FmaxMuscleStrain", p.FmaxMuscleStrain, 0, inf, true);
-    r.check("KshapeActive", p.KshapeActive, 0, inf, true);
-    r.check("KshapePassive", p.KshapePassive, 0, inf, true);
-    r.check("Af", p.Af, 0, inf, true);
-    r.check("Flen", p.Flen, 1, inf, true);
+    checkThelenCurves();
     r.check("fv_linear_extrap_threshold", p.fv_linear_extrap_threshold, 0, 1, true);
     r.check("maximum_pennation_angle", p.maximum_pennation_angle, 0, kPi / 2, true);
   } else {
