@@ -9,14 +9,11 @@
 #include <sinew/models/storage.hpp>
 #include <sinew/tools/run_tool.hpp>
 
-#include <unistd.h>
+#include "tool_detail.hpp"
 
-#include <filesystem>
 #include <sstream>
 
 namespace sinew::tools::detail {
-
-namespace fs = std::filesystem;
 
 RunToolResult runForwardTool(const ToolSetup& s, const std::string& dir,
                              const std::function<void(const std::string&)>& note) {
@@ -59,24 +56,10 @@ RunToolResult runForwardTool(const ToolSetup& s, const std::string& dir,
   const forward::MuscleForwardResult r = forward::simulateMuscleDriven(eng, controls, q, u, a, opt);
   if (r.interrupted) throw models::WriteError(s.setup_file + ": simulation interrupted; nothing written");
 
-  const fs::path out(dir);
   const std::string name = (s.name.empty() ? std::string() : s.name + "_") + "states.sto";
-  const fs::path tmp = out.string() + ".sinew-tmp-" + std::to_string(::getpid());
-  try {
-    fs::remove_all(tmp);
-    fs::create_directories(tmp);
-    models::writeStorage(r.states, (tmp / name).string());
-    fs::create_directories(out);
-    models::renameIntoPlace((tmp / name).string(), (out / name).string());
-    fs::remove_all(tmp);
-  } catch (...) {
-    std::error_code ec;
-    fs::remove_all(tmp, ec);
-    throw;
-  }
   RunToolResult res;
   res.results_directory = dir;
-  res.files = {name};
+  res.files = writeTables(dir, {{name, r.states}});
   res.frames = static_cast<int>(r.states.rows());
   note("simulated " + std::to_string(opt.end_time - opt.start_time) + " s: " + std::to_string(r.steps) +
        " steps, " + std::to_string(r.rejected) + " rejected");

@@ -10,6 +10,8 @@
 #include <sinew/models/storage.hpp>
 #include <sinew/tools/run_tool.hpp>
 
+#include "tool_detail.hpp"
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -23,10 +25,39 @@ namespace fs = std::filesystem;
 using Note = std::function<void(const std::string&)>;
 
 namespace detail {
-RunToolResult runForwardTool(const ToolSetup& s, const std::string& dir, const Note& note);  // forward_tool.cpp
+
+std::vector<std::string> writeTables(const std::string& dir,
+                                     const std::vector<std::pair<std::string, models::Storage>>& tables) {
+  const fs::path out(dir);
+  const fs::path tmp = out.string() + ".sinew-tmp-" + std::to_string(::getpid());
+  std::vector<std::string> names;
+  try {
+    fs::remove_all(tmp);
+    fs::create_directories(tmp);
+    for (const auto& [name, t] : tables) models::writeStorage(t, (tmp / name).string());
+    fs::create_directories(out);
+    for (const auto& [name, t] : tables) {
+      models::renameIntoPlace((tmp / name).string(), (out / name).string());
+      names.push_back(name);
+    }
+    fs::remove_all(tmp);
+  } catch (const fs::filesystem_error& e) {
+    std::error_code ec;
+    fs::remove_all(tmp, ec);
+    throw models::WriteError("writing results to '" + out.string() + "': " + e.what());
+  } catch (...) {
+    std::error_code ec;
+    fs::remove_all(tmp, ec);
+    throw;
+  }
+  return names;
 }
 
+}  // namespace detail
+
 namespace {
+
+using detail::writeTables;
 
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
@@ -119,35 +150,6 @@ void clampToData(const ToolSetup& s, const models::Storage& kin, engine::Pipelin
          " s, as OpenSim");
     opt.end_time = t1;
   }
-}
-
-// Writes `tables` (name -> table) into a temporary sibling of `dir`, then renames
-// each into `dir` (which may hold other files, as OpenSim's results folders do).
-std::vector<std::string> writeTables(const std::string& dir,
-                                     const std::vector<std::pair<std::string, models::Storage>>& tables) {
-  const fs::path out(dir);
-  const fs::path tmp = out.string() + ".sinew-tmp-" + std::to_string(::getpid());
-  std::vector<std::string> names;
-  try {
-    fs::remove_all(tmp);
-    fs::create_directories(tmp);
-    for (const auto& [name, t] : tables) models::writeStorage(t, (tmp / name).string());
-    fs::create_directories(out);
-    for (const auto& [name, t] : tables) {
-      models::renameIntoPlace((tmp / name).string(), (out / name).string());
-      names.push_back(name);
-    }
-    fs::remove_all(tmp);
-  } catch (const fs::filesystem_error& e) {
-    std::error_code ec;
-    fs::remove_all(tmp, ec);
-    throw models::WriteError("writing results to '" + out.string() + "': " + e.what());
-  } catch (...) {
-    std::error_code ec;
-    fs::remove_all(tmp, ec);
-    throw;
-  }
-  return names;
 }
 
 void printIgnored(const ToolSetup& s, const Note& note) {
