@@ -12,7 +12,7 @@
 #include <sinew/engine/kinematics.hpp>
 #include <sinew/engine/pipeline.hpp>
 #include <sinew/engine/static_optimization.hpp>
-#include <sinew/muscles/thelen2003.hpp>
+#include <sinew/muscles/rigid_tendon_muscle.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -137,12 +137,6 @@ void addOutputTables(const Engine& e, size_t nf, const std::optional<double>& lo
 // ---------------------------------------------------------------------------
 // Static optimization problem
 // ---------------------------------------------------------------------------
-
-std::vector<muscles::ThelenParams> thelenParams(const models::Model& model) {
-  std::vector<muscles::ThelenParams> params;
-  for (const auto& m : model.muscles) params.push_back(muscles::thelenParamsFrom(m.params));
-  return params;
-}
 
 // The model's body actuators (PointActuator / TorqueActuator) that apply force:
 // SO reserves with a per-frame generalized-force column (in this order) and body
@@ -280,7 +274,7 @@ void countWrapSkip(const std::string& muscle, const std::string& wrap_object, do
 
 // Rigid-tendon muscle analysis of the frame just set: fills the SO frame f and
 // the muscle-analysis and wrapping-diagnostics rows.
-void muscleAnalysis(const Engine& e, const std::vector<muscles::ThelenParams>& params, const PipelineOptions& opt,
+void muscleAnalysis(const Engine& e, const std::vector<muscles::RigidTendonMuscle>& params, const PipelineOptions& opt,
                     double t, FrameWork& w, SOFrame& f, PipelineResult& r) {
   const int nc = e.numCoordinates(), nm = e.numMuscles();
   const Eigen::VectorXd& L = e.muscleLengths();
@@ -293,10 +287,10 @@ void muscleAnalysis(const Engine& e, const std::vector<muscles::ThelenParams>& p
   bool failed = false;
   int d = 0;
   for (int i = 0; i < nm; ++i) {
-    const auto kinm = muscles::calcRigidTendonKinematics(params[i], L[i], Ld[i]);
+    const auto kinm = params[i].calcRigidTendonKinematics(L[i], Ld[i]);  // Thelen or Millard curves
     w.fl[i] = kinm.fiber_length;
     w.pen[i] = kinm.pennation_angle;
-    const auto forces = muscles::calcRigidTendonForces(params[i], L[i], Ld[i], opt.physiological);
+    const auto forces = params[i].calcRigidTendonForces(L[i], Ld[i], opt.physiological);
     f.f_active[i] = forces.active_per_activation;
     f.f_passive[i] = opt.passive ? forces.passive : 0.0;
     const PathDiagnostics& pd = e.pathDiagnostics(i);
@@ -324,7 +318,7 @@ void muscleAnalysis(const Engine& e, const std::vector<muscles::ThelenParams>& p
 }
 
 FrameStates analyzeFrames(Engine& e, const CoordinateTrajectories& kin, const std::vector<double>& times,
-                          const std::vector<muscles::ThelenParams>& params, const PipelineOptions& opt,
+                          const std::vector<muscles::RigidTendonMuscle>& params, const PipelineOptions& opt,
                           SOProblem& so, PipelineResult& r) {
   const size_t nf = times.size();
   const int nc = e.numCoordinates(), nm = e.numMuscles();
@@ -483,7 +477,7 @@ PipelineResult runPipeline(const models::Model& model, const models::Storage& mo
   r.timing.kinematics = since(t0);
 
   addOutputTables(e, nf, opt.lowpass_hz, r);
-  const std::vector<muscles::ThelenParams> params = thelenParams(model);
+  const std::vector<muscles::RigidTendonMuscle> params = rigidTendonMuscles(model);  // per muscle type
   SOProblem so = soProblem(model, e, reserves, opt, nf);
 
   const FrameStates x = analyzeFrames(e, kin, times, params, opt, so, r);   // pass 1

@@ -53,9 +53,19 @@ std::vector<Reserve> resolveReserves(const std::vector<models::CoordinateActuato
   return out;
 }
 
-void setSOMuscleForces(const std::vector<muscles::ThelenParams>& muscles,
-                       const std::vector<std::string>& muscle_names, const Eigen::VectorXd& lengths,
-                       const Eigen::VectorXd& speeds, const SOMuscleForceOptions& options, SOFrame& frame) {
+namespace {
+
+muscles::RigidTendonForces forcesOf(const muscles::ThelenParams& p, double l, double v, bool flv) {
+  return muscles::calcRigidTendonForces(p, l, v, flv);
+}
+muscles::RigidTendonForces forcesOf(const muscles::RigidTendonMuscle& m, double l, double v, bool flv) {
+  return m.calcRigidTendonForces(l, v, flv);
+}
+
+template <class MuscleList>
+void setSOMuscleForcesOf(const MuscleList& muscles, const std::vector<std::string>& muscle_names,
+                         const Eigen::VectorXd& lengths, const Eigen::VectorXd& speeds,
+                         const SOMuscleForceOptions& options, SOFrame& frame) {
   const int nm = static_cast<int>(muscles.size());
   if (static_cast<int>(muscle_names.size()) != nm || lengths.size() != nm || speeds.size() != nm)
     throw SOInputError("static optimization muscle forces: expected " + std::to_string(nm) +
@@ -69,11 +79,35 @@ void setSOMuscleForces(const std::vector<muscles::ThelenParams>& muscles,
       throw SOInputError("static optimization at t = " + std::to_string(frame.time) + " s: muscle '" +
                          muscle_names[i] + "' has musculotendon length " + std::to_string(lengths[i]) +
                          " m and speed " + std::to_string(speeds[i]) + " m/s (expected finite, length > 0)");
-    // RS2020 Eqs. (20)-(21): rigid tendon, constant-width pennation.
-    const muscles::RigidTendonForces f = muscles::calcRigidTendonForces(muscles[i], lengths[i], speeds[i], flv);
+    // Thelen: RS2020 Eqs. (20)-(21), rigid tendon, constant-width pennation;
+    // Millard: the same with its curves (muscles/millard2012.hpp).
+    const muscles::RigidTendonForces f = forcesOf(muscles[i], lengths[i], speeds[i], flv);
     frame.f_active[i] = f.active_per_activation;
     frame.f_passive[i] = options.passive ? f.passive : 0.0;
   }
+}
+
+}  // namespace
+
+void setSOMuscleForces(const std::vector<muscles::ThelenParams>& muscles,
+                       const std::vector<std::string>& muscle_names, const Eigen::VectorXd& lengths,
+                       const Eigen::VectorXd& speeds, const SOMuscleForceOptions& options, SOFrame& frame) {
+  setSOMuscleForcesOf(muscles, muscle_names, lengths, speeds, options, frame);
+}
+
+void setSOMuscleForces(const std::vector<muscles::RigidTendonMuscle>& muscles,
+                       const std::vector<std::string>& muscle_names, const Eigen::VectorXd& lengths,
+                       const Eigen::VectorXd& speeds, const SOMuscleForceOptions& options, SOFrame& frame) {
+  setSOMuscleForcesOf(muscles, muscle_names, lengths, speeds, options, frame);
+}
+
+std::vector<muscles::RigidTendonMuscle> rigidTendonMuscles(const models::Model& model) {
+  std::vector<muscles::RigidTendonMuscle> out;
+  out.reserve(model.muscles.size());
+  for (const models::Muscle& m : model.muscles)
+    out.push_back(muscles::rigidTendonMuscleFrom(m.params, m.type == models::MuscleType::Millard2012Equilibrium,
+                                                 m.name));
+  return out;
 }
 
 }  // namespace sinew::engine

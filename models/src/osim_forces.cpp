@@ -18,7 +18,6 @@ constexpr double kPi = 3.14159265358979323846;
 
 // Millard2012EquilibriumMuscle defaults (OpenSim 4.x constructProperties).
 constexpr double kMillardFiberDamping = 0.1;
-constexpr double kMillardTendonStrainAtOneNormForce = 0.049;  // TendonForceLengthCurve default
 
 std::string knownNames(const std::vector<std::string>& names) {
   std::string out;
@@ -201,6 +200,142 @@ struct PropertyReader {
   }
 };
 
+// Millard2012EquilibriumMuscle's four curve objects (OpenSim 4 <ActiveForceLengthCurve
+// name="...">; an OpenSim 3 file may wrap the object in a property element of
+// the same name). Absent properties keep the OpenSim 4 defaults; the optional
+// ones of FiberForceLengthCurve / TendonForceLengthCurve are all given or all
+// computed from the strains as OpenSim's ensureCurveUpToDate does. Checks are
+// OpenSim's (SmoothSegmentedFunctionFactory create*Curve, Millard's slopes near
+// v_max); a violation fails at the property naming the muscle, curve and property.
+// Curves: muscles/millard2012.hpp; [Millard2013] J. Biomech. Eng. 135(2):021005.
+void readMillardCurves(XmlContext& ctx, const pugi::xml_node& el, const std::string& owner, MuscleParams& p) {
+  constexpr double kSqrtEps = 1.4901161193847656e-08;
+  MillardCurveProperties& c = p.millard;
+  auto curveNode = [&](const char* curve) {
+    pugi::xml_node n = el.child(curve);
+    if (n && !n.attribute("name") && n.child(curve)) n = n.child(curve);
+    return n;
+  };
+  // Reads the listed properties of `curve`; warns about any other child.
+  auto readCurve = [&](const char* curve, std::initializer_list<std::pair<const char*, double*>> props) {
+    const pugi::xml_node n = curveNode(curve);
+    std::set<std::string> names;
+    for (const auto& [name, target] : props) {
+      names.insert(name);
+      if (const pugi::xml_node v = n.child(name)) *target = ctx.toDouble(v);
+    }
+    if (n) warnUnhandledChildren(ctx, n, names, owner + " " + curve);
+    return n;
+  };
+  // Fails at the property (or the curve / muscle element) unless `ok`.
+  auto need = [&](bool ok, const pugi::xml_node& n, const char* curve, const char* prop, const std::string& expected,
+                  double v) {
+    if (ok) return;
+    const pugi::xml_node at = n && n.child(prop) ? n.child(prop) : (n ? n : el);
+    ctx.fail(at, owner + " " + curve + ": expected " + prop + " " + expected + ", got " + fmt(v));
+  };
+
+  auto& a = c.active_force_length;
+  const char* A = "ActiveForceLengthCurve";
+  const pugi::xml_node an = readCurve(A, {{"min_norm_active_fiber_length", &a.min_norm_active_fiber_length},
+                                          {"transition_norm_fiber_length", &a.transition_norm_fiber_length},
+                                          {"max_norm_active_fiber_length", &a.max_norm_active_fiber_length},
+                                          {"shallow_ascending_slope", &a.shallow_ascending_slope},
+                                          {"minimum_value", &a.minimum_value}});
+  need(a.min_norm_active_fiber_length >= 0, an, A, "min_norm_active_fiber_length", ">= 0", a.min_norm_active_fiber_length);
+  need(a.transition_norm_fiber_length > a.min_norm_active_fiber_length + kSqrtEps, an, A,
+       "transition_norm_fiber_length", "> min_norm_active_fiber_length", a.transition_norm_fiber_length);
+  need(a.transition_norm_fiber_length < 1 - kSqrtEps, an, A, "transition_norm_fiber_length", "< 1",
+       a.transition_norm_fiber_length);
+  need(a.max_norm_active_fiber_length > 1 + kSqrtEps, an, A, "max_norm_active_fiber_length", "> 1",
+       a.max_norm_active_fiber_length);
+  need(a.minimum_value >= 0, an, A, "minimum_value", ">= 0", a.minimum_value);
+  const double slope_max = (1 - a.minimum_value) / (1 - a.transition_norm_fiber_length);
+  need(a.shallow_ascending_slope >= 0 && a.shallow_ascending_slope < slope_max, an, A, "shallow_ascending_slope",
+       "in [0, " + fmt(slope_max) + ")", a.shallow_ascending_slope);
+
+  auto& v = c.force_velocity;
+  const char* V = "ForceVelocityCurve";
+  const pugi::xml_node vn = readCurve(V, {{"concentric_slope_at_vmax", &v.concentric_slope_at_vmax},
+                                          {"concentric_slope_near_vmax", &v.concentric_slope_near_vmax},
+                                          {"isometric_slope", &v.isometric_slope},
+                                          {"eccentric_slope_at_vmax", &v.eccentric_slope_at_vmax},
+                                          {"eccentric_slope_near_vmax", &v.eccentric_slope_near_vmax},
+                                          {"max_eccentric_velocity_force_multiplier",
+                                           &v.max_eccentric_velocity_force_multiplier},
+                                          {"concentric_curviness", &v.concentric_curviness},
+                                          {"eccentric_curviness", &v.eccentric_curviness}});
+  const double fmax = v.max_eccentric_velocity_force_multiplier;
+  need(fmax > 1, vn, V, "max_eccentric_velocity_force_multiplier", "> 1", fmax);
+  need(v.concentric_slope_at_vmax >= 0 && v.concentric_slope_at_vmax < 1, vn, V, "concentric_slope_at_vmax",
+       "in [0, 1)", v.concentric_slope_at_vmax);
+  need(v.concentric_slope_near_vmax > v.concentric_slope_at_vmax && v.concentric_slope_near_vmax <= 1 &&
+           v.concentric_slope_near_vmax >= kSqrtEps,
+       vn, V, "concentric_slope_near_vmax", "in (concentric_slope_at_vmax, 1]", v.concentric_slope_near_vmax);
+  need(v.isometric_slope > 1, vn, V, "isometric_slope", "> 1", v.isometric_slope);
+  need(v.eccentric_slope_at_vmax >= 0 && v.eccentric_slope_at_vmax < fmax - 1, vn, V, "eccentric_slope_at_vmax",
+       "in [0, max_eccentric_velocity_force_multiplier - 1)", v.eccentric_slope_at_vmax);
+  need(v.eccentric_slope_near_vmax >= v.eccentric_slope_at_vmax && v.eccentric_slope_near_vmax < fmax - 1 &&
+           v.eccentric_slope_near_vmax >= kSqrtEps,
+       vn, V, "eccentric_slope_near_vmax", "in [eccentric_slope_at_vmax, max_eccentric_velocity_force_multiplier - 1)",
+       v.eccentric_slope_near_vmax);
+  need(v.concentric_curviness >= 0 && v.concentric_curviness <= 1, vn, V, "concentric_curviness", "in [0, 1]",
+       v.concentric_curviness);
+  need(v.eccentric_curviness >= 0 && v.eccentric_curviness <= 1, vn, V, "eccentric_curviness", "in [0, 1]",
+       v.eccentric_curviness);
+
+  auto& f = c.fiber_force_length;
+  const char* F = "FiberForceLengthCurve";
+  const pugi::xml_node fn = readCurve(F, {{"strain_at_zero_force", &f.strain_at_zero_force},
+                                          {"strain_at_one_norm_force", &f.strain_at_one_norm_force},
+                                          {"stiffness_at_low_force", &f.stiffness_at_low_force},
+                                          {"stiffness_at_one_norm_force", &f.stiffness_at_one_norm_force},
+                                          {"curviness", &f.curviness}});
+  need(f.strain_at_one_norm_force > f.strain_at_zero_force, fn, F, "strain_at_one_norm_force",
+       "> strain_at_zero_force (" + fmt(f.strain_at_zero_force) + ")", f.strain_at_one_norm_force);
+  // FiberForceLengthCurve::ensureCurveUpToDate: the optional properties all or none.
+  const int f_given = int(bool(fn.child("stiffness_at_low_force"))) + int(bool(fn.child("stiffness_at_one_norm_force"))) +
+                      int(bool(fn.child("curviness")));
+  if (f_given == 0) {
+    f.stiffness_at_one_norm_force = 2.0 / (f.strain_at_one_norm_force - f.strain_at_zero_force);
+    f.stiffness_at_low_force = 0.2;
+    f.curviness = 0.75;
+  } else if (f_given != 3) {
+    ctx.fail(fn, owner + " " + F + ": expected stiffness_at_low_force, stiffness_at_one_norm_force and curviness "
+                 "all given or all absent (OpenSim computes them from the strains), got " + std::to_string(f_given) + " of 3");
+  }
+  const double k_lin = 1 / (f.strain_at_one_norm_force - f.strain_at_zero_force);
+  need(f.stiffness_at_one_norm_force > k_lin, fn, F, "stiffness_at_one_norm_force",
+       "> 1/(strain_at_one_norm_force - strain_at_zero_force) = " + fmt(k_lin), f.stiffness_at_one_norm_force);
+  need(f.stiffness_at_low_force > 0 && f.stiffness_at_low_force < k_lin, fn, F, "stiffness_at_low_force",
+       "in (0, " + fmt(k_lin) + ")", f.stiffness_at_low_force);
+  need(f.curviness >= 0 && f.curviness <= 1, fn, F, "curviness", "in [0, 1]", f.curviness);
+
+  auto& t = c.tendon_force_length;
+  const char* T = "TendonForceLengthCurve";
+  const pugi::xml_node tn = readCurve(T, {{"strain_at_one_norm_force", &t.strain_at_one_norm_force},
+                                          {"stiffness_at_one_norm_force", &t.stiffness_at_one_norm_force},
+                                          {"norm_force_at_toe_end", &t.norm_force_at_toe_end},
+                                          {"curviness", &t.curviness}});
+  const int t_given = int(bool(tn.child("stiffness_at_one_norm_force"))) + int(bool(tn.child("norm_force_at_toe_end"))) +
+                      int(bool(tn.child("curviness")));
+  need(t.strain_at_one_norm_force > 0, tn, T, "strain_at_one_norm_force", "> 0", t.strain_at_one_norm_force);
+  if (t_given == 0) {  // TendonForceLengthCurve::ensureCurveUpToDate
+    t.stiffness_at_one_norm_force = 1.375 / t.strain_at_one_norm_force;
+    t.norm_force_at_toe_end = 2.0 / 3.0;
+    t.curviness = 0.5;
+  } else if (t_given != 3) {
+    ctx.fail(tn, owner + " " + T + ": expected stiffness_at_one_norm_force, norm_force_at_toe_end and curviness "
+                 "all given or all absent (OpenSim computes them from the strain), got " + std::to_string(t_given) + " of 3");
+  }
+  need(t.norm_force_at_toe_end > 0 && t.norm_force_at_toe_end < 1, tn, T, "norm_force_at_toe_end", "in (0, 1)",
+       t.norm_force_at_toe_end);
+  need(t.stiffness_at_one_norm_force > 1 / t.strain_at_one_norm_force, tn, T, "stiffness_at_one_norm_force",
+       "> 1/strain_at_one_norm_force = " + fmt(1 / t.strain_at_one_norm_force), t.stiffness_at_one_norm_force);
+  need(t.curviness >= 0 && t.curviness <= 1, tn, T, "curviness", "in [0, 1]", t.curviness);
+  p.tendon_strain_at_one_norm_force = t.strain_at_one_norm_force;
+}
+
 Muscle readMuscle(XmlContext& ctx, const pugi::xml_node& el, const Model& model) {
   Muscle m;
   const std::string type = el.name();
@@ -288,24 +423,14 @@ Muscle readMuscle(XmlContext& ctx, const pugi::xml_node& el, const Model& model)
     r.check("maximum_pennation_angle", p.maximum_pennation_angle, 0, kPi / 2, true);
   } else {
     p.fiber_damping = kMillardFiberDamping;
-    p.tendon_strain_at_one_norm_force = kMillardTendonStrainAtOneNormForce;
     p.default_fiber_length = p.optimal_fiber_length;  // Millard default: l0
     r.number({"fiber_damping"}, p.fiber_damping);
+    r.number({"maximum_pennation_angle"}, p.maximum_pennation_angle);
     r.number({"default_fiber_length"}, p.default_fiber_length);
     r.check("fiber_damping", p.fiber_damping, 0, inf);
-    handled.insert("TendonForceLengthCurve");
-    if (const pugi::xml_node tc = el.child("TendonForceLengthCurve")) {
-      p.tendon_strain_at_one_norm_force = ctx.childDouble(tc, "strain_at_one_norm_force", p.tendon_strain_at_one_norm_force);
-      warnUnhandledChildren(ctx, tc, {"strain_at_one_norm_force"}, "Millard2012EquilibriumMuscle TendonForceLengthCurve");
-    }
-    for (const char* curve : {"ActiveForceLengthCurve", "ForceVelocityCurve", "FiberForceLengthCurve"}) {
-      handled.insert(curve);
-      if (el.child(curve).first_child()) {
-        ctx.warn(std::string("Millard2012EquilibriumMuscle <") + curve +
-                 "> parameters ignored (OpenSim default curve assumed)");
-      }
-    }
-    r.check("strain_at_one_norm_force", p.tendon_strain_at_one_norm_force, 0, inf, true);
+    r.check("maximum_pennation_angle", p.maximum_pennation_angle, 0, kPi / 2);
+    handled.insert({"ActiveForceLengthCurve", "ForceVelocityCurve", "FiberForceLengthCurve", "TendonForceLengthCurve"});
+    readMillardCurves(ctx, el, owner, p);
   }
   r.check("max_isometric_force", p.max_isometric_force, 0, inf);
   r.check("optimal_fiber_length", p.optimal_fiber_length, 0, inf, true);

@@ -161,7 +161,9 @@ TEST(OsimReader, MillardParametersAndDefaults) {
   m = sm::readOsimString(xml, "tiny.osim");
   EXPECT_DOUBLE_EQ(m.muscles[0].params.fiber_damping, 0.01);
   EXPECT_DOUBLE_EQ(m.muscles[0].params.tendon_strain_at_one_norm_force, 0.1);
-  EXPECT_TRUE(hasWarning(m, "ForceVelocityCurve")) << "curve parameters sinew does not use must be warned about";
+  EXPECT_DOUBLE_EQ(m.muscles[0].params.millard.force_velocity.concentric_curviness, 0.5);  // curves are read
+  EXPECT_DOUBLE_EQ(m.muscles[0].params.millard.tendon_force_length.stiffness_at_one_norm_force, 1.375 / 0.1);
+  EXPECT_FALSE(hasWarning(m, "ForceVelocityCurve")) << "the curve properties are used, not warned about";
 }
 
 TEST(OsimReader, SphereEllipsoidTorus) {

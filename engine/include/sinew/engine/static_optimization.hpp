@@ -46,6 +46,7 @@
 
 #include "sinew/engine/errors.hpp"
 #include "sinew/models/model.hpp"
+#include "sinew/muscles/rigid_tendon_muscle.hpp"
 #include "sinew/muscles/thelen2003.hpp"
 
 namespace sinew::engine {
@@ -233,5 +234,17 @@ std::vector<Reserve> resolveReserves(const std::vector<models::CoordinateActuato
 void setSOMuscleForces(const std::vector<muscles::ThelenParams>& muscles,
                        const std::vector<std::string>& muscle_names, const Eigen::VectorXd& lengths,
                        const Eigen::VectorXd& speeds, const SOMuscleForceOptions& options, SOFrame& frame);
+/// The same with each muscle's own curve family (rigidTendonMuscles: Millard 2012
+/// for Millard2012EquilibriumMuscle, Thelen 2003 otherwise).
+void setSOMuscleForces(const std::vector<muscles::RigidTendonMuscle>& muscles,
+                       const std::vector<std::string>& muscle_names, const Eigen::VectorXd& lengths,
+                       const Eigen::VectorXd& speeds, const SOMuscleForceOptions& options, SOFrame& frame);
+
+/// The model's muscles (model order) with the curves of their type:
+/// Millard2012EquilibriumMuscle -> Millard 2012 curves from the file's curve
+/// properties (muscles/millard2012.hpp), Thelen2003Muscle(_Deprecated) ->
+/// Thelen 2003 rigid-tendon curves. Throws muscles::MuscleParameterError naming
+/// the muscle for curve properties the curves cannot be built from.
+std::vector<muscles::RigidTendonMuscle> rigidTendonMuscles(const models::Model& model);
 
 }  // namespace sinew::engine

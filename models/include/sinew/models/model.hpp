@@ -15,8 +15,8 @@
 //    directly; older location(_in_parent)/orientation(_in_parent).
 //  * Coordinate: default_value, default_speed_value, range, clamped, locked.
 //  * CoordinateCouplerConstraint (one independent coordinate).
-//  * Thelen2003Muscle, Millard2012EquilibriumMuscle (curve shapes other than
-//    tendon strain warned about), CoordinateActuator, PointActuator,
+//  * Thelen2003Muscle, Millard2012EquilibriumMuscle (with the properties of its
+//    four curves), CoordinateActuator, PointActuator,
 //    TorqueActuator; PathPoint/MusclePoint, ConditionalPathPoint,
 //    MovingPathPoint, PathWrap/MuscleWrap; WrapCylinder, WrapSphere,
 //    WrapEllipsoid, WrapTorus; Marker; gravity.
@@ -153,6 +153,44 @@ struct PathWrap {
 // muscles/thelen2003_deprecated.hpp).
 enum class MuscleType { Thelen2003, Millard2012Equilibrium, Thelen2003Deprecated };
 
+// Millard2012EquilibriumMuscle curve properties as the file gives them, OpenSim 4
+// defaults otherwise; the optional ones (FiberForceLengthCurve stiffnesses and
+// curviness, TendonForceLengthCurve stiffness, toe force and curviness) as
+// OpenSim computes them from the strains when the file sets none. Same names
+// and layout as sinew::muscles::MillardCurveParams (muscles/millard2012.hpp).
+struct MillardCurveProperties {
+  struct ActiveForceLength {
+    double min_norm_active_fiber_length = 0.47 - 0.0259;
+    double transition_norm_fiber_length = 0.73;
+    double max_norm_active_fiber_length = 1.8123;
+    double shallow_ascending_slope = 0.8616;
+    double minimum_value = 0.1;
+  } active_force_length;
+  struct ForceVelocity {
+    double concentric_slope_at_vmax = 0.0;
+    double concentric_slope_near_vmax = 0.25;
+    double isometric_slope = 5.0;
+    double eccentric_slope_at_vmax = 0.0;
+    double eccentric_slope_near_vmax = 0.15;
+    double max_eccentric_velocity_force_multiplier = 1.4;
+    double concentric_curviness = 0.6;
+    double eccentric_curviness = 0.9;
+  } force_velocity;
+  struct FiberForceLength {
+    double strain_at_zero_force = 0.0;
+    double strain_at_one_norm_force = 0.7;
+    double stiffness_at_low_force = 0.2;
+    double stiffness_at_one_norm_force = 2.0 / 0.7;  // 2 / (strain_at_one_norm_force - strain_at_zero_force)
+    double curviness = 0.75;
+  } fiber_force_length;
+  struct TendonForceLength {
+    double strain_at_one_norm_force = 0.049;
+    double stiffness_at_one_norm_force = 1.375 / 0.049;  // 1.375 / strain_at_one_norm_force
+    double norm_force_at_toe_end = 2.0 / 3.0;
+    double curviness = 0.5;
+  } tendon_force_length;
+};
+
 // Hill muscle parameters; defaults are OpenSim 4.x class defaults
 // (docs/arm26_model.md §5) used when the file omits a property.
 struct MuscleParams {
@@ -179,6 +217,7 @@ struct MuscleParams {
   // Millard2012EquilibriumMuscle only (0 for Thelen2003Muscle).
   double fiber_damping = 0;                    // default 0.1
   double tendon_strain_at_one_norm_force = 0;  // TendonForceLengthCurve, default 0.049
+  MillardCurveProperties millard;              // the four curves (tendon strain also above)
   // Thelen2003Muscle_Deprecated only (Vmax is max_contraction_velocity).
   double Vmax0 = 5.0;     // max shortening velocity at zero activation [l_opt / s]
   double damping = 0.05;  // normalised parallel damping of the fibre
