@@ -33,10 +33,10 @@ Chain::Chain(const models::Model& model) {
     if (r.parent < 0 || r.child <= 0)
       throw CalibrationError(where + ": joint '" + j.name + "': unknown parent '" + j.parent_frame.body +
                                   "' or child '" + j.child_frame.body + "' body");
-    if (j.type == models::JointType::Custom)
-      throw CalibrationError(where + ": joint '" + j.name +
-                             "': calibration supports Weld, Pin and Slider joints (and CustomJoints equivalent to "
-                             "them), not a CustomJoint with several or non-identity TransformAxes");
+    if (j.type == models::JointType::Custom || j.type == models::JointType::Ball || j.type == models::JointType::Free)
+      throw CalibrationError(where + ": joint '" + j.name + "' (" + models::jointTypeName(j.type) +
+                             "): calibration supports Weld, Pin and Slider joints (and CustomJoints equivalent to "
+                             "them), not a CustomJoint with several or non-identity TransformAxes, a Ball or a Free joint");
     r.X_PF = offset(j.parent_frame);
     r.X_CM = offset(j.child_frame);
     r.axis_F = toE(j.axis).normalized();

@@ -171,8 +171,30 @@ Assembly::Assembly(const models::Model& model)
         idx = addFunctionBased(j, jwhere, parent, rigid, info);
         break;
       }
+      case models::JointType::Ball:
+      case models::JointType::Free: {
+        // OpenSim BallJoint / FreeJoint: Simbody's Ball / Free between the offset
+        // frames, with Euler angles (finalize): q = body-fixed X-Y-Z angles of M in F
+        // (Free: then p_FM in F); u = w_FM in F (Free: then v_FM in F).
+        const size_t want = j.type == models::JointType::Ball ? 3 : 6;
+        if (j.coordinates.size() != want)
+          throw ModelError(jwhere + ": a " + models::jointTypeName(j.type) + " joint needs " + std::to_string(want) +
+                           " coordinates, got " + std::to_string(j.coordinates.size()));
+        info.X_PF = info.X_P_offset;
+        info.X_BM = info.X_B_offset;
+        if (j.type == models::JointType::Ball) {
+          SimTK::MobilizedBody::Ball mb(parent, info.X_PF, rigid, info.X_BM);
+          idx = mb.getMobilizedBodyIndex();
+        } else {
+          SimTK::MobilizedBody::Free mb(parent, info.X_PF, rigid, info.X_BM);
+          idx = mb.getMobilizedBodyIndex();
+        }
+        qdot_is_u_ = false;
+        break;
+      }
     }
-    if (j.type == models::JointType::Custom) {
+    if (j.type == models::JointType::Custom || j.type == models::JointType::Ball ||
+        j.type == models::JointType::Free) {
       info.mobod = idx;
       if (static_cast<int>(idx) != static_cast<int>(body_names_.size()))
         throw ModelError(jwhere + ": internal body numbering mismatch");
@@ -180,7 +202,11 @@ Assembly::Assembly(const models::Model& model)
       body_index_[child] = idx;
       info.coordinate = static_cast<int>(coordinates_.size());
       info.num_coordinates = static_cast<int>(j.coordinates.size());
-      for (size_t k = 0; k < j.coordinates.size(); ++k) addCoordinate(j.coordinates[k], jwhere, j.name, idx, int(k));
+      for (size_t k = 0; k < j.coordinates.size(); ++k) {
+        addCoordinate(j.coordinates[k], jwhere, j.name, idx, int(k));
+        // Ball / Free: u_k is an angular velocity component (Free translations: q̇ = u).
+        coordinates_.back().qdot_is_u = j.type == models::JointType::Custom || k >= 3;
+      }
       joints_.push_back(info);
       continue;
     }
@@ -204,6 +230,15 @@ Assembly::Assembly(const models::Model& model)
   for (const auto& b : model_.bodies)
     if (!body_index_.count(b.name))
       throw ModelError(file + ": body '" + b.name + "' has no joint connecting it to ground");
+  // Static optimization folds a coupler's rows with f'(q_i), which needs u = q̇.
+  for (const auto& cp : model_.couplers)
+    for (const std::string& name : {cp.dependent, cp.independent}) {
+      const int c = findCoordinate(name);
+      if (c >= 0 && !coordinates_[size_t(c)].qdot_is_u)
+        throw ModelError(file + ": CoordinateCouplerConstraint '" + cp.name + "': coordinate '" + name +
+                         "' is a rotation of " + coordinates_[size_t(c)].joint +
+                         " (a Ball or Free joint, whose speeds are not the coordinates' rates): unsupported");
+    }
 }
 
 void Assembly::addCoordinate(const models::Coordinate& c, const std::string& jwhere, const std::string& joint,
@@ -255,6 +290,9 @@ void Assembly::finalize() {
   if (finalized_) return;
   system_.realizeTopology();
   SimTK::State s = system_.getDefaultState();
+  // OpenSim (Model::initializeState) gives Ball and Free mobilizers Euler-angle
+  // coordinates (one q per coordinate) instead of quaternions.
+  matter_.setUseEulerAngles(s, true);
   system_.realizeModel(s);
   for (auto& c : coordinates_) {
     const SimTK::MobilizedBody& mb = matter_.getMobilizedBody(c.mobod);

@@ -116,10 +116,25 @@ void Engine::setFrame(double time, const Eigen::VectorXd& q, const Eigen::Vector
       throw InputError("Engine::setFrame: non-finite q or u for coordinate '" + coord_names_[j] + "' at t = " +
                        std::to_string(time));
   state_.setTime(time);
-  for (int j = 0; j < nc_; ++j) {
-    const auto& c = assembly_->coordinates()[j];
-    state_.updQ()[c.q_index] = q[j];
-    state_.updU()[c.u_index] = u[j];
+  if (assembly_->qdotIsU()) {
+    for (int j = 0; j < nc_; ++j) {
+      const auto& c = assembly_->coordinates()[j];
+      state_.updQ()[c.q_index] = q[j];
+      state_.updU()[c.u_index] = u[j];
+    }
+  } else {
+    // Ball / Free joints: `u` holds the coordinates' rates q̇; the speeds are
+    // u = N(q)^-1 q̇ (Simbody's kinematic map, Euler angles).
+    sb_qlike_.resize(state_.getNQ());
+    sb_qlike_ = 0;
+    for (int j = 0; j < nc_; ++j) {
+      const auto& c = assembly_->coordinates()[j];
+      state_.updQ()[c.q_index] = q[j];
+      sb_qlike_[c.q_index] = u[j];
+    }
+    assembly_->system().realize(state_, SimTK::Stage::Position);
+    matter().multiplyByNInv(state_, false, sb_qlike_, sb_ulike_);
+    state_.updU() = sb_ulike_;
   }
   assembly_->system().realize(state_, SimTK::Stage::Velocity);
   applyExternalLoads(time);
@@ -162,7 +177,12 @@ void Engine::setMobilityForces(const Eigen::VectorXd& tau) {
 void Engine::calcForwardAccelerations(Eigen::VectorXd& udot) {
   assembly_->system().realize(state_, SimTK::Stage::Acceleration);
   udot.resize(nc_);
-  for (int j = 0; j < nc_; ++j) udot[j] = state_.getUDot()[assembly_->coordinates()[j].u_index];
+  if (assembly_->qdotIsU()) {
+    for (int j = 0; j < nc_; ++j) udot[j] = state_.getUDot()[assembly_->coordinates()[j].u_index];
+  } else {
+    // Coordinate accelerations q̈ = N u̇ + Ṅ u (Simbody's QDotDot).
+    for (int j = 0; j < nc_; ++j) udot[j] = state_.getQDotDot()[assembly_->coordinates()[j].q_index];
+  }
 }
 
 void Engine::calcMomentArms() {
@@ -189,7 +209,17 @@ void Engine::calcInverseDynamics(const Eigen::VectorXd& udot, Eigen::VectorXd& t
     throw InputError("Engine::calcInverseDynamics: expected udot of size " + std::to_string(nc_) + ", got " +
                      std::to_string(udot.size()));
   sb_udot_ = 0;
-  for (int j = 0; j < nc_; ++j) sb_udot_[assembly_->coordinates()[j].u_index] = udot[j];
+  if (assembly_->qdotIsU()) {
+    for (int j = 0; j < nc_; ++j) sb_udot_[assembly_->coordinates()[j].u_index] = udot[j];
+  } else {
+    // `udot` holds q̈: u̇ = N^-1 (q̈ - Ṅ u), from q̈ = N u̇ + Ṅ u.
+    sb_qlike_.resize(state_.getNQ());
+    sb_qlike_ = 0;
+    for (int j = 0; j < nc_; ++j) sb_qlike_[assembly_->coordinates()[j].q_index] = udot[j];
+    matter().multiplyByNDot(state_, false, state_.getU(), sb_ndot_u_);
+    sb_qlike_ -= sb_ndot_u_;
+    matter().multiplyByNInv(state_, false, sb_qlike_, sb_udot_);
+  }
   const auto& gravity = assembly_->gravity().getBodyForces(state_);
   // tau = M udot + C - g - J^T F_ext (gravity and external loads as applied body
   // forces; no muscles, no other forces).

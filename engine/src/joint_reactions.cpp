@@ -2,9 +2,45 @@
 #include <sinew/engine/errors.hpp>
 #include <sinew/engine/joint_reactions.hpp>
 
+#include <Eigen/Dense>
+
 namespace sinew::engine {
 
 namespace {
+
+// The load (on the child at Mo, in G) of the generalized forces tau applied
+// along a multi-mobility joint's speeds (Custom, Ball, Free; Pin and Slider are
+// done inline). With H_k = (h_w,k; h_v,k) the mobilizer's hinge-matrix column of
+// speed k (V_FM = H u, at Mo, turned into G), the load is F = sum_j a_j B_j with
+// B_j = (h_w,j; 0) for a rotational coordinate (a moment along its rotation
+// axis) and (0; h_v,j) for a translational one (a force along its direction),
+// a from (H^T B) a = tau: F does the mobility forces' power, H^T F = tau. A
+// column with no such part (h_w = 0 at this pose) uses the whole H_j; a
+// singular system takes the least-squares (minimum-norm) a.
+SimTK::SpatialVec mobilityForceLoad(const Engine& engine, const JointInfo& J, const SimTK::MobilizedBody& child,
+                                    const SimTK::Rotation& R_GF, const SimTK::State& s) {
+  const int n = J.num_coordinates;
+  const auto& coords = engine.assembly().coordinates();
+  std::vector<SimTK::SpatialVec> H(static_cast<size_t>(n)), B(static_cast<size_t>(n));
+  Eigen::VectorXd tau(n);
+  for (int k = 0; k < n; ++k) {
+    const CoordinateInfo& c = coords[size_t(J.coordinate + k)];
+    const SimTK::SpatialVec h = child.getH_FMCol(s, SimTK::MobilizerUIndex(c.mobility));
+    H[size_t(k)] = SimTK::SpatialVec(R_GF * h[0], R_GF * h[1]);
+    const SimTK::Vec3 zero(0);
+    B[size_t(k)] = c.rotational ? SimTK::SpatialVec(H[size_t(k)][0], zero) : SimTK::SpatialVec(zero, H[size_t(k)][1]);
+    if ((c.rotational ? B[size_t(k)][0] : B[size_t(k)][1]).normSqr() < 1e-24) B[size_t(k)] = H[size_t(k)];
+    tau[k] = engine.mobilityForces()[J.coordinate + k];
+  }
+  Eigen::MatrixXd A(n, n);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      A(i, j) = ~H[size_t(i)][0] * B[size_t(j)][0] + ~H[size_t(i)][1] * B[size_t(j)][1];
+  const Eigen::VectorXd a = A.completeOrthogonalDecomposition().solve(tau);
+  SimTK::SpatialVec F(SimTK::Vec3(0), SimTK::Vec3(0));
+  for (int j = 0; j < n; ++j) F += a[j] * B[size_t(j)];
+  return F;
+}
 
 // A frame by name, as OpenSim's JointReaction looks it up: "ground", a body, or
 // a joint-owned offset frame ("<joint>/<frame>" or the frame's own name when
@@ -107,14 +143,18 @@ void calcJointReactions(Engine& engine, const std::vector<ResolvedReaction>& rea
     const SimTK::Transform& X_GP = parent.getBodyTransform(s);
     SimTK::SpatialVec F = F_M_G[J.mobod];
     // Take out the generalized force applied along the mobility (reserves/residuals):
-    // Pin = moment about M's z, Slider = force along M's x.
+    // Pin = moment about M's z, Slider = force along M's x, other joints: mobilityForceLoad.
     if (J.coordinate >= 0) {
-      const double tau = engine.mobilityForces()[J.coordinate];
-      if (tau != 0) {
-        const SimTK::Rotation R_GM = X_GB.R() * J.X_BM.R();
-        const auto type = engine.model().joints[r.joint].type;
-        if (type == models::JointType::Pin) F[0] -= tau * SimTK::Vec3(R_GM.z());
-        if (type == models::JointType::Slider) F[1] -= tau * SimTK::Vec3(R_GM.x());
+      const auto type = engine.model().joints[r.joint].type;
+      if (type == models::JointType::Pin || type == models::JointType::Slider) {
+        const double tau = engine.mobilityForces()[J.coordinate];
+        if (tau != 0) {
+          const SimTK::Rotation R_GM = X_GB.R() * J.X_BM.R();
+          if (type == models::JointType::Pin) F[0] -= tau * SimTK::Vec3(R_GM.z());
+          if (type == models::JointType::Slider) F[1] -= tau * SimTK::Vec3(R_GM.x());
+        }
+      } else if (engine.mobilityForces().segment(J.coordinate, J.num_coordinates).cwiseAbs().maxCoeff() != 0) {
+        F -= mobilityForceLoad(engine, J, child, X_GP.R() * J.X_PF.R(), s);
       }
     }
     SimTK::Vec3 p_G = X_GB * J.X_BM.p();  // Mo, the joint centre on the child

@@ -247,6 +247,9 @@ PathPointMotion pointMotion(const Assembly& assembly, const SimTK::State& s, con
       continue;
     }
     const CoordinateInfo& c = pointCoordinate(assembly, pp.location_coordinates[k], who);
+    if (!c.qdot_is_u)  // the point's motion below is dp/dq * u[u_index]
+      throw ModelError(who + ": a MovingPathPoint driven by coordinate '" + c.name + "', a rotation of joint '" +
+                       c.joint + "' (Ball or Free, whose speeds are not the coordinates' rates): unsupported");
     pm.functions[k] = f;
     pm.q_index[k] = c.q_index;
     pm.u_index[k] = c.u_index;

@@ -97,7 +97,12 @@ json toJson(const Model& model) {
               {"parent_frame", frameJson(jt.parent_frame)},
               {"child_frame", frameJson(jt.child_frame)},
               {"coordinate", jt.coordinate ? json(jt.coordinate->name) : json(nullptr)}};
-    if (jt.type != JointType::Weld && jt.type != JointType::Custom) o["axis"] = jt.axis;
+    if (jt.type == JointType::Pin || jt.type == JointType::Slider) o["axis"] = jt.axis;
+    if (jt.type == JointType::Ball || jt.type == JointType::Free) {
+      json names = json::array();
+      for (const Coordinate& c : jt.coordinates) names.push_back(c.name);
+      o["coordinates"] = names;
+    }
     if (jt.type == JointType::Custom) {
       json names = json::array(), axes = json::array();
       for (const Coordinate& c : jt.coordinates) names.push_back(c.name);

@@ -7,9 +7,10 @@
 //    location_in_parent, orientation_in_parent, location, orientation. The
 //    offset frames get the names OpenSim 4 gives them on conversion
 //    ("<body>_offset").
-// Supported joints: WeldJoint, PinJoint (about Z), SliderJoint (along X) and
+// Supported joints: WeldJoint, PinJoint (about Z), SliderJoint (along X),
 // CustomJoint (up to six TransformAxes, each a function of at most one of the
-// joint's coordinates; Joint::spatial).
+// joint's coordinates; Joint::spatial), GimbalJoint, UniversalJoint,
+// PlanarJoint (as Custom joints), BallJoint and FreeJoint.
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -302,6 +303,32 @@ void readFixedAxesJoint(XmlContext& ctx, const std::string& type, const std::vec
   }
 }
 
+// BallJoint (rotations X, Y, Z) and FreeJoint (the same, then translations X,
+// Y, Z): OpenSim builds them on Simbody's Ball and Free mobilizers and sets
+// Euler angles (Model::initializeState: setUseEulerAngles(true)), so the
+// coordinates are the body-fixed X-Y-Z angles (then the translation in the
+// parent offset frame); their speeds are w_FM (and v_FM) in the parent offset
+// frame, which the engine maps from the coordinates' rates.
+void readBallOrFreeJoint(XmlContext& ctx, const pugi::xml_node& el, const std::string& type,
+                         const std::vector<pugi::xml_node>& coord_els, const std::vector<std::string>& coord_names,
+                         Joint& joint) {
+  const bool ball = type == "BallJoint";
+  const size_t n = ball ? 3 : 6;
+  if (coord_els.size() != n) {
+    ctx.fail(el, type + " expects " + std::to_string(n) + " coordinates (" +
+                     (ball ? "rotations X, Y, Z" : "rotations X, Y, Z, then translations X, Y, Z") + "), got " +
+                     std::to_string(coord_els.size()) + " (" + joinNames(coord_names) + ")");
+  }
+  joint.type = ball ? JointType::Ball : JointType::Free;
+  for (size_t k = 0; k < n; ++k) {
+    const bool rotational = k < 3;
+    checkMotionType(ctx, coord_els[k], rotational);
+    Coordinate c = readCoordinate(ctx, coord_els[k]);
+    c.rotational = rotational;
+    joint.coordinates.push_back(c);
+  }
+}
+
 // Fills type, axis and coordinate of `joint` from its XML (either layout).
 void readJointKinematics(XmlContext& ctx, const pugi::xml_node& el, Joint& joint) {
   const std::string type = el.name();
@@ -342,12 +369,11 @@ void readJointKinematics(XmlContext& ctx, const pugi::xml_node& el, Joint& joint
   } else if (type == "GimbalJoint" || type == "UniversalJoint" || type == "PlanarJoint") {
     readFixedAxesJoint(ctx, type, coord_els, joint);
   } else if (type == "BallJoint" || type == "FreeJoint") {
-    ctx.fail(el, "unsupported joint type <" + type +
-                     "> (its speeds are angular velocities, not coordinate rates; supported: WeldJoint, PinJoint, "
-                     "SliderJoint, CustomJoint, GimbalJoint, UniversalJoint, PlanarJoint)");
+    readBallOrFreeJoint(ctx, el, type, coord_els, coord_names, joint);
   } else {
     ctx.fail(el, "unsupported joint type <" + type +
-                     "> (supported: WeldJoint, PinJoint, SliderJoint, CustomJoint, GimbalJoint, UniversalJoint, PlanarJoint)");
+                     "> (supported: WeldJoint, PinJoint, SliderJoint, CustomJoint, GimbalJoint, UniversalJoint, "
+                     "PlanarJoint, BallJoint, FreeJoint)");
   }
 }
 

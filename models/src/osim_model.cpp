@@ -341,6 +341,8 @@ const char* jointTypeName(JointType t) {
     case JointType::Pin: return "Pin";
     case JointType::Slider: return "Slider";
     case JointType::Custom: return "Custom";
+    case JointType::Ball: return "Ball";
+    case JointType::Free: return "Free";
   }
   return "?";
 }

@@ -130,8 +130,12 @@ TEST(OsimBadInput, InvalidMuscleParameters) {
 
 TEST(OsimBadInput, UnsupportedElementsAreErrors) {
   // Other joint types.
+  std::string ellipsoid =
+      replaced(replaced(kTiny4, "<PinJoint name=\"pin\">", "<EllipsoidJoint name=\"pin\">"), "</PinJoint>", "</EllipsoidJoint>");
+  expectOsimError(ellipsoid, {"EllipsoidJoint[@name='pin']", "unsupported joint type <EllipsoidJoint>", "BallJoint"});
+  // A BallJoint needs its three rotations.
   std::string ball = replaced(replaced(kTiny4, "<PinJoint name=\"pin\">", "<BallJoint name=\"pin\">"), "</PinJoint>", "</BallJoint>");
-  expectOsimError(ball, {"BallJoint[@name='pin']", "unsupported joint type <BallJoint>", "angular velocities"});
+  expectOsimError(ball, {"BallJoint[@name='pin']", "BallJoint expects 3 coordinates", "got 1 (q)"});
   // A CustomJoint with a non-zero constant or a non-identity function is a
   // Custom (FunctionBased) joint now, not an error.
   for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{

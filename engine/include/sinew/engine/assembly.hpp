@@ -11,6 +11,10 @@
 // axes or non-identity functions) is a MobilizedBody::FunctionBased with one
 // mobility per coordinate (u = qdot) and OpenSim's six TransformAxis functions,
 // X_PF = X_P,offset, X_BM = X_B,offset; this is how OpenSim builds it too.
+// OpenSim's BallJoint / FreeJoint are Simbody's Ball / Free between the offset
+// frames with Euler angles (as OpenSim sets them): q = body-fixed X-Y-Z angles
+// of M in F (Free: then p_FM in F), but u = w_FM in F (Free: then v_FM in F),
+// so q̇ = N(q) u with N != 1 (CoordinateInfo::qdot_is_u; Engine maps q̇ to u).
 #pragma once
 
 #include <sinew/models/model.hpp>
@@ -36,6 +40,9 @@ struct CoordinateInfo {
   bool rotational = true;       ///< [rad] if true, [m] otherwise
   double default_value = 0;
   double range_min = -1e300, range_max = 1e300;
+  /// false for the rotations of a Ball / Free joint: u_index holds an angular
+  /// velocity component, not this coordinate's rate (q̇ = N(q) u).
+  bool qdot_is_u = true;
 };
 
 /// One joint: the mobilizer of its child body.
@@ -97,6 +104,8 @@ class Assembly {
   int findCoordinate(const std::string& name) const;  ///< -1 when absent
   const std::vector<JointInfo>& joints() const { return joints_; }
   int findJoint(const std::string& name) const;  ///< -1 when absent
+  /// true when every coordinate's rate is its speed (q̇ = u: no Ball / Free joint).
+  bool qdotIsU() const { return qdot_is_u_; }
 
  private:
   void addCoordinate(const models::Coordinate& c, const std::string& jwhere, const std::string& joint,
@@ -115,6 +124,7 @@ class Assembly {
   std::vector<JointInfo> joints_;
   SimTK::State default_state_;
   bool finalized_ = false;
+  bool qdot_is_u_ = true;
 };
 
 }  // namespace sinew::engine

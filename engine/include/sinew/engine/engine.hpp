@@ -80,8 +80,11 @@ class Engine {
   const std::vector<std::string>& warnings() const { return warnings_; }
 
   // --- Per frame -----------------------------------------------------------
-  /// Sets time, q [rad|m] and u = qdot (sizes numCoordinates(), coordinate order),
-  /// solves all muscle paths, lengths, lengthening speeds and moment arms.
+  /// Sets time, q [rad|m] and the coordinates' rates u = q̇ (sizes numCoordinates(),
+  /// coordinate order), solves all muscle paths, lengths, lengthening speeds and
+  /// moment arms. Ball / Free joints: Simbody's speeds are set to N(q)^-1 q̇
+  /// (angular velocity in the parent offset frame), which is what OpenSim's
+  /// speeds of those coordinates mean.
   /// Tensions are reset to zero. Throws InputError on a size mismatch.
   /// `with_kinematics = false` skips lengthening speeds and moment arms (they
   /// keep their previous values): for passes that only need the paths' forces.
@@ -93,7 +96,9 @@ class Engine {
   const Eigen::VectorXd& muscleLengtheningSpeeds() const { return speeds_; }
   /// Moment arms R (numCoordinates x numMuscles), R(j,i) = -dL_i/dq_j [m or
   /// dimensionless for translational q], exact: Eq. (81) with unit speeds.
-  /// Generalized muscle forces are tau_muscle = R * T.
+  /// Generalized muscle forces are tau_muscle = R * T. For a Ball / Free rotation
+  /// the unit speed is a unit angular velocity about that axis of the parent offset
+  /// frame (OpenSim's MomentArmSolver, J^T per mobility), not a unit q̇.
   const Eigen::MatrixXd& momentArms() const { return moment_arms_; }
   const PathDiagnostics& pathDiagnostics(int muscle) const { return diagnostics_.at(muscle); }
   /// Forgets every path's warm start: the next setFrame() solves each path from the
@@ -104,7 +109,11 @@ class Engine {
   const MusclePathState& pathState(int muscle) const { return path_states_.at(muscle); }
 
   /// Inverse dynamics at the current frame: tau = M(q) udot + C(q,u) - g(q) with
-  /// muscles excluded (numCoordinates), coordinate order.
+  /// muscles excluded (numCoordinates), coordinate order. `udot` holds the
+  /// coordinates' accelerations q̈; tau is the generalized force of each
+  /// coordinate's mobility, as OpenSim's InverseDynamicsTool reports it (Ball /
+  /// Free: u̇ = N^-1 (q̈ - Ṅ u), tau the moments about the parent offset frame's
+  /// axes, = N^T times the rate-conjugate forces of an equivalent CustomJoint).
   void calcInverseDynamics(const Eigen::VectorXd& udot, Eigen::VectorXd& tau);
 
   /// Tensions [N] (numMuscles) applied by the muscle force element from now on
@@ -124,8 +133,9 @@ class Engine {
   void setMobilityForces(const Eigen::VectorXd& tau);
   const Eigen::VectorXd& mobilityForces() const { return mobility_forces_; }
 
-  /// Forward-dynamics accelerations udot (numCoordinates) with gravity, the
-  /// muscle tensions and the mobility forces applied (realizes Acceleration).
+  /// Forward-dynamics coordinate accelerations q̈ (numCoordinates) with gravity,
+  /// the muscle tensions and the mobility forces applied (realizes Acceleration);
+  /// = u̇ except for Ball / Free rotations (q̈ = N u̇ + Ṅ u).
   void calcForwardAccelerations(Eigen::VectorXd& udot);
 
   // --- Low level -------------------------------------------------------------
@@ -165,6 +175,7 @@ class Engine {
   SimTK::Vector_<SimTK::SpatialVec> external_forces_;  // current frame's, per mobilized body
   // Reused Simbody buffers.
   SimTK::Vector sb_udot_, sb_tau_, sb_zero_mobility_;
+  SimTK::Vector sb_qlike_, sb_ulike_, sb_ndot_u_;  // Ball / Free: q̇ <-> u maps
   BodyKinematics body_kin_;
   SimTK::Vector_<SimTK::SpatialVec> sb_body_forces_;
 

@@ -12,7 +12,12 @@
 // applied along a coordinate (reserve / residual actuators, Engine mobility
 // forces) are NOT folded in: Simbody's mobilizer reaction contains them (the
 // mobilizer transmits them), so their load is subtracted and they are reported
-// separately by the caller.
+// separately by the caller. That load is a moment about the axis (Pin), a force
+// along it (Slider), and for Custom / Ball / Free joints moments along the
+// rotational coordinates' axes and forces along the translational ones whose
+// power is the mobility forces' (joint_reactions.cpp: mobilityForceLoad).
+// OpenSim's JointReaction reports Simbody's reaction as it is (Joint::
+// calcReactionOnChildExpressedInGround), i.e. with those mobility forces in it.
 #pragma once
 
 #include <sinew/engine/engine.hpp>

@@ -10,7 +10,9 @@
 //  * WeldJoint, PinJoint (about Z), SliderJoint (along X), GimbalJoint,
 //    UniversalJoint, PlanarJoint (as Custom joints of identity axes), CustomJoint: one
 //    identity axis -> Pin/Slider, else JointType::Custom (up to six
-//    TransformAxes, each a function (function.hpp) of at most one coordinate).
+//    TransformAxes, each a function (function.hpp) of at most one coordinate);
+//    BallJoint, FreeJoint (JointType::Ball / Free: body-fixed X-Y-Z angles,
+//    then translations in the parent frame; speeds are angular velocities).
 //    Offset frames: 4.0 PhysicalOffsetFrames in the joint's <frames> or a body
 //    directly; older location(_in_parent)/orientation(_in_parent).
 //  * Coordinate: default_value, default_speed_value, range, clamped, locked.
@@ -57,7 +59,7 @@ struct OffsetFrame {
   Vec3 orientation{0, 0, 0};
 };
 
-enum class JointType { Weld, Pin, Slider, Custom };
+enum class JointType { Weld, Pin, Slider, Custom, Ball, Free };
 
 struct Coordinate {
   std::string name;
@@ -86,6 +88,11 @@ struct TransformAxis {
 // along `axis`. A CustomJoint that is not one of those (several driven axes,
 // non-identity functions, constant offsets) is JointType::Custom: its
 // coordinates are `coordinates` (file order) and its motion `spatial`.
+// BallJoint / FreeJoint (OpenSim: Simbody's Ball / Free with Euler angles):
+// `coordinates` are the body-fixed X-Y-Z angles of the child offset frame in
+// the parent one (Free: then the translation, expressed in the parent offset
+// frame); the mobilizer's speeds are the angular velocity (and velocity) in the
+// parent offset frame, not the coordinates' rates (docs/gait.md).
 struct Joint {
   std::string name;
   JointType type = JointType::Weld;
@@ -94,7 +101,7 @@ struct Joint {
   OffsetFrame child_frame;       // on child body
   Vec3 axis{0, 0, 1};
   std::optional<Coordinate> coordinate;  // Weld/Pin/Slider
-  std::vector<Coordinate> coordinates;   // Custom only
+  std::vector<Coordinate> coordinates;   // Custom, Ball (3), Free (6)
   std::array<TransformAxis, 6> spatial;  // Custom only: rotation1..3, translation1..3
 
   // Every coordinate of the joint (either field), in joint order.
