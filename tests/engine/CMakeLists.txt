@@ -7,9 +7,13 @@ target_include_directories(path_points_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 sinew_add_test(NAME external_loads_engine_test SOURCES external_loads_engine_test.cpp LIBS sinew_engine)
 # OpenSim BallJoint / FreeJoint against equivalent CustomJoints; reactions with reserves.
 sinew_add_test(NAME ball_free_joints_test SOURCES ball_free_joints_test.cpp LIBS sinew_engine)
+# Reactions with reserves on gait2392's Custom joints: Newton-Euler, power along the mobilities.
+sinew_add_test(NAME custom_joint_reactions_test SOURCES custom_joint_reactions_test.cpp LIBS sinew_engine)
 # The three OpenSim gait models (data/gait/): load, ID vs OpenSim, whole-body Newton.
 sinew_add_test(NAME gait_models_test SOURCES gait_models_test.cpp LIBS sinew_engine)
 target_include_directories(gait_models_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+# SO on the two Millard gait models with each muscle's curves from the file (muscles/millard2012.hpp).
+sinew_add_test(NAME gait_millard_so_test SOURCES gait_millard_so_test.cpp LIBS sinew_engine)
 
 # The README's gait example (gait2392, GRF, the tutorial's pelvis residuals): every SO frame solved.
 if(TARGET sinew)
