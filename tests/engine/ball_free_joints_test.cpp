@@ -9,11 +9,13 @@
 #include <sinew/engine/engine.hpp>
 #include <sinew/engine/errors.hpp>
 #include <sinew/engine/joint_reactions.hpp>
+#include <sinew/engine/pipeline.hpp>
 #include <sinew/models/errors.hpp>
 #include <sinew/models/model.hpp>
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 using namespace sinew;
@@ -347,4 +349,47 @@ TEST(BallFreeJoints, CouplersAndMovingPointsOnBallRotationsAreRejected) {
   } catch (const ModelError& err) {
     EXPECT_NE(std::string(err.what()).find("hip_couple"), std::string::npos) << err.what();
   }
+}
+
+TEST(BallFreeJoints, SinewIdPipelineReportsTheMobilityForcesWithOpenSimsLabels) {
+  // ID, SO (a reserve on every coordinate) and reactions through runPipeline, as
+  // `sinew id` runs them: the ID columns are <coord>_moment / _force, and at each
+  // frame (the motion's samples, no filter) tau_ball = N^T tau_custom.
+  const Pair p;
+  models::Storage motion;
+  motion.name = "ball_free_motion";
+  motion.labels = p.b.coordinateNames();
+  for (int k = 0; k <= 40; ++k) {
+    const double t = 0.01 * k;
+    motion.time.push_back(t);
+    std::vector<double> row(kN);
+    for (int j = 0; j < kN; ++j) row[size_t(j)] = kQ[j] + 0.4 * std::sin(3.0 * t + 0.7 * j) * (j >= 3 && j < 6 ? 0.2 : 1.0);
+    motion.data.push_back(row);
+  }
+  PipelineOptions opt;
+  opt.lowpass_hz = std::nullopt;
+  for (const std::string& c : motion.labels) opt.reserves.push_back({c + "_reserve", c, 100.0});
+  const PipelineResult rb = runPipeline(p.mb, motion, false, opt);
+  const PipelineResult rc = runPipeline(p.mc, motion, false, opt);
+  ASSERT_EQ(rb.inverse_dynamics.labels, rc.inverse_dynamics.labels);
+  EXPECT_EQ(rb.inverse_dynamics.labels[0], "pelvis_rx_moment");
+  EXPECT_EQ(rb.inverse_dynamics.labels[3], "pelvis_tx_force");
+  EXPECT_EQ(rb.inverse_dynamics.labels[6], "hip_rx_moment");
+  ASSERT_EQ(rb.inverse_dynamics.rows(), motion.rows());
+  double worst = 0, differs = 0;
+  for (size_t k = 0; k < motion.rows(); ++k) {
+    ASSERT_NEAR(rb.inverse_dynamics.time[k], motion.time[k], 1e-12);
+    const Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(motion.data[k].data(), kN);
+    const Eigen::VectorXd tb = Eigen::Map<const Eigen::VectorXd>(rb.inverse_dynamics.data[k].data(), kN);
+    const Eigen::VectorXd tc = Eigen::Map<const Eigen::VectorXd>(rc.inverse_dynamics.data[k].data(), kN);
+    worst = std::max(worst, (tb - kinematicN(q).transpose() * tc).cwiseAbs().maxCoeff() / (1 + tc.norm()));
+    differs = std::max(differs, (tb - tc).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_GT(differs, 1e-2);
+  EXPECT_TRUE(rb.so_ran);
+  EXPECT_TRUE(rb.so_failure_times.empty());
+  ASSERT_EQ(rb.reactions.rows(), motion.rows());
+  for (const auto& row : rb.reactions.data)
+    for (double v : row) ASSERT_TRUE(std::isfinite(v));
 }
