@@ -85,7 +85,7 @@ struct Pipeline {
   se::CoordinateTrajectories kin;
   std::vector<double> times;
   std::vector<se::ResolvedReaction> reactions;
-  std::vector<sinew::muscles::ThelenParams> params;
+  std::vector<sinew::muscles::RigidTendonMuscle> params;  // Thelen or Millard curves per muscle type
   se::SOMuscleForceOptions force_options;
   se::SOOptions so_options;
 
@@ -335,7 +335,7 @@ int run(int argc, char** argv) {
              {}};
   p.times = p.kin.sampleTimes();
   p.reactions = se::resolveReactions(p.engine, {{"all", se::ReactionBody::Child, se::ReactionFrame::Ground}});
-  for (const auto& m : model.muscles) p.params.push_back(sinew::muscles::thelenParamsFrom(m.params));
+  p.params = se::rigidTendonMuscles(model);
   p.force_options.criterion =
       criterion == "physiological" ? se::SOCriterion::Physiological : se::SOCriterion::Nonphysiological;
   p.force_options.passive = passive == "on";
