@@ -73,6 +73,9 @@ CoordinateTrajectories trajectories(const Engine& e, const models::Storage& moti
   for (const auto& c : e.assembly().coordinates()) rotational.push_back(c.rotational);
   KinematicsOptions kopt;
   kopt.lowpass_hz = opt.lowpass_hz;
+  // A states file's speeds of Ball / Free rotations are OpenSim's u (angular
+  // velocity), not q̇: differentiate the coordinates instead (Engine maps q̇ to u).
+  kopt.use_speed_columns = e.assembly().qdotIsU();
   for (const auto& c : e.assembly().coordinates()) {
     kopt.default_values.push_back(c.default_value);
     kopt.ranges.emplace_back(c.range_min, c.range_max);

@@ -393,3 +393,37 @@ TEST(BallFreeJoints, SinewIdPipelineReportsTheMobilityForcesWithOpenSimsLabels) 
   for (const auto& row : rb.reactions.data)
     for (double v : row) ASSERT_TRUE(std::isfinite(v));
 }
+
+TEST(BallFreeJoints, StatesFileSpeedsAreNotTakenAsRates) {
+  // A states file's /speed columns of Ball / Free rotations are OpenSim's u, not
+  // q̇: the pipeline differentiates the coordinates instead (same ID as without them).
+  const Pair p;
+  models::Storage plain, states;
+  for (const std::string& c : p.b.coordinateNames()) {
+    const std::string joint = c.rfind("pelvis", 0) == 0 ? "ground_pelvis" : (c == "knee" ? "knee" : "hip");
+    plain.labels.push_back(c);
+    states.labels.push_back("/jointset/" + joint + "/" + c + "/value");
+  }
+  for (const std::string& c : p.b.coordinateNames()) {
+    const std::string joint = c.rfind("pelvis", 0) == 0 ? "ground_pelvis" : (c == "knee" ? "knee" : "hip");
+    states.labels.push_back("/jointset/" + joint + "/" + c + "/speed");
+  }
+  for (int k = 0; k <= 20; ++k) {
+    const double t = 0.01 * k;
+    std::vector<double> row(kN);
+    for (int j = 0; j < kN; ++j) row[size_t(j)] = kQ[j] + 0.3 * std::sin(2.0 * t + 0.5 * j);
+    plain.time.push_back(t);
+    plain.data.push_back(row);
+    states.time.push_back(t);
+    row.resize(2 * kN, 50.0);  // speeds no rate of these coordinates has
+    states.data.push_back(row);
+  }
+  PipelineOptions opt;
+  opt.lowpass_hz = std::nullopt;
+  opt.run_static_optimization = false;
+  const PipelineResult a = runPipeline(p.mb, plain, false, opt), b = runPipeline(p.mb, states, false, opt);
+  ASSERT_EQ(a.inverse_dynamics.rows(), b.inverse_dynamics.rows());
+  for (size_t k = 0; k < a.inverse_dynamics.rows(); ++k)
+    for (size_t j = 0; j < a.inverse_dynamics.labels.size(); ++j)
+      EXPECT_NEAR(a.inverse_dynamics.data[k][j], b.inverse_dynamics.data[k][j], 1e-9) << a.inverse_dynamics.labels[j];
+}
