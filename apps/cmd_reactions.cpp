@@ -28,7 +28,8 @@ int run(int argc, char** argv) {
   CLI::App app("Joint reaction loads (OpenSim JointReaction semantics): q, u from --states as they are or from "
                "--motion (quintic spline derivative); accelerations from forward dynamics with gravity plus the "
                "--forces actuator forces (muscle columns -> path tensions, reserve / coordinate columns -> "
-               "generalized forces). Writes <out>/JointReaction_ReactionLoads.sto, one row per input row.",
+               "generalized forces); without --forces, as OpenSim's JointReaction without forces_file, the muscles' "
+               "tendon forces at the model's default fibre lengths (or the --states file's). Writes <out>/JointReaction_ReactionLoads.sto, one row per input row.",
                argv[0]);
   std::string model_file, states_file, motion_file, forces_file, reserves_file, in_degrees;
   std::string joints = "all", on = "child", in = "ground", lowpass = "6", out_dir = "sinew_reactions_results";
@@ -38,6 +39,10 @@ int run(int argc, char** argv) {
   st->excludes(mo);
   mo->excludes(st);
   app.add_option("--forces", forces_file, "actuator forces (.sto), e.g. <model>_StaticOptimization_force.sto");
+  bool zero_muscles = false;
+  app.add_flag("--zero-muscle-forces", zero_muscles,
+               "without --forces: no muscle force at all (gravity and external loads only) instead of OpenSim's "
+               "default-state muscle forces");
   app.add_option("--reserves", reserves_file, "extra CoordinateActuators naming --forces columns (.xml)");
   app.add_option("--joints", joints, "all or j1,j2,...")->capture_default_str();
   app.add_option("--on", on, "child|parent[,...]")->capture_default_str();
@@ -77,10 +82,26 @@ int run(int argc, char** argv) {
                 app.count("--lowpass") ? "" : " (default, as sinew id; --lowpass none for the raw motion)");
     kin = sinew::engine::kinematicsFromMotion(engine, motion, degrees, lp);
   }
+  if (!forces_file.empty() && zero_muscles)
+    throw sinew::app::UsageError("--zero-muscle-forces applies without --forces only");
   sinew::engine::ActuatorForces forces;
-  if (!forces_file.empty()) forces = sinew::engine::ActuatorForces(engine, sinew::models::readStorage(forces_file), extra);
+  const auto source = zero_muscles ? sinew::engine::MuscleForces::Zero : sinew::engine::MuscleForces::States;
+  std::string forces_used = "--forces " + forces_file;
+  if (!forces_file.empty()) {
+    forces = sinew::engine::ActuatorForces(engine, sinew::models::readStorage(forces_file), extra);
+  } else if (zero_muscles) {
+    forces_used = "no --forces, --zero-muscle-forces: gravity only, no muscle or actuator force";
+  } else {
+    forces_used = std::string("no --forces: muscle forces = the tendon forces at the ") +
+                  (kin.fiber_length.empty() ? "model's default fibre lengths (default_fiber_length)"
+                                            : "--states file's fibre lengths (default where a column is missing)") +
+                  ", actuators zero (OpenSim JointReaction without forces_file; --zero-muscle-forces for none)";
+    for (const auto& m : sinew::engine::musclesWithoutStateForce(model))
+      std::printf("warning: no state force for %s: zero force used\n", m.c_str());
+  }
+  std::printf("forces: %s\n", forces_used.c_str());
 
-  const auto r = sinew::engine::runReactions(engine, kin, forces, reactions);
+  const auto r = sinew::engine::runReactions(engine, kin, forces, reactions, source);
   const fs::path out = out_dir.empty() ? fs::path(".") : fs::path(out_dir);
   const bool out_existed = fs::exists(out);
   fs::create_directories(out);
@@ -92,8 +113,8 @@ int run(int argc, char** argv) {
     if (!out_existed) fs::remove(out, ec);  // a failed write leaves no empty directory behind (only if empty)
     throw;
   }
-  std::printf("sinew reactions: %zu frame(s), %zu reaction(s)%s -> %s\n", r.reactions.rows(), reactions.size(),
-              forces.empty() ? " (no --forces: gravity only)" : "", path.c_str());
+  std::printf("sinew reactions: %zu frame(s), %zu reaction(s) -> %s\n", r.reactions.rows(), reactions.size(),
+              path.c_str());
   return 0;
 }
 

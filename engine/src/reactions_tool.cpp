@@ -2,9 +2,12 @@
 #include <sinew/engine/errors.hpp>
 #include <sinew/engine/kinematics.hpp>
 #include <sinew/engine/reactions_tool.hpp>
+#include <sinew/muscles/thelen2003_deprecated.hpp>
+#include <sinew/muscles/thelen2003_elastic.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace sinew::engine {
@@ -51,6 +54,13 @@ FrameKinematics kinematicsFromStates(const Engine& engine, const models::Storage
     uc.push_back(iu);
   }
   if (states.rows() == 0) throw InputError(file + ": no data rows");
+  // Fibre-length states (OpenSim 4 paths, 3.x dotted names); absent = the default.
+  std::vector<int> fc;
+  bool any_fiber = false;
+  for (const auto& m : engine.muscleNames()) {
+    fc.push_back(firstColumn(states, {"/forceset/" + m + "/fiber_length", m + ".fiber_length"}));
+    any_fiber |= fc.back() >= 0;
+  }
   const bool deg = states.in_degrees.value_or(false);
   FrameKinematics k;
   const int nc = static_cast<int>(coords.size());
@@ -69,6 +79,13 @@ FrameKinematics kinematicsFromStates(const Engine& engine, const models::Storage
     k.time.push_back(states.time[r]);
     k.q.push_back(q);
     k.u.push_back(u);
+    k.row.push_back(static_cast<int>(r));
+    if (any_fiber) {
+      Eigen::VectorXd lf(static_cast<Eigen::Index>(fc.size()));
+      for (size_t i = 0; i < fc.size(); ++i)
+        lf[static_cast<Eigen::Index>(i)] = fc[i] >= 0 ? states.data[r][fc[i]] : std::numeric_limits<double>::quiet_NaN();
+      k.fiber_length.push_back(lf);
+    }
   }
   return k;
 }
@@ -87,13 +104,98 @@ FrameKinematics kinematicsFromMotion(const Engine& engine, const models::Storage
   // The processed rows inside the motion, as OpenSim's AnalyzeTool steps through the
   // (filtered, and then resampled when non-uniform) coordinates: the motion's rows
   // for uniformly sampled or unfiltered motions.
+  // Each frame's row in the processed (padded) storage is Analysis::proceed's step number.
+  const std::vector<double>& rows = kin.processedTimes();
   for (double t : kin.sampleTimes()) {
     kin.eval(t, q, qd, qdd);
     k.time.push_back(t);
     k.q.push_back(q);
     k.u.push_back(qd);
+    const auto it = std::lower_bound(rows.begin(), rows.end(), t - 1e-12);
+    k.row.push_back(static_cast<int>(it - rows.begin()));
   }
   return k;
+}
+
+std::vector<size_t> analysisFrameIndices(const std::vector<double>& time, const std::vector<int>& row,
+                                         std::optional<double> t0, std::optional<double> t1, int step_interval) {
+  if (step_interval < 1)
+    throw InputError("step_interval: expected a positive integer, got " + std::to_string(step_interval));
+  std::vector<size_t> out;
+  const size_t n = time.size();
+  if (n == 0) return out;
+  // Storage::findIndex: the last frame at or before t (the first if t is before every frame).
+  auto findIndex = [&](std::optional<double> t, size_t none) {
+    if (!t) return none;
+    size_t i = 0;
+    while (i + 1 < n && !(*t < time[i + 1])) ++i;
+    return i;
+  };
+  const size_t i0 = findIndex(t0, 0), i1 = std::max(i0, findIndex(t1, n - 1));
+  // AnalyzeTool::run: begin() at i0, step(s, row) between (Analysis::proceed), end() at i1.
+  out.push_back(i0);
+  for (size_t i = i0 + 1; i < i1; ++i)
+    if ((row.empty() ? static_cast<int>(i) : row[i]) % step_interval == 0) out.push_back(i);
+  if (i1 > i0) out.push_back(i1);
+  return out;
+}
+
+FrameKinematics selectAnalysisFrames(const FrameKinematics& all, std::optional<double> t0,
+                                     std::optional<double> t1, int step_interval) {
+  FrameKinematics out;
+  for (size_t i : analysisFrameIndices(all.time, all.row, t0, t1, step_interval)) {
+    out.time.push_back(all.time[i]);
+    out.q.push_back(all.q[i]);
+    out.u.push_back(all.u[i]);
+    if (!all.row.empty()) out.row.push_back(all.row[i]);
+    if (!all.fiber_length.empty()) out.fiber_length.push_back(all.fiber_length[i]);
+  }
+  return out;
+}
+
+Eigen::VectorXd defaultFiberLengths(const models::Model& model) {
+  Eigen::VectorXd lf(static_cast<Eigen::Index>(model.muscles.size()));
+  for (size_t i = 0; i < model.muscles.size(); ++i) {
+    const auto& m = model.muscles[i];
+    lf[static_cast<Eigen::Index>(i)] =
+        m.type == models::MuscleType::Thelen2003Deprecated ? 0.0 : m.params.default_fiber_length;
+  }
+  return lf;
+}
+
+std::vector<std::string> musclesWithoutStateForce(const models::Model& model) {
+  std::vector<std::string> out;
+  for (const auto& m : model.muscles) {
+    if (!m.applies_force) continue;
+    if (m.type == models::MuscleType::Millard2012Equilibrium)
+      out.push_back(m.name + " (" + models::muscleTypeName(m.type) + ")");
+    else if (m.type == models::MuscleType::Thelen2003 && m.params.ignore_tendon_compliance)
+      out.push_back(m.name + " (" + models::muscleTypeName(m.type) + " with ignore_tendon_compliance)");
+  }
+  return out;
+}
+
+Eigen::VectorXd calcStateTensions(const Engine& engine, const Eigen::VectorXd& fiber_length) {
+  const auto& model_muscles = engine.model().muscles;
+  const Eigen::VectorXd& L = engine.muscleLengths();
+  const Eigen::VectorXd defaults = defaultFiberLengths(engine.model());
+  Eigen::VectorXd T = Eigen::VectorXd::Zero(engine.numMuscles());
+  for (int i = 0; i < engine.numMuscles(); ++i) {
+    const auto& m = model_muscles[static_cast<size_t>(i)];
+    if (!m.applies_force) continue;
+    const double lf = i < fiber_length.size() && std::isfinite(fiber_length[i]) ? fiber_length[i] : defaults[i];
+    if (m.type == models::MuscleType::Thelen2003 && !m.params.ignore_tendon_compliance) {
+      // Thelen2003Muscle::calcMuscleDynamicsInfo: tendonForce = fse * fiso.
+      T[i] = muscles::calcElasticTendonState(muscles::thelenParamsFrom(m.params), L[i], lf,
+                                             m.params.default_activation)
+                 .tendon_force;
+    } else if (m.type == models::MuscleType::Thelen2003Deprecated) {
+      // Thelen2003Muscle_Deprecated::computeActuation: tendonForce = F_iso f_T(ε).
+      T[i] = muscles::deprecated::calcState(muscles::thelenDeprecatedParamsFrom(m.params), L[i], 0.0, lf, 0.0)
+                 .tendon_force;
+    }
+  }
+  return T;
 }
 
 ActuatorForces::ActuatorForces(const Engine& engine, const models::Storage& forces,
@@ -202,7 +304,7 @@ void ActuatorForces::at(double t, Eigen::VectorXd& tension, Eigen::VectorXd& gen
 }
 
 ReactionsResult runReactions(Engine& engine, const FrameKinematics& kin, const ActuatorForces& forces,
-                             const std::vector<ResolvedReaction>& reactions) {
+                             const std::vector<ResolvedReaction>& reactions, MuscleForces without_forces) {
   ReactionsResult r;
   models::Storage& s = r.reactions;
   s.name = "Joint Reaction Loads";
@@ -214,7 +316,11 @@ ReactionsResult runReactions(Engine& engine, const FrameKinematics& kin, const A
     const double t = kin.time[k];
     engine.setFrame(t, kin.q[k], kin.u[k], /*with_kinematics=*/false);
     if (forces.empty()) {
-      T.setZero(engine.numMuscles());
+      // OpenSim JointReaction without forces_file: the model's forces at the state.
+      const Eigen::VectorXd none;
+      T = without_forces == MuscleForces::States
+              ? calcStateTensions(engine, k < kin.fiber_length.size() ? kin.fiber_length[k] : none)
+              : Eigen::VectorXd::Zero(engine.numMuscles());
       tau.setZero(engine.numCoordinates());
       body.resize(0);
     } else {

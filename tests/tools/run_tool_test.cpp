@@ -234,7 +234,9 @@ TEST(RunTool, JointReactionExpressInFrameKeywordsAreBaseBodies) {
   EXPECT_GT(dt, 0.015);  // step_interval 2 on 100 Hz rows
   for (size_t i = 0; i < jr.rows(); ++i) {
     const auto& row = jr.data[i];
-    EXPECT_GE(jr.time[i], 0.1 - 1e-9);
+    // From the last processed row at or before initial_time (OpenSim's findIndex:
+    // the filtered rows sit 2e-7 s early) to the last at or before final_time.
+    EXPECT_GE(jr.time[i], 0.1 - 1e-6);
     EXPECT_LE(jr.time[i], 0.3 + 1e-9);
     auto norm3 = [&](int c) { return std::sqrt(row[c] * row[c] + row[c + 1] * row[c + 1] + row[c + 2] * row[c + 2]); };
     EXPECT_NEAR(norm3(g), norm3(b), 1e-9 * (1 + norm3(g)));  // one force, three frames
@@ -260,7 +262,12 @@ TEST(RunTool, Gait2392StaticOptimizationThenJointReactionSetups) {
   EXPECT_EQ(so.so_failed_frames, 0);  // every frame solved with the tutorial's residuals
   const fs::path so_dir = st.dir / "run_tool" / "ResultsStaticOptimization";
   const Storage force = sinew::models::readStorage((so_dir / "subject01_StaticOptimization_force.sto").string());
-  EXPECT_EQ(force.rows(), 7u);  // 0.5 .. 1.6 s, every 10th frame
+  // OpenSim's AnalyzeTool rows: the last frame at or before 0.5 s, every frame
+  // whose row is a multiple of 10 (0.51 .. 1.47 s), and the last frame (1.598 s).
+  ASSERT_EQ(force.rows(), 9u);
+  EXPECT_LE(force.time.front(), 0.5);
+  EXPECT_NEAR(force.time[1], 0.51, 1e-9);
+  EXPECT_NEAR(force.time.back(), 1.598, 1e-9);
   for (const char* residual : {"FX", "FY", "FZ", "MX", "MY", "MZ"}) EXPECT_GE(column(force, residual), 0) << residual;
   std::vector<std::string> notes;
   const auto jr = runSetup(jr_setup, &notes);

@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 
@@ -70,18 +71,24 @@ std::string fmt(double v) {
   return os.str();
 }
 
-// The rows of `s` inside [t0, t1] (1e-9 s slack), every `step`-th of them
-// (OpenSim's step_interval counts from the first recorded frame).
-models::Storage window(const models::Storage& s, std::optional<double> t0, std::optional<double> t1, int step) {
+// The rows OpenSim writes for an analysis from a table of this run's frames
+// (`all`, matched by time): AnalyzeTool::run's stepping on the frames' storage
+// rows (the first and last frame always, between them the rows with
+// row % step_interval == 0; engine::analysisFrameIndices). The analysis's own
+// start_time / end_time are not used, as in OpenSim 4 (no analysis reads them).
+models::Storage window(const models::Storage& s, const engine::FrameKinematics& all, const AnalysisSetup& a) {
+  std::vector<int> rows;
+  size_t k = 0;
+  for (double t : s.time) {
+    while (k < all.time.size() && all.time[k] < t - 1e-9) ++k;
+    const bool found = k < all.time.size() && std::abs(all.time[k] - t) <= 1e-9 && k < all.row.size();
+    rows.push_back(found ? all.row[k] : static_cast<int>(rows.size()));
+  }
   models::Storage out = s;
   out.time.clear();
   out.data.clear();
-  int k = 0;
-  for (size_t r = 0; r < s.time.size(); ++r) {
-    const double t = s.time[r];
-    if ((t0 && t < *t0 - 1e-9) || (t1 && t > *t1 + 1e-9)) continue;
-    if (k++ % step) continue;
-    out.time.push_back(t);
+  for (size_t r : engine::analysisFrameIndices(s.time, rows, std::nullopt, std::nullopt, a.step_interval)) {
+    out.time.push_back(s.time[r]);
     out.data.push_back(s.data[r]);
   }
   return out;
@@ -182,13 +189,16 @@ RunToolResult runInverseDynamicsTool(const ToolSetup& s, const std::string& dir,
   return out;
 }
 
-// One JointReaction analysis: reactions_tool semantics (q, u from the spline of q
-// or the states; accelerations by forward dynamics with the given forces).
+// One JointReaction analysis, as OpenSim's AnalyzeTool runs it: q, u from the
+// spline of q (or the states as they are), the frames AnalyzeTool::run records
+// (step_interval on the row number, first and last always), accelerations by
+// forward dynamics with gravity, external loads and the forces_file's actuator
+// forces, or without one the muscles' own forces at the model's default states
+// (a static optimization in the same setup works on its own copy of the model:
+// its forces never reach the JointReaction).
 models::Storage runJointReaction(const ToolSetup& s, const AnalysisSetup& a, const models::Model& model,
-                                 const engine::PipelineOptions& opt, const models::Motion& m,
-                                 const models::Storage* so_force, const Note& note) {
-  engine::Engine e(model);
-  if (opt.external_loads) e.setExternalLoads(*opt.external_loads);
+                                 engine::Engine& e, const engine::PipelineOptions& opt,
+                                 const engine::FrameKinematics& all, bool with_so, const Note& note) {
   auto join = [](const std::vector<std::string>& v) {
     std::string r;
     for (const auto& x : v) r += (r.empty() ? "" : ",") + x;
@@ -197,36 +207,27 @@ models::Storage runJointReaction(const ToolSetup& s, const AnalysisSetup& a, con
   const auto requests = engine::parseReactionRequests(e, join(a.joint_names), join(a.apply_on_bodies),
                                                       join(a.express_in_frame));
   const auto reactions = engine::resolveReactions(e, requests);
-  const engine::FrameKinematics all = s.coordinates_file.empty()
-                                          ? engine::kinematicsFromStates(e, m.table)
-                                          : engine::kinematicsFromMotion(e, m.table, m.in_degrees, opt.lowpass_hz);
-  // The frames OpenSim records: inside the tool's and the analysis's time range, every step_interval-th.
-  engine::FrameKinematics kin;
-  int k = 0;
-  for (size_t i = 0; i < all.time.size(); ++i) {
-    const double t = all.time[i];
-    auto outside = [&](std::optional<double> lo, std::optional<double> hi) {
-      return (lo && t < *lo - 1e-9) || (hi && t > *hi + 1e-9);
-    };
-    if (outside(opt.start_time, opt.end_time) || outside(a.start_time, a.end_time)) continue;
-    if (k++ % a.step_interval) continue;
-    kin.time.push_back(t);
-    kin.q.push_back(all.q[i]);
-    kin.u.push_back(all.u[i]);
-  }
+  // The frames OpenSim records over [initial_time, final_time].
+  const engine::FrameKinematics kin = engine::selectAnalysisFrames(all, opt.start_time, opt.end_time, a.step_interval);
   if (kin.time.empty())
     throw engine::InputError(s.setup_file + ": " + a.name + ": no kinematics rows inside its time range");
   engine::ActuatorForces forces;
   if (!a.forces_file.empty()) {
     forces = engine::ActuatorForces(e, models::readStorage(a.forces_file), opt.reserves);
     note(a.name + ": forces_file " + a.forces_file);
-  } else if (so_force) {
-    forces = engine::ActuatorForces(e, *so_force, opt.reserves);
-    note(a.name + ": no forces_file: the forces of this run's static optimization");
   } else {
-    note(a.name + ": no forces_file: muscle and actuator forces zero (gravity, external loads)");
+    const bool file_fibers = !kin.fiber_length.empty();
+    note(a.name + ": no forces_file: muscle forces = the tendon forces at the " +
+         (file_fibers ? std::string("states file's fibre lengths (the model's default where a column is missing)")
+                      : std::string("model's default fibre lengths (default_fiber_length)")) +
+         ", actuators zero, as OpenSim" +
+         (with_so ? " (this setup's static optimization forces are not used, as in OpenSim: name its _force.sto "
+                    "in forces_file for those)"
+                  : ""));
+    const auto missing = engine::musclesWithoutStateForce(model);
+    if (!missing.empty()) note("warning: " + a.name + ": no state force for " + join(missing) + ": zero force used");
   }
-  return engine::runReactions(e, kin, forces, reactions).reactions;
+  return engine::runReactions(e, kin, forces, reactions, engine::MuscleForces::States).reactions;
 }
 
 RunToolResult runAnalyzeTool(const ToolSetup& s, const std::string& dir, const Note& note) {
@@ -266,6 +267,12 @@ RunToolResult runAnalyzeTool(const ToolSetup& s, const std::string& dir, const N
   RunToolResult out;
   out.results_directory = dir;
   std::vector<std::pair<std::string, models::Storage>> tables;
+  // This run's frames with their rows in OpenSim's states storage (q, u for JR).
+  engine::Engine e(model);
+  if (opt.external_loads) e.setExternalLoads(*opt.external_loads);
+  const engine::FrameKinematics all = s.coordinates_file.empty()
+                                          ? engine::kinematicsFromStates(e, m.table)
+                                          : engine::kinematicsFromMotion(e, m.table, m.in_degrees, opt.lowpass_hz);
   std::optional<engine::PipelineResult> r;
   if (need_pipeline) {
     r = engine::runPipeline(model, m.table, m.in_degrees, opt);
@@ -277,8 +284,11 @@ RunToolResult runAnalyzeTool(const ToolSetup& s, const std::string& dir, const N
   const std::string pre = s.name.empty() ? "" : s.name + "_";
   for (const auto& a : s.analyses) {
     if (!a.on) continue;
+    if (a.start_time || a.end_time)
+      note(a.name + ": start_time / end_time not used (as OpenSim's AnalyzeTool: its rows span initial_time .. "
+                    "final_time, every step_interval-th row plus the first and last)");
     auto add = [&](const std::string& suffix, const models::Storage& t) {
-      tables.push_back({pre + a.name + "_" + suffix + ".sto", window(t, a.start_time, a.end_time, a.step_interval)});
+      tables.push_back({pre + a.name + "_" + suffix + ".sto", window(t, all, a)});
     };
     if (a.type == "StaticOptimization") {
       add("activation", r->so_activation);
@@ -290,10 +300,9 @@ RunToolResult runAnalyzeTool(const ToolSetup& s, const std::string& dir, const N
       add("PennationAngle", r->pennation_angle);
       for (const auto& ma : r->moment_arms) add(ma.name, ma);
     } else if (a.type == "InverseDynamics") {
-      tables.push_back({pre + a.name + ".sto", window(r->inverse_dynamics, a.start_time, a.end_time, a.step_interval)});
+      tables.push_back({pre + a.name + ".sto", window(r->inverse_dynamics, all, a)});
     } else if (a.type == "JointReaction") {
-      const models::Storage* so_force = r && r->so_ran ? &r->so_force : nullptr;
-      const models::Storage jr = runJointReaction(s, a, model, opt, m, so_force, note);  // frames already chosen
+      const models::Storage jr = runJointReaction(s, a, model, e, opt, all, so != nullptr, note);
       tables.push_back({pre + a.name + "_ReactionLoads.sto", jr});
     }
   }
