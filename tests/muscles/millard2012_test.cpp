@@ -360,3 +360,28 @@ TEST(Millard2012FromFile, BadPropertiesNameMuscleCurveAndProperty) {
   EXPECT_NE(w.find("ActiveForceLengthCurve: expected minimum_value >= 0"), std::string::npos) << w;
   EXPECT_EQ(message(""), "");
 }
+
+TEST(Millard2012FromFile, OpenSim3WrapperElementAndAllOptionalProperties) {
+  // OpenSim 3 writes an object property inside an element of the same name.
+  const sinew::models::Model m = sinew::models::readOsimString(
+      millardOsim("<FiberForceLengthCurve><FiberForceLengthCurve name=\"f\">"
+                  "<strain_at_one_norm_force>0.6</strain_at_one_norm_force>"
+                  "<stiffness_at_low_force>0.3</stiffness_at_low_force>"
+                  "<stiffness_at_one_norm_force>5</stiffness_at_one_norm_force><curviness>0.4</curviness>"
+                  "</FiberForceLengthCurve></FiberForceLengthCurve>"
+                  "<TendonForceLengthCurve name=\"t\"><stiffness_at_one_norm_force>30</stiffness_at_one_norm_force>"
+                  "<norm_force_at_toe_end>0.5</norm_force_at_toe_end><curviness>0.2</curviness></TendonForceLengthCurve>"),
+      "tiny.osim");
+  const auto& f = m.muscles[0].params.millard.fiber_force_length;
+  EXPECT_DOUBLE_EQ(f.strain_at_one_norm_force, 0.6);
+  EXPECT_DOUBLE_EQ(f.stiffness_at_low_force, 0.3);
+  EXPECT_DOUBLE_EQ(f.stiffness_at_one_norm_force, 5.0) << "given: not computed from the strains";
+  EXPECT_DOUBLE_EQ(f.curviness, 0.4);
+  const auto& t = m.muscles[0].params.millard.tendon_force_length;
+  EXPECT_DOUBLE_EQ(t.strain_at_one_norm_force, 0.049);
+  EXPECT_DOUBLE_EQ(t.stiffness_at_one_norm_force, 30.0);
+  EXPECT_DOUBLE_EQ(t.norm_force_at_toe_end, 0.5);
+  const m::Millard2012Muscle mu(m::millardParamsFrom(m.muscles[0].params), "mus");
+  EXPECT_NEAR(mu.fiberForceLength().derivative(1.6), 5.0, 1e-9);
+  EXPECT_NEAR(mu.tendonForceLength().value(1 + 0.049 - 0.5 / 30.0), 0.5, 1e-12);
+}
