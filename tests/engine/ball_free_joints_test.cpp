@@ -427,3 +427,39 @@ TEST(BallFreeJoints, StatesFileSpeedsAreNotTakenAsRates) {
     for (size_t j = 0; j < a.inverse_dynamics.labels.size(); ++j)
       EXPECT_NEAR(a.inverse_dynamics.data[k][j], b.inverse_dynamics.data[k][j], 1e-9) << a.inverse_dynamics.labels[j];
 }
+
+TEST(BallFreeJoints, ForwardAccelerationsConserveEnergy) {
+  // RK4 on (q, q̇) with q̈ from calcForwardAccelerations (gravity only): the
+  // energy of the falling, tumbling Free/Ball/knee chain is conserved, which it
+  // is not unless q̈ = N u̇ + Ṅ u and u = N^-1 q̇ are both right.
+  Pair p;
+  Engine& e = p.b;
+  const double dt = 1e-3;
+  Eigen::VectorXd q = kQ, v = sample(kN, 0.8, 0.2), a;
+  auto energy = [&](const Eigen::VectorXd& qq, const Eigen::VectorXd& vv) {
+    e.setFrame(0, qq, vv, false);
+    return e.system().calcKineticEnergy(e.state()) + e.system().calcPotentialEnergy(e.state());
+  };
+  auto acc = [&](const Eigen::VectorXd& qq, const Eigen::VectorXd& vv) {
+    e.setFrame(0, qq, vv, false);
+    e.calcForwardAccelerations(a);
+    return a;
+  };
+  const double E0 = energy(q, v);
+  double ke_max = 0;
+  for (int step = 0; step < 300; ++step) {
+    const Eigen::VectorXd a1 = acc(q, v);
+    const Eigen::VectorXd q2 = q + 0.5 * dt * v, v2 = v + 0.5 * dt * a1;
+    const Eigen::VectorXd a2 = acc(q2, v2);
+    const Eigen::VectorXd q3 = q + 0.5 * dt * v2, v3 = v + 0.5 * dt * a2;
+    const Eigen::VectorXd a3 = acc(q3, v3);
+    const Eigen::VectorXd q4 = q + dt * v3, v4 = v + dt * a3;
+    const Eigen::VectorXd a4 = acc(q4, v4);
+    q += dt / 6 * (v + 2 * v2 + 2 * v3 + v4);
+    v += dt / 6 * (a1 + 2 * a2 + 2 * a3 + a4);
+    e.setFrame(0, q, v, false);
+    ke_max = std::max(ke_max, e.system().calcKineticEnergy(e.state()));
+  }
+  EXPECT_GT(ke_max, 10.0) << "the chain moves";
+  EXPECT_LT(std::abs(energy(q, v) - E0), 1e-7 * ke_max);
+}
