@@ -96,6 +96,7 @@ FrameKinematics kinematicsFromMotion(const Engine& engine, const models::Storage
   for (const auto& c : engine.assembly().coordinates()) rotational.push_back(c.rotational);
   KinematicsOptions opt;
   opt.lowpass_hz = lowpass_hz;
+  opt.use_speed_columns = engine.assembly().qdotIsU();  // Ball / Free: a states file's speeds are u, not q̇
   for (const auto& c : engine.assembly().coordinates()) opt.ranges.emplace_back(c.range_min, c.range_max);
   // Throws KinematicsError naming the motion file and the missing column.
   const CoordinateTrajectories kin(motion, engine.coordinateNames(), rotational, in_degrees, opt);
