@@ -431,6 +431,8 @@ Muscle readMuscle(XmlContext& ctx, const pugi::xml_node& el, const Model& model)
     r.check("maximum_pennation_angle", p.maximum_pennation_angle, 0, kPi / 2);
     handled.insert({"ActiveForceLengthCurve", "ForceVelocityCurve", "FiberForceLengthCurve", "TendonForceLengthCurve"});
     readMillardCurves(ctx, el, owner, p);
+    ctx.warn("Millard2012EquilibriumMuscle: static optimization and muscle analysis use its Millard 2012 curves "
+             "(docs/muscles_millard.md); forward simulation (sinew simulate) still uses the Thelen 2003 formulation for it");
   }
   r.check("max_isometric_force", p.max_isometric_force, 0, inf);
   r.check("optimal_fiber_length", p.optimal_fiber_length, 0, inf, true);
