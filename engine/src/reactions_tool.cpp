@@ -2,6 +2,7 @@
 #include <sinew/engine/errors.hpp>
 #include <sinew/engine/kinematics.hpp>
 #include <sinew/engine/reactions_tool.hpp>
+#include <sinew/muscles/millard2012.hpp>
 #include <sinew/muscles/thelen2003_deprecated.hpp>
 #include <sinew/muscles/thelen2003_elastic.hpp>
 
@@ -168,9 +169,7 @@ std::vector<std::string> musclesWithoutStateForce(const models::Model& model) {
   std::vector<std::string> out;
   for (const auto& m : model.muscles) {
     if (!m.applies_force) continue;
-    if (m.type == models::MuscleType::Millard2012Equilibrium)
-      out.push_back(m.name + " (" + models::muscleTypeName(m.type) + ")");
-    else if (m.type == models::MuscleType::Thelen2003 && m.params.ignore_tendon_compliance)
+    if (m.type != models::MuscleType::Thelen2003Deprecated && m.params.ignore_tendon_compliance)
       out.push_back(m.name + " (" + models::muscleTypeName(m.type) + " with ignore_tendon_compliance)");
   }
   return out;
@@ -190,6 +189,15 @@ Eigen::VectorXd calcStateTensions(const Engine& engine, const Eigen::VectorXd& f
       T[i] = muscles::calcElasticTendonState(muscles::thelenParamsFrom(m.params), L[i], lf,
                                              m.params.default_activation)
                  .tendon_force;
+    } else if (m.type == models::MuscleType::Millard2012Equilibrium && !m.params.ignore_tendon_compliance) {
+      // Millard2012EquilibriumMuscle::calcMuscleDynamicsInfo: tendonForce = fse(l_t / l_ts) * fiso with
+      // l_t = L − l_f cos φ, l_f clamped at the minimum fibre length, fixed-width pennation.
+      const muscles::Millard2012Muscle mm(muscles::millardParamsFrom(m.params), m.name);
+      const double l = std::max(lf, mm.minimumFiberLength());
+      const double h = m.params.optimal_fiber_length * std::sin(m.params.pennation_angle_at_optimal);
+      const double sin_phi = std::min(h / l, std::sin(m.params.maximum_pennation_angle));
+      const double l_t = L[i] - l * std::sqrt(1 - sin_phi * sin_phi);
+      T[i] = m.params.max_isometric_force * mm.tendonForceLength().value(l_t / m.params.tendon_slack_length);
     } else if (m.type == models::MuscleType::Thelen2003Deprecated) {
       // Thelen2003Muscle_Deprecated::computeActuation: tendonForce = F_iso f_T(ε).
       T[i] = muscles::deprecated::calcState(muscles::thelenDeprecatedParamsFrom(m.params), L[i], 0.0, lf, 0.0)

@@ -12,6 +12,7 @@
 #include <sinew/models/io.hpp>
 #include <sinew/models/model.hpp>
 #include <sinew/models/storage.hpp>
+#include <sinew/muscles/millard2012.hpp>
 #include <sinew/muscles/thelen2003.hpp>
 #include <sinew/muscles/thelen2003_elastic.hpp>
 #include <sinew/tools/run_tool.hpp>
@@ -239,6 +240,34 @@ TEST(RunToolJointReaction, StatesFileFibreLengthsAreTheMuscleStates) {
     if (i == bic) continue;
     EXPECT_EQ(T[i], T0[i]) << e.muscleNames()[size_t(i)];
   }
+}
+
+TEST(RunToolJointReaction, MillardMusclesGiveTheirTendonCurveForceAtTheDefaultFibreLength) {
+  // gait10dof18musc: Millard2012EquilibriumMuscle with elastic tendons. The state
+  // force is F_iso f_T(l_t / l_ts), l_t = L − l_f cos φ, with the muscle's own
+  // Bézier tendon curve, rebuilt here from its properties.
+  const sinew::models::Model model = sinew::models::readOsim(kData + "/gait/gait10dof18musc/subject01.osim");
+  sinew::engine::Engine e(model);
+  EXPECT_TRUE(sinew::engine::musclesWithoutStateForce(model).empty());
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(e.numCoordinates()), u = q;
+  for (int j = 0; j < e.numCoordinates(); ++j)
+    if (e.coordinateNames()[size_t(j)].rfind("knee_angle", 0) == 0) q[j] = -1.0;  // knees flexed 57°
+  e.setFrame(0.0, q, u);
+  const Eigen::VectorXd T = sinew::engine::calcStateTensions(e, Eigen::VectorXd());
+  int stretched = 0;
+  for (int i = 0; i < e.numMuscles(); ++i) {
+    const auto& mp = model.muscles[size_t(i)].params;
+    const auto curve = sinew::muscles::buildTendonForceLengthCurve(
+        sinew::muscles::millardParamsFrom(mp).curves.tendon_force_length);
+    const sinew::muscles::Millard2012Muscle mm(sinew::muscles::millardParamsFrom(mp), model.muscles[size_t(i)].name);
+    const double lf = std::max(mp.default_fiber_length, mm.minimumFiberLength());
+    const double sin_phi = mp.optimal_fiber_length * std::sin(mp.pennation_angle_at_optimal) / lf;
+    const double lt = e.muscleLengths()[i] - lf * std::sqrt(1 - sin_phi * sin_phi);
+    const double expected = lt > mp.tendon_slack_length ? mp.max_isometric_force * curve.value(lt / mp.tendon_slack_length) : 0.0;
+    EXPECT_NEAR(T[i], expected, 1e-9 * (1 + expected)) << model.muscles[size_t(i)].name;
+    stretched += T[i] > 1.0;
+  }
+  EXPECT_GT(stretched, 0);  // the check is not vacuous: some tendons carry force
 }
 
 }  // namespace

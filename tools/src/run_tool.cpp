@@ -217,13 +217,16 @@ models::Storage runJointReaction(const ToolSetup& s, const AnalysisSetup& a, con
     note(a.name + ": forces_file " + a.forces_file);
   } else {
     const bool file_fibers = !kin.fiber_length.empty();
-    note(a.name + ": no forces_file: muscle forces = the tendon forces at the " +
-         (file_fibers ? std::string("states file's fibre lengths (the model's default where a column is missing)")
-                      : std::string("model's default fibre lengths (default_fiber_length)")) +
-         ", actuators zero, as OpenSim" +
-         (with_so ? " (this setup's static optimization forces are not used, as in OpenSim: name its _force.sto "
-                    "in forces_file for those)"
-                  : ""));
+    if (model.muscles.empty())
+      note(a.name + ": no forces_file: the model has no muscles; actuators zero (gravity, external loads), as OpenSim");
+    else
+      note(a.name + ": no forces_file: muscle forces = the tendon forces at the " +
+           (file_fibers ? std::string("states file's fibre lengths (the model's default where a column is missing)")
+                        : std::string("model's default fibre lengths (default_fiber_length)")) +
+           ", actuators zero, as OpenSim" +
+           (with_so ? " (this setup's static optimization forces are not used, as in OpenSim: name its _force.sto "
+                      "in forces_file for those)"
+                    : ""));
     const auto missing = engine::musclesWithoutStateForce(model);
     if (!missing.empty()) note("warning: " + a.name + ": no state force for " + join(missing) + ": zero force used");
   }

@@ -80,8 +80,9 @@ enum class MuscleForces {
 Eigen::VectorXd defaultFiberLengths(const models::Model& model);
 
 /// The muscles whose force at given states Sinew does not compute, as
-/// "name (type)": Millard2012EquilibriumMuscle, and Thelen2003Muscle with
-/// ignore_tendon_compliance (OpenSim rejects it). calcStateTensions gives them 0.
+/// "name (type ...)": those with ignore_tendon_compliance (a rigid tendon: the
+/// force needs the fibre velocity; OpenSim rejects it for Thelen2003Muscle).
+/// calcStateTensions gives them 0.
 std::vector<std::string> musclesWithoutStateForce(const models::Model& model);
 
 /// Tensions [N] (numMuscles) at the engine's current frame (muscleLengths() L)
@@ -89,6 +90,8 @@ std::vector<std::string> musclesWithoutStateForce(const models::Model& model);
 /// tendon force, which OpenSim's computeActuation applies,
 ///   Thelen2003Muscle: F_iso f_T(ε), ε = (L − l_f cos φ)/l_ts − 1, l_f clamped at
 ///     the minimum fibre length ([Thelen2003] Eq. (1); thelen2003_elastic.hpp);
+///   Millard2012EquilibriumMuscle: F_iso f_T(l_t / l_ts) with its Bézier tendon
+///     curve (millard2012.hpp), l_f clamped at its minimum fibre length;
 ///   Thelen2003Muscle_Deprecated: the same with its own tendon curve
 ///     (thelen2003_deprecated.hpp).
 /// The tendon force depends on lengths only (activation sets dl_f/dt). Muscles
