@@ -4,6 +4,9 @@ sinew_add_test(NAME run_tool_test
 sinew_add_test(NAME run_tool_jr_states_test
   SOURCES run_tool_jr_states_test.cpp
   LIBS sinew_tools)
+sinew_add_test(NAME run_tool_jr_standards_test
+  SOURCES run_tool_jr_standards_test.cpp
+  LIBS sinew_tools)
 if(TARGET sinew)
   set(G ${PROJECT_SOURCE_DIR}/data/gait/gait2392)
   # OpenSim's gait2392 ID setup, unchanged (README example).
