@@ -93,6 +93,7 @@ add_subdirectory(report)       # HTML pages and SVG charts     no Simbody
 add_subdirectory(calibration)  # calibration core (no Simbody) + tool/
 add_subdirectory(bench)        # `sinew bench` suites
 add_subdirectory(tools)        # OpenSim setup files: `sinew run-tool`
+add_subdirectory(viewer)       # `sinew view`: result folders as three.js pages
 add_subdirectory(apps)         # the `sinew` command line
 add_subdirectory(python)       # the `sinew` Python package (pybind11; option SINEW_BUILD_PYTHON)
 if(SINEW_BUILD_TESTS)

@@ -9,7 +9,7 @@ target_include_directories(sinew PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 if(SINEW_WITH_MPI)
   target_link_libraries(sinew PRIVATE MPI::MPI_CXX)
 endif()
-target_link_libraries(sinew PRIVATE sinew_tools sinew_batch sinew_bench sinew_forward sinew_calibration_tool sinew_report
+target_link_libraries(sinew PRIVATE sinew_viewer sinew_tools sinew_batch sinew_bench sinew_forward sinew_calibration_tool sinew_report
   sinew_engine nlohmann_json::nlohmann_json Threads::Threads)
 if(TARGET CLI11::CLI11)
   target_link_libraries(sinew PRIVATE CLI11::CLI11)

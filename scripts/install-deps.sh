@@ -6,7 +6,7 @@ PKGS=(build-essential cmake pkg-config
       libsimbody-dev libeigen3-dev libsundials-dev coinor-libipopt-dev
       libpugixml-dev libcli11-dev nlohmann-json3-dev libgtest-dev libgmock-dev
       libbenchmark-dev liblapack-dev
-      python3 chromium fonts-dejavu-core libceres-dev libopenmpi-dev openmpi-bin
+      python3 chromium libjs-three fonts-dejavu-core libceres-dev libopenmpi-dev openmpi-bin
       pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
       clang clang-tidy cppcheck)
 missing=()
