@@ -153,6 +153,20 @@ TEST(RunToolJointReaction, WithoutForcesFileUsesTheMusclesDefaultStateForces) {
   const Storage zero = runJr(st, jrSetup(st, "zero", "zeros.sto"));
   for (const auto& r : zero.data)
     for (double v : r) zero_peak = std::max(zero_peak, std::abs(v));
+  // A forces_file without a column for one muscle is not used (OpenSim's
+  // JointReaction::loadForcesFromFile): the default-state forces again.
+  {
+    Storage partial = forces;
+    partial.labels.pop_back();
+    for (auto& r : partial.data) r.pop_back();
+    sinew::models::writeStorage(partial, (st.dir / "partial.sto").string());
+  }
+  std::vector<std::string> partial_notes;
+  const Storage partial = runJr(st, jrSetup(st, "partial", "partial.sto"), &partial_notes);
+  EXPECT_LT(maxDiff(jr, partial), 1e-6 * (1 + zero_peak));
+  EXPECT_TRUE(std::any_of(partial_notes.begin(), partial_notes.end(), [&](const std::string& n) {
+    return n.find("has no column for 1 actuator(s) (" + forces.labels.back() + ")") != std::string::npos;
+  }));
   const double d_given = maxDiff(jr, given), d_zero = maxDiff(jr, zero);
   RecordProperty("max_diff_vs_forces_file", std::to_string(d_given));
   RecordProperty("max_diff_vs_zero", std::to_string(d_zero));

@@ -212,15 +212,34 @@ models::Storage runJointReaction(const ToolSetup& s, const AnalysisSetup& a, con
   if (kin.time.empty())
     throw engine::InputError(s.setup_file + ": " + a.name + ": no kinematics rows inside its time range");
   engine::ActuatorForces forces;
+  // JointReaction::loadForcesFromFile: a file without a column for every actuator
+  // of the model (muscles, force_set_files' actuators included) is not used.
+  std::vector<std::string> lacking;
   if (!a.forces_file.empty()) {
-    forces = engine::ActuatorForces(e, models::readStorage(a.forces_file), opt.reserves);
-    note(a.name + ": forces_file " + a.forces_file);
-  } else {
+    const models::Storage table = models::readStorage(a.forces_file);
+    auto need = [&](const std::string& name) {
+      if (table.columnIndex(name) < 0) lacking.push_back(name);
+    };
+    for (const auto& x : model.muscles) need(x.name);
+    for (const auto& x : model.actuators) need(x.name);
+    for (const auto& x : opt.reserves) need(x.name);
+    for (const auto& x : model.body_actuators) need(x.name);
+    if (lacking.empty()) {
+      forces = engine::ActuatorForces(e, table, opt.reserves);
+      note(a.name + ": forces_file " + a.forces_file);
+    } else {
+      note("warning: " + a.name + ": forces_file " + a.forces_file + " has no column for " +
+           std::to_string(lacking.size()) + " actuator(s) (" + join(lacking) +
+           "): not used, as OpenSim, which then builds the actuator forces from the states");
+    }
+  }
+  if (forces.empty()) {
+    const std::string why = a.name + (lacking.empty() ? ": no forces_file: " : ": forces_file not used: ");
     const bool file_fibers = !kin.fiber_length.empty();
     if (model.muscles.empty())
-      note(a.name + ": no forces_file: the model has no muscles; actuators zero (gravity, external loads), as OpenSim");
+      note(why + "the model has no muscles; actuators zero (gravity, external loads), as OpenSim");
     else
-      note(a.name + ": no forces_file: muscle forces = the tendon forces at the " +
+      note(why + "muscle forces = the tendon forces at the " +
            (file_fibers ? std::string("states file's fibre lengths (the model's default where a column is missing)")
                         : std::string("model's default fibre lengths (default_fiber_length)")) +
            ", actuators zero, as OpenSim" +
