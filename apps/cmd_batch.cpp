@@ -138,9 +138,14 @@ int run(int argc, char** argv) {
   const bool tty = ::isatty(2);
   if (!quiet)
     opt.progress = [tty](int done, int total, int failed, int skipped, double elapsed) {
-      const double eta = done > 0 ? elapsed / done * (total - done) : 0;
+      // ETA from the trials that ran: resumed (skipped) trials finish at once and
+      // used to make the ETA near 0 s with most of the work left (issue 23).
+      const int ran = done - skipped;
+      const std::string eta = done == total ? "0 s"
+                              : ran > 0     ? formatSeconds(elapsed / ran * (total - done))
+                                            : std::string("unknown until a trial finishes");
       std::fprintf(stderr, "%s[batch] %d/%d done, %d failed, %d skipped, %s elapsed, ETA %s%s", tty ? "\r" : "",
-                   done, total, failed, skipped, formatSeconds(elapsed).c_str(), formatSeconds(eta).c_str(),
+                   done, total, failed, skipped, formatSeconds(elapsed).c_str(), eta.c_str(),
                    tty ? (done == total ? "\n" : "   ") : "\n");
       std::fflush(stderr);
     };

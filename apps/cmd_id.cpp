@@ -6,6 +6,7 @@
 #include <sinew/engine/pipeline.hpp>
 #include <sinew/models/model.hpp>
 #include <sinew/models/io.hpp>
+#include <sinew/models/output_lock.hpp>
 #include <sinew/models/storage.hpp>
 
 #include <unistd.h>
@@ -164,6 +165,10 @@ void printTextSummary(const IdArgs& a, const sinew::engine::PipelineResult& r, c
 // Everything after option parsing: read, run the pipeline, write, report.
 int runId(const IdArgs& a) {
   const auto wall0 = std::chrono::steady_clock::now();
+  // One writer per output folder (issue 24), from the start: a second run on the
+  // same --out is refused before it does any work.
+  const sinew::models::OutputDirLock lock(a.out_dir);
+  if (lock.notice()) note(a, "notice: " + *lock.notice());
   sinew::engine::PipelineOptions opt = pipelineOptions(a);
   sinew::models::Model model = sinew::models::readOsim(a.model_file);
   if (!a.reserves_file.empty()) {  // CoordinateActuators -> reserves; Point/TorqueActuators join the model's
@@ -202,6 +207,7 @@ int runId(const IdArgs& a) {
   // byte-identical for identical inputs (docs/reliability.md).
   json file_summary = s;
   file_summary.erase("timing_s");
+  file_summary["files"] = sinew::engine::pipelineOutputNames(r, a.format == "csv");
   const auto files = sinew::engine::writePipelineOutputs(r, a.out_dir, a.format == "csv", file_summary.dump(2));
   s["files"] = files;
 

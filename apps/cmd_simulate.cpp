@@ -4,9 +4,12 @@
 #include <sinew/forward/simulate.hpp>
 #include <sinew/forward/simulate_muscles.hpp>
 #include <sinew/models/model.hpp>
+#include <sinew/models/output_lock.hpp>
+#include <sinew/models/result_set.hpp>
 #include <sinew/models/storage.hpp>
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <csignal>
 #include <cstdio>
@@ -91,10 +94,34 @@ int runModel(const std::string& model_file, const std::string& controls_file, co
                                   : "at tendon-fibre equilibrium (default; --fiber-lengths-from-states keeps the file's)");
   if (activations) a = controls.at(start);
   const forward::MuscleForwardResult r = forward::simulateMuscleDriven(eng, controls, q, u, a, opt);
-  std::error_code ec;
-  std::filesystem::create_directories(out, ec);
-  if (ec) throw engine::InputError(out + ": cannot create the output directory: " + ec.message());
-  models::writeStorage(r.states, (std::filesystem::path(out) / "states.sto").string());
+  {
+    // states.sto and summary.json land together or not at all (issue 24).
+    namespace fs = std::filesystem;
+    models::StagedFiles set(out);
+    models::writeStorage(r.states, set.path("states.sto"));
+    const nlohmann::json summary = {
+        {"kind", "model"},
+        {"model", fs::absolute(model_file).lexically_normal().string()},
+        {"controls", fs::absolute(controls_file).lexically_normal().string()},
+        {"initial_states", initial_file.empty() ? "" : fs::absolute(initial_file).lexically_normal().string()},
+        {"controls_are_activations", activations},
+        {"fiber_lengths_from_states", fiber_from_states},
+        {"start_time", start},
+        {"end_time", r.end_time},
+        {"interrupted", r.interrupted},
+        {"muscles", eng.numMuscles()},
+        {"elastic_tendons", r.elastic_muscles},
+        {"integrator", "Dormand-Prince 5(4)"},
+        {"steps_accepted", r.steps},
+        {"steps_rejected", r.rejected},
+        {"evaluations", r.evaluations},
+        {"wall_seconds", r.wall_seconds},
+        {"muscle_work_J", r.work},
+        {"energy_change_J", r.energy_change},
+        {"files", {"states.sto", "summary.json"}}};
+    set.addText("summary.json", summary.dump(2) + "\n");
+    set.commit();
+  }
   std::printf("model        %s (%d coordinates, %d muscles, %d with elastic tendons)\n", model_file.c_str(),
               eng.numCoordinates(), eng.numMuscles(), r.elastic_muscles);
   std::printf("simulated    %.6g s in %.3f s wall: real-time factor %.3g\n", end - start, r.wall_seconds,
@@ -104,7 +131,7 @@ int runModel(const std::string& model_file, const std::string& controls_file, co
   std::printf("energy       muscle work %.6g J, change of kinetic+gravity energy %.6g J\n", r.work, r.energy_change);
   std::printf("             fibre work %.6g J = energy change + tendon energy change %.6g J\n", r.fiber_work,
               r.energy_change + r.tendon_energy_change);
-  std::printf("output       %s/states.sto\n", out.c_str());
+  std::printf("output       %s/{states.sto, summary.json}\n", out.c_str());
   if (r.interrupted) return StopSignals::report(r.end_time, out);
   return 0;
 }
@@ -114,10 +141,11 @@ int run(int argc, char** argv) {
   // still ends in a clean stop with complete outputs rather than the default death.
   StopSignals stop;
   CLI::App app{"Forward simulation of a wrapping scene (JSON): point masses, fixed and prescribed bodies,\n"
-               "elastic cables wrapping over NGV surfaces. Writes states.sto, cables.sto, paths.json and\n"
-               "summary.json into --out.",
+               "elastic cables wrapping over NGV surfaces; writes states.sto, cables.sto, paths.json and\n"
+               "summary.json into --out. With --model/--controls, a muscle-driven run of an .osim model;\n"
+               "writes states.sto and summary.json.",
                "sinew simulate"};
-  std::string scene, out = "results/simulate";
+  std::string scene, out = "sinew_simulate_results";
   double end_time = -1, accuracy = -1;
   std::string integrator;
   std::string model, controls, initial, tendon;
@@ -139,7 +167,7 @@ int run(int argc, char** argv) {
   app.add_option("--reserve-forces", reserve_forces,
                  "apply reserve actuator forces from a static-optimization force table (sinew id output)");
   app.add_option("--reserves", reserves, "reserve CoordinateActuators .xml naming the --reserve-forces columns");
-  app.add_option("--out", out, "output directory (default results/simulate)")->check(sinew::app::checkOutputPath);
+  app.add_option("--out", out, "output directory")->capture_default_str()->check(sinew::app::checkOutputPath);
   app.add_option("--end", end_time, "override the scene's end time [s]");
   app.add_option("--accuracy", accuracy, "override the integrator accuracy");
   app.add_option("--integrator", integrator, "override the integrator: rkm, rkf, rk3, verlet");
@@ -148,11 +176,15 @@ int run(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return sinew::app::parseFailure(app, e);
   }
+  // One writer per output folder (issue 24).
+  const std::string& out_dir = out;
+  const sinew::models::OutputDirLock lock(out_dir);
+  if (lock.notice()) std::fprintf(stderr, "notice: %s\n", lock.notice()->c_str());
   if (!model.empty()) {
     if (controls.empty()) throw sinew::engine::InputError("--model needs --controls");
     return runModel(model, controls, initial, start, end_time > 0 ? end_time : start + 1.0, tendon, activations,
                     so_model, so_passive, fiber_from_states, reserve_forces, reserves, accuracy,
-                    out == "results/simulate" ? "results/simulate-model" : out);
+                    out_dir);
   }
   if (scene.empty()) throw sinew::forward::SceneError("give a scene JSON file or --model/--controls");
   sinew::forward::SimSceneSpec spec = sinew::forward::readSimSceneFile(scene, &sinew::forward::makeWrapShape);

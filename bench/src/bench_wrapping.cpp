@@ -49,7 +49,7 @@ constexpr double kTargetSpeedup = 10.0;                // vs CablePath
 struct Config {
   bool json_out = false;
   bool quick = false;
-  std::string csv = "results/bench/accuracy_6_1.csv";
+  std::string csv;  // Sec. 6.1 curves: written only when --csv is given (issue 23: no side effects)
   std::string json_file;  // also write the JSON here (tables still printed)
   int reps = 5;
   double cablepath_seconds_100 = 2.0;  // simulated time for CablePath at N = 100
@@ -129,8 +129,10 @@ json accuracy(const Config& cfg) {
                       rows[k].length_dot, fd_text, rows[k].err);
         csv += line;
       }
-      writeFileAtomic(cfg.csv, csv);
-      j["csv"] = cfg.csv;
+      if (!cfg.csv.empty()) {
+        writeFileAtomic(cfg.csv, csv);
+        j["csv"] = cfg.csv;
+      }
       j["max_rate_vs_central_difference"] = max_rate_diff;
       out["two_iterations"] = j;
     } else {
@@ -323,7 +325,7 @@ void printTables(const json& j) {
   }
   std::printf("  Eq. (81) rate vs central difference of the length: max diff %.3e m/s; curves: %s\n\n",
               a["two_iterations"]["max_rate_vs_central_difference"].get<double>(),
-              a["two_iterations"]["csv"].get<std::string>().c_str());
+              a["two_iterations"].value("csv", std::string("not written (--csv PATH)")).c_str());
 
   std::printf("Sec. 6.3 speed (Table 1): cylinders, 1 Newton iteration per step, dt 0.02 s\n");
   std::printf("  %6s %7s %9s %9s %11s %11s %12s %13s %12s %12s %7s\n", "N", "steps", "RTF", "RTF", "us/solve",
@@ -385,7 +387,7 @@ int run(int argc, char** argv) {
                "sinew bench wrapping"};
   app.add_flag("--json", cfg.json_out, "print every figure as JSON on stdout (keys: docs/benchmarks.md)");
   app.add_flag("--quick", cfg.quick, "short smoke version (a few seconds)");
-  app.add_option("--csv", cfg.csv, "Sec. 6.1 length/rate curves CSV")->capture_default_str();
+  app.add_option("--csv", cfg.csv, "also write the Sec. 6.1 length/rate curves to this CSV (default: not written)");
   app.add_option("--json-file", cfg.json_file, "also write the JSON figures to this file");
   app.add_option("--reps", cfg.reps, "timed repetitions per measurement (median reported)")
       ->check(CLI::Range(1, 100))

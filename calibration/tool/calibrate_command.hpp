@@ -31,7 +31,7 @@ struct CalibrateCommandOptions {
   std::string inside_anchors = "unwrap";         ///< push|unwrap|keep-out
   double clearance_mm = 1.0, clearance_weight = 10.0;  ///< keep-out residual w max(0, R + c - rho)
   std::string idle_obstacles = "drop";           ///< drop|keep (original structure)
-  std::string out_dir = "sinew_calibration";
+  std::string out_dir = "sinew_calibrate_results";
 };
 
 /// --make-targets N,M: writes N calibration (seed) and M validation (seed + 7919)

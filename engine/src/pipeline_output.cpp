@@ -1,17 +1,11 @@
-// Writing the pipeline's tables: temporary directory first, then rename.
+// Writing the pipeline's tables as one result set (models::StagedFiles).
 #include <sinew/engine/errors.hpp>
 #include <sinew/engine/pipeline.hpp>
 #include <sinew/models/errors.hpp>
 #include <sinew/models/io.hpp>
+#include <sinew/models/result_set.hpp>
 
-#include <unistd.h>
-
-#include <algorithm>
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 
 namespace sinew::engine {
 
@@ -19,45 +13,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Puts the complete result set `tmp` (a sibling of `out`, same file system) in
-// place of `out` (issue 24: moving the files one by one left a mixed set when
-// one rename failed). No `out` yet: one rename. An existing `out` is moved aside
-// first, `tmp` renamed onto it, then the entries of the old folder that are not
-// results of this run (other files the user keeps there) moved back in and the
-// rest (the previous results) removed; if the switch fails the old folder is
-// renamed back, so `out` holds either the previous or the new complete set. A
-// folder that cannot be renamed (a symlink, the current directory, a mount
-// point) gets the files one by one, as before.
-void switchResultSet(const fs::path& tmp, const fs::path& out, const std::vector<std::string>& names) {
-  std::error_code ec;
-  if (!fs::exists(fs::symlink_status(out, ec))) {
-    if (out.has_parent_path()) fs::create_directories(out.parent_path());
-    models::renameIntoPlace(tmp.string(), out.string());
-    return;
-  }
-  const fs::path old = out.string() + ".sinew-old-" + std::to_string(::getpid());
-  if (fs::is_symlink(fs::symlink_status(out, ec)) || std::rename(out.c_str(), old.c_str()) != 0) {
-    for (const auto& n : names) models::renameIntoPlace((tmp / n).string(), (out / n).string());
-    fs::remove_all(tmp);
-    return;
-  }
-  if (std::rename(tmp.c_str(), out.c_str()) != 0) {
-    const int e = errno;
-    std::rename(old.c_str(), out.c_str());  // the previous set back in place
-    throw models::WriteError(out.string() + ": cannot switch the new results in (" + std::strerror(e) +
-                             "); previous results kept");
-  }
-  for (const auto& entry : fs::directory_iterator(old)) {
-    const std::string n = entry.path().filename().string();
-    if (std::find(names.begin(), names.end(), n) == names.end()) fs::rename(entry.path(), out / n);
-  }
-  fs::remove_all(old, ec);
-}
-
-}  // namespace
-
-std::vector<std::string> writePipelineOutputs(const PipelineResult& r, const std::string& dir, bool csv,
-                                              const std::string& summary_json) {
+// (file name, table) of every table of `r`, in the order written.
+std::vector<std::pair<std::string, const models::Storage*>> pipelineTables(const PipelineResult& r, bool csv) {
   const std::string ext = csv ? ".csv" : ".sto";
   const std::string pre = r.model_name.empty() ? "" : r.model_name + "_";
   std::vector<std::pair<std::string, const models::Storage*>> files;
@@ -73,38 +30,36 @@ std::vector<std::string> writePipelineOutputs(const PipelineResult& r, const std
     files.push_back({pre + "StaticOptimization_force" + ext, &r.so_force});
   }
   files.push_back({"JointReaction_ReactionLoads" + ext, &r.reactions});
+  return files;
+}
 
-  const fs::path out(dir.empty() ? "." : dir);
-  const fs::path tmp = out.string() + ".sinew-tmp-" + std::to_string(::getpid());
+}  // namespace
+
+std::vector<std::string> pipelineOutputNames(const PipelineResult& r, bool csv) {
   std::vector<std::string> names;
+  for (const auto& f : pipelineTables(r, csv)) names.push_back(f.first);
+  names.push_back("summary.json");
+  return names;
+}
+
+std::vector<std::string> writePipelineOutputs(const PipelineResult& r, const std::string& dir, bool csv,
+                                              const std::string& summary_json) {
+  const auto files = pipelineTables(r, csv);
+  // All or nothing (issue 24): staged inside the folder, then moved in together.
+  const std::string out = dir.empty() ? "." : dir;
   try {
-    fs::remove_all(tmp);
-    fs::create_directories(tmp);
+    models::StagedFiles set(out);
     for (const auto& [name, s] : files) {
       if (csv)
-        models::writeCsv(*s, (tmp / name).string());
+        models::writeCsv(*s, set.path(name));
       else
-        models::writeStorage(*s, (tmp / name).string());
-      names.push_back(name);
+        models::writeStorage(*s, set.path(name));
     }
-    {
-      std::ofstream js(tmp / "summary.json");
-      js << summary_json << "\n";
-      js.close();  // buffered bytes are written here: check after closing (disk full)
-      if (!js) throw models::WriteError((tmp / "summary.json").string() + ": write failed");
-    }
-    names.push_back("summary.json");
-    switchResultSet(tmp, out, names);
+    set.addText("summary.json", summary_json + "\n");
+    return set.commit();
   } catch (const fs::filesystem_error& e) {
-    std::error_code ec;
-    fs::remove_all(tmp, ec);
-    throw models::WriteError(std::string("writing results to '") + out.string() + "': " + e.what());
-  } catch (...) {
-    std::error_code ec;
-    fs::remove_all(tmp, ec);
-    throw;
+    throw models::WriteError(std::string("writing results to '") + out + "': " + e.what());
   }
-  return names;
 }
 
 }  // namespace sinew::engine

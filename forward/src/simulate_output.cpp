@@ -1,6 +1,7 @@
 // Output files of a scene run (see simulate.hpp: runSceneToFiles).
 #include <sinew/forward/simulate.hpp>
 #include <sinew/models/io.hpp>
+#include <sinew/models/result_set.hpp>
 #include <sinew/models/storage.hpp>
 #include <sinew/wrapping/surfaces_shapes.hpp>
 
@@ -45,10 +46,9 @@ nlohmann::json surfaceWire(const wrapping::Surface& surface) {
 }  // namespace
 
 SimRunStats runSceneToFiles(SceneSystem& sys, const std::string& out_dir) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  fs::create_directories(out_dir, ec);
-  if (ec) throw SceneError(out_dir + ": cannot create the output directory: " + ec.message());
+  // The four files land together or not at all (issue 24); staged before the
+  // run, so an unwritable folder fails before the simulation, not after it.
+  models::StagedFiles set(out_dir);
 
   models::Storage states;
   states.name = "states";
@@ -126,10 +126,11 @@ SimRunStats runSceneToFiles(SceneSystem& sys, const std::string& out_dir) {
       {"touch_downs", st.wrap.touch_downs},
       {"wrap_seconds", st.wrap.seconds},
       {"wrap_share", st.wall_seconds > 0 ? st.wrap.seconds / st.wall_seconds : 0.0}};
-  models::writeStorage(states, (fs::path(out_dir) / "states.sto").string());
-  models::writeStorage(cables, (fs::path(out_dir) / "cables.sto").string());
-  models::writeTextFileAtomically((fs::path(out_dir) / "paths.json").string(), paths.dump());
-  models::writeTextFileAtomically((fs::path(out_dir) / "summary.json").string(), summary.dump(2) + "\n");
+  models::writeStorage(states, set.path("states.sto"));
+  models::writeStorage(cables, set.path("cables.sto"));
+  set.addText("paths.json", paths.dump());
+  set.addText("summary.json", summary.dump(2) + "\n");
+  set.commit();
   return st;
 }
 

@@ -65,8 +65,10 @@ bool tryCreate(const std::string& path) {
 
 OutputDirLock::OutputDirLock(const std::string& dir) : path_((std::filesystem::path(dir) / kLockName).string()) {
   std::error_code ec;
+  created_dir_ = !std::filesystem::exists(std::filesystem::symlink_status(dir, ec));
   std::filesystem::create_directories(dir, ec);
   if (ec) throw WriteError(dir + ": cannot create the output directory (" + ec.message() + ")");
+  dir_ = dir;
   for (int attempt = 0; attempt < 3; ++attempt) {
     if (tryCreate(path_)) return;
     const LockOwner owner = readOwner(path_);
@@ -89,6 +91,10 @@ OutputDirLock::OutputDirLock(const std::string& dir) : path_((std::filesystem::p
 
 OutputDirLock::~OutputDirLock() {
   if (readOwner(path_).pid == static_cast<long>(::getpid())) std::remove(path_.c_str());
+  // A run that failed before writing anything leaves no empty folder behind
+  // (remove() refuses a folder that holds anything).
+  std::error_code ec;
+  if (created_dir_) std::filesystem::remove(dir_, ec);
 }
 
 }  // namespace sinew::models

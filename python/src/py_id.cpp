@@ -192,6 +192,7 @@ class IdRun {
     json file_summary = summary;
     file_summary.erase("timing_s");
     file_summary["out"] = dir;
+    file_summary["files"] = engine::pipelineOutputNames(r, csv);
     return engine::writePipelineOutputs(r, dir, csv, file_summary.dump(2));
   }
 };

@@ -4,7 +4,7 @@
 #include <sinew/batch/records.hpp>
 #include <sinew/report/errors.hpp>
 #include <sinew/report/svg_chart.hpp>
-#include <sinew/report/errors.hpp>
+#include <sinew/report/batch_report.hpp>
 #include <sinew/models/io.hpp>
 
 #include "batch_report_internal.hpp"
@@ -39,7 +39,9 @@ using Extract = std::function<bool(const ReportTrial& rt, std::vector<double>& x
 // Trials overlaid (thin, coloured by trial) + mean (black) ± 1 SD band (grey) on
 // the time grid of the first trial with data (others interpolated linearly).
 svg::LineChart overlayChart(const std::vector<ReportTrial>& trials, const std::string& kind, const std::string& title,
-                            const std::string& y_label, const Extract& get, bool zero_line) {
+                            const std::string& y_label, const Extract& get, bool zero_line,
+                            double floor = -std::numeric_limits<double>::infinity(),
+                            double ceiling = std::numeric_limits<double>::infinity()) {
   svg::LineChart c;
   c.kind = kind;
   c.title = title;
@@ -79,8 +81,10 @@ svg::LineChart overlayChart(const std::vector<ReportTrial>& trials, const std::s
       if (std::isfinite(g[k])) sq += (g[k] - mu) * (g[k] - mu);
     const double sd = m > 1 ? std::sqrt(sq / (m - 1)) : 0;  // sample SD
     mean.y.push_back(mu);
-    band.lo.push_back(mu - sd);
-    band.hi.push_back(mu + sd);
+    // Clipped to the quantity's range (activations in [0, 1], |F| >= 0): a band
+    // below zero draws values that cannot occur (issue 23).
+    band.lo.push_back(std::max(mu - sd, floor));
+    band.hi.push_back(std::min(mu + sd, ceiling));
   }
   if (n > 1) c.bands.push_back(std::move(band));
   c.series.push_back(std::move(mean));
@@ -130,7 +134,7 @@ void reactionSection(std::ostringstream& o, const std::vector<ReportTrial>& tria
                  y.push_back(std::sqrt(row[c] * row[c] + row[c + 1] * row[c + 1] + row[c + 2] * row[c + 2]));
                return true;
              },
-             false))
+             false, 0.0))
       << "\n";
     for (const char* comp : {"fx", "fy", "fz"}) {
       o << svg::renderLineChart(overlayChart(
@@ -206,7 +210,7 @@ void activationSection(std::ostringstream& o, const std::vector<ReportTrial>& tr
                for (const auto& row : t.activation.data) y.push_back(row[c]);
                return true;
              },
-             false))
+             false, 0.0, 1.0))
       << "\n";
   o << "</div>\n";
 }
@@ -253,6 +257,10 @@ void momentArmSection(std::ostringstream& o, const std::vector<ReportTrial>& tri
     c.zero_line = true;
     for (size_t m = 0; m < order.size(); ++m) {
       svg::LineSeries s{order[m], {}, {}, svg::paletteColor(m), 1.8};
+      // Muscles of one group often share a moment arm (the triceps heads): dashes
+      // and markers keep every curve and legend entry visible where lines coincide.
+      s.dashed = m % 2 == 1;
+      s.marker = m % 3 == 2 ? 2.2 : 0;
       svg::Band b{order[m] + " min–max", {}, {}, {}, svg::paletteColor(m), 0.18};
       for (const auto& [bin, v] : bins[order[m]]) {
         double sum = 0;
@@ -277,17 +285,21 @@ void momentArmSection(std::ostringstream& o, const std::vector<ReportTrial>& tri
 }  // namespace
 
 std::string writeBatchReport(const std::string& out_dir) {
+  const fs::path dst = fs::path(out_dir) / "report.html";
+  models::writeTextFileAtomically(dst.string(),
+                                  renderBatchReport(out_dir, (fs::path(out_dir) / "summary.json").string()));
+  return dst.string();
+}
+
+std::string renderBatchReport(const std::string& out_dir, const std::string& summary_json) {
   const fs::path out(out_dir);
-  const std::vector<ReportTrial> trials = detail::readReportTrials(out);
+  const std::vector<ReportTrial> trials = detail::readReportTrials(out, summary_json);
   std::ostringstream charts;
   peakSection(charts, trials);
   reactionSection(charts, trials);
   activationSection(charts, trials);
   momentArmSection(charts, trials);
-  const std::string page = detail::renderPage(trials, charts.str());
-  const fs::path dst = out / "report.html";
-  models::writeTextFileAtomically(dst.string(), page);
-  return dst.string();
+  return detail::renderPage(trials, charts.str());
 }
 
 }  // namespace sinew::report

@@ -109,8 +109,8 @@ double sampleAt(const models::Storage& s, int c, double t) {
   return (1 - w) * s.data[k - 1][c] + w * s.data[k][c];
 }
 
-std::vector<ReportTrial> readReportTrials(const fs::path& out) {
-  const fs::path sp = out / "summary.json";
+std::vector<ReportTrial> readReportTrials(const fs::path& out, const fs::path& summary_json) {
+  const fs::path& sp = summary_json;
   std::ifstream f(sp);
   if (!f) throw ReportError(sp.string() + ": cannot open (is this a `sinew batch` output directory?)");
   json js;

@@ -29,7 +29,7 @@ struct ReportTrial {
 
 /// Reads OUT/summary.json and, for every trial that ran, its tables.
 /// Throws ReportError if summary.json is missing or malformed.
-std::vector<ReportTrial> readReportTrials(const std::filesystem::path& out);
+std::vector<ReportTrial> readReportTrials(const std::filesystem::path& out, const std::filesystem::path& summary_json);
 
 /// The whole HTML page: header, trial key, summary table, `charts` (SVG
 /// sections), notes and the sinew-check script (batch_report_page.cpp).

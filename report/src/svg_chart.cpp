@@ -47,6 +47,13 @@ struct Range {
     if (!valid()) lo = 0, hi = 1;
     if (hi - lo < 1e-12 * std::max(1.0, std::abs(hi))) lo -= 0.5, hi += 0.5;
   }
+  // 6 % of the range above the data and below it (not below a zero baseline),
+  // so the highest curve or bar does not touch the frame (issue 23).
+  void headroom() {
+    const double d = 0.06 * (hi - lo);
+    if (lo != 0) lo -= d;
+    hi += d;
+  }
 };
 
 struct LegendItem {
@@ -186,6 +193,7 @@ std::string renderLineChart(const LineChart& c) {
     logTicks(yr, yt, ystep, ylo, yhi);
   } else {
     yr.pad();
+    yr.headroom();
     yt = niceTicks(yr.lo, yr.hi, 5);
     ystep = yt.size() > 1 ? yt[1] - yt[0] : 1;
     ylo = std::min(yr.lo, yt.front());
@@ -272,6 +280,7 @@ std::string renderBarChart(const BarChart& c) {
     logTicks(yr, yt, ystep, ylo, yhi);
   } else {
     yr.pad();
+    yr.headroom();
     yt = niceTicks(0, yr.hi, 5);
     ystep = yt.size() > 1 ? yt[1] - yt[0] : 1;
     ylo = std::min(0.0, yr.lo);

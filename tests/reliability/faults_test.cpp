@@ -11,6 +11,10 @@
 #include <sys/mount.h>
 
 #include <filesystem>
+#include <algorithm>
+#include <climits>
+#include <cstdint>
+#include <fstream>
 #include <map>
 
 namespace fs = std::filesystem;
@@ -199,6 +203,82 @@ TEST_F(Faults, IdOutputsAreByteIdenticalAcrossRuns) {
     EXPECT_TRUE(b.at(path) == bytes) << path << " differs between two identical runs";
   }
   EXPECT_EQ(a.at((out / "summary.json").string()).find("timing_s"), std::string::npos);
+}
+
+// Issue 24 defect 4: `sinew batch` wrote summary.csv, summary.json and
+// report.html one after the other, so a write failing in the middle left a new
+// summary.csv beside the old summary.json. Now the three land together.
+TEST_F(Faults, BatchSummaryAndReportAreAllOrNothing) {
+  const std::string dir = kData + "/arm26/batch/";
+  { std::ofstream(root_ / "manifest.csv")
+        << "trial,model,motion,reserves,start,end,lowpass,criterion,exponent\n"
+        << "a," << dir << "../arm26.osim," << dir << "shm40_el010_090_f050.mot," << dir
+        << "../arm26_Reserve_Actuators.xml,0,0.3,6,physiological,2\n"
+        << "b," << dir << "../arm26.osim," << dir << "shm40_el010_090_f075.mot," << dir
+        << "../arm26_Reserve_Actuators.xml,0,0.3,6,physiological,2\n"; }
+  const fs::path out = root_ / "out";
+  const std::vector<std::string> args = {"batch", "--manifest", (root_ / "manifest.csv").string(), "--out",
+                                         out.string(), "--in-process", "--quiet"};
+  const auto ok = runSinew(kExe, args, (root_ / "run").string());
+  ASSERT_EQ(ok.exit_code, 0) << ok.err;
+  const auto before = files(out);
+  const auto size = [&](const char* n) { return before.at((out / n).string()).size(); };
+  // A limit the two summary files fit under but the report does not: the second
+  // run (trials resumed, nothing else to write) fails on report.html.
+  ASSERT_LT(std::max(size("summary.csv"), size("summary.json")) + 2048, size("report.html"));
+  RunLimits lim;
+  lim.file_size_bytes = static_cast<long>(std::max(size("summary.csv"), size("summary.json")) + 1024);
+  const auto r = runSinew(kExe, args, (root_ / "run").string(), lim);
+  expectFailedCleanly(r, out.string());
+  EXPECT_EQ(files(out), before) << "summary files changed although the report could not be written";
+  expectNoTemporaries(root_);
+}
+
+// Issue 24 defect 4: a `sinew simulate` whose write failed left an empty or
+// incomplete output folder. Now the previous four files stay, or no folder.
+TEST_F(Faults, SimulateFailedWriteKeepsPreviousResultsOrNoFolder) {
+  const std::vector<std::string> scene = {"simulate", kData + "/scenes/pendulum_cylinder.json", "--end", "0.2"};
+  auto args = [&](const fs::path& out) {
+    auto a = scene;
+    a.insert(a.end(), {"--out", out.string()});
+    return a;
+  };
+  const fs::path out = root_ / "out";
+  const auto ok = runSinew(kExe, args(out), (root_ / "run").string());
+  ASSERT_EQ(ok.exit_code, 0) << ok.err;
+  const auto before = files(out);
+  ASSERT_EQ(before.size(), 4u);
+  std::size_t smallest = SIZE_MAX, largest = 0;
+  for (const auto& [p, bytes] : before) smallest = std::min(smallest, bytes.size()), largest = std::max(largest, bytes.size());
+  ASSERT_LT(smallest + 2048, largest);
+  RunLimits lim;
+  lim.file_size_bytes = static_cast<long>(smallest + 1024);  // some files fit, the largest does not
+  const auto r = runSinew(kExe, args(out), (root_ / "run").string(), lim);
+  expectFailedCleanly(r, out.string());
+  EXPECT_EQ(files(out), before) << "previous results changed";
+  const fs::path fresh = root_ / "fresh";
+  const auto f = runSinew(kExe, args(fresh), (root_ / "run").string(), lim);
+  expectFailedCleanly(f, fresh.string());
+  EXPECT_FALSE(fs::exists(fresh)) << "a failed first run left " << fresh;
+  expectNoTemporaries(root_);
+}
+
+// Issue 24 defect 3 for `sinew id` and `sinew simulate`: one writer per output
+// folder. A lock held by a running process (this test) refuses a second writer
+// before it does any work and leaves the folder as it was.
+TEST_F(Faults, IdAndSimulateRefuseAFolderLockedByARunningProcess) {
+  const fs::path out = root_ / "locked";
+  fs::create_directories(out);
+  { std::ofstream(out / ".sinew-lock") << "pid " << ::getpid() << "\nsince 2026-12-24 00:00:00 UTC\n"; }
+  for (const auto& args :
+       {idArgs(out.string()),
+        std::vector<std::string>{"simulate", kData + "/scenes/pendulum_cylinder.json", "--end", "0.1", "--out",
+                                 out.string()}}) {
+    const auto r = runSinew(kExe, args, (root_ / "run").string());
+    expectFailedCleanly(r, out.string());
+    EXPECT_NE(r.err.find("in use by another sinew (pid " + std::to_string(::getpid())), std::string::npos) << r.err;
+    EXPECT_EQ(files(out).size(), 1u) << args[0] << " wrote into a locked folder";
+  }
 }
 
 }  // namespace

@@ -11,9 +11,9 @@
 
 namespace sinew::tools::detail {
 
-/// Writes `tables` (name -> table) into a temporary sibling of `dir`, then renames
-/// each into `dir` (which may hold other files, as OpenSim's results folders do).
-/// Returns the names written. Throws models::WriteError; no temporary is left.
+/// Writes `tables` (name -> table) into `dir` together or not at all
+/// (models::StagedFiles); other files of `dir` stay, as in OpenSim's results
+/// folders. Returns the names written. Throws models::WriteError.
 std::vector<std::string> writeTables(const std::string& dir,
                                      const std::vector<std::pair<std::string, models::Storage>>& tables);
 

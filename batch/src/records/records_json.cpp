@@ -3,6 +3,7 @@
 #include <sinew/batch/records.hpp>
 #include <sinew/models/io.hpp>
 #include <sinew/models/json_read.hpp>
+#include <sinew/models/result_set.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -98,6 +99,12 @@ std::string csvCell(std::string s) {
 }  // namespace
 
 void writeBatchSummary(const BatchSummary& s, const std::string& dir) {
+  models::StagedFiles set(dir);
+  writeBatchSummary(s, set);
+  set.commit();
+}
+
+void writeBatchSummary(const BatchSummary& s, models::StagedFiles& set) {
   std::ostringstream csv;
   csv << "trial,status,joint,reaction,peak_force_N,peak_force_time_s,peak_force_per_distal_weight,mean_force_N,"
          "peak_moment_Nm,max_abs_reserve,reserve_share,reserve_flag,so_failures,path_failures,frames,wall_s,error\n";
@@ -130,9 +137,8 @@ void writeBatchSummary(const BatchSummary& s, const std::string& dir) {
       csv << buf << csvCell(t.error) << "\n";
     }
   }
-  const fs::path d(dir);
-  models::writeTextFileAtomically((d / "summary.csv").string(), csv.str());
-  models::writeTextFileAtomically((d / "summary.json").string(), js.dump(2) + "\n");
+  set.addText("summary.csv", csv.str());
+  set.addText("summary.json", js.dump(2) + "\n");
 }
 
 void readTrialMetrics(const std::string& out_dir, TrialResult& r) {

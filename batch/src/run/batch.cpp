@@ -3,6 +3,7 @@
 #include <sinew/report/batch_report.hpp>
 #include <sinew/engine/pipeline.hpp>
 #include <sinew/models/io.hpp>
+#include <sinew/models/result_set.hpp>
 #include <sinew/models/model.hpp>
 #include <sinew/models/storage.hpp>
 
@@ -29,6 +30,13 @@
 namespace sinew::batch {
 
 namespace fs = std::filesystem;
+
+void detail::writeBatchOutputs(const BatchSummary& s, const std::string& out_dir, bool report) {
+  models::StagedFiles set(out_dir);
+  writeBatchSummary(s, set);
+  if (report) set.addText("report.html", report::renderBatchReport(out_dir, set.staged("summary.json")));
+  set.commit();
+}
 
 namespace {
 
@@ -308,10 +316,7 @@ class BatchRun {
         if (summary_.trials[i].trial.id.empty()) summary_.trials[i] = failed(i, "not run (interrupted)");
       return std::move(summary_);
     }
-    if (options_.write_summary) {
-      writeBatchSummary(summary_, out_.string());
-      if (options_.report) report::writeBatchReport(out_.string());
-    }
+    if (options_.write_summary) detail::writeBatchOutputs(summary_, out_.string(), options_.report);
     return std::move(summary_);
   }
 

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <sinew/error.hpp>
+#include <sinew/models/result_set.hpp>
 
 #include <optional>
 #include <string>
@@ -92,7 +93,10 @@ std::string metricsJson(const TrialResult& res);
 /// Reads a batch_metrics.json file into res (frames, failure counts, joints). Throws BatchError.
 void readMetrics(const std::string& path, TrialResult& res);
 
-/// Writes summary.csv / summary.json of `s` into dir (atomically).
+/// Writes summary.csv / summary.json of `s` into dir, both or neither.
 void writeBatchSummary(const BatchSummary& s, const std::string& dir);
+/// Stages summary.csv / summary.json of `s` in `set` (committed by the caller
+/// together with the report).
+void writeBatchSummary(const BatchSummary& s, models::StagedFiles& set);
 
 }  // namespace sinew::batch

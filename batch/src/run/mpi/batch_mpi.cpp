@@ -2,6 +2,8 @@
 #include <sinew/batch/batch_mpi.hpp>
 #include <sinew/report/batch_report.hpp>
 
+#include "../batch_internal.hpp"
+
 #include <mpi.h>
 #include <nlohmann/json.hpp>
 
@@ -122,8 +124,7 @@ BatchSummary runBatchMpi(const std::vector<BatchTrial>& trials, BatchOptions opt
       summary.skipped += t.status == TrialResult::Status::Skipped ? 1 : 0;
     }
     summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    batch::writeBatchSummary(summary, options.out_dir);
-    if (options.report) report::writeBatchReport(options.out_dir);
+    detail::writeBatchOutputs(summary, options.out_dir, options.report);
   } else {
     summary = part;
   }

@@ -80,10 +80,13 @@ PipelineResult runPipeline(const models::Model& model, const models::Storage& mo
 /// inverse_dynamics, <model>_MuscleAnalysis_{Length,LengtheningSpeed,FiberLength,
 /// PennationAngle,MomentArm_<coord>}, Wrapping_diagnostics,
 /// <model>_StaticOptimization_{activation,force}, JointReaction_ReactionLoads,
-/// plus summary.json (text given). All files are first written into a
-/// temporary sibling directory and then renamed into place, so a failure
-/// leaves nothing half-written. Returns the file names written.
+/// plus summary.json (text given). The files land together or not at all
+/// (models::StagedFiles): a failure leaves the previous results and nothing
+/// half-written. Returns the file names written (= pipelineOutputNames).
 std::vector<std::string> writePipelineOutputs(const PipelineResult& r, const std::string& dir, bool csv,
                                               const std::string& summary_json);
+
+/// The file names writePipelineOutputs writes for `r`, summary.json last.
+std::vector<std::string> pipelineOutputNames(const PipelineResult& r, bool csv);
 
 }  // namespace sinew::engine

@@ -16,7 +16,7 @@ class OutputDirLock {
   /// or choose another --out (lock file <dir>/.sinew-lock)" when a running
   /// process holds it.
   explicit OutputDirLock(const std::string& dir);
-  ~OutputDirLock();  ///< removes the lock file (if it is still ours)
+  ~OutputDirLock();  ///< removes the lock file (if it is still ours), and the folder if it made it and it is empty
   OutputDirLock(const OutputDirLock&) = delete;
   OutputDirLock& operator=(const OutputDirLock&) = delete;
 
@@ -25,8 +25,9 @@ class OutputDirLock {
   const std::string& path() const { return path_; }
 
  private:
-  std::string path_;
+  std::string path_, dir_;
   std::optional<std::string> notice_;
+  bool created_dir_ = false;  ///< the folder did not exist: removed again if left empty
 };
 
 }  // namespace sinew::models

@@ -12,5 +12,10 @@ namespace sinew::report {
 /// atomically; returns its path. Throws ReportError if summary.json is missing.
 std::string writeBatchReport(const std::string& out_dir);
 
+/// The page writeBatchReport writes, from the batch summary at `summary_json`
+/// (a staged summary.json not yet in OUT; `sinew batch` commits the summary
+/// files and the report together) and the trial tables in OUT/<trial>/.
+std::string renderBatchReport(const std::string& out_dir, const std::string& summary_json);
+
 
 }  // namespace sinew::report
