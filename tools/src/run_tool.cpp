@@ -18,6 +18,7 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <memory>
 #include <sstream>
 
 namespace sinew::tools {
@@ -289,12 +290,21 @@ RunToolResult runAnalyzeTool(const ToolSetup& s, const std::string& dir, const N
   RunToolResult out;
   out.results_directory = dir;
   std::vector<std::pair<std::string, models::Storage>> tables;
-  // This run's frames with their rows in OpenSim's states storage (q, u for JR).
-  engine::Engine e(model);
-  if (opt.external_loads) e.setExternalLoads(*opt.external_loads);
-  const engine::FrameKinematics all = s.coordinates_file.empty()
-                                          ? engine::kinematicsFromStates(e, m.table)
-                                          : engine::kinematicsFromMotion(e, m.table, m.in_degrees, opt.lowpass_hz);
+  // This run's frames with their rows in OpenSim's states storage (q, u for JR;
+  // a states file's rows are its own, no Engine needed for them).
+  const bool any_jr = std::any_of(s.analyses.begin(), s.analyses.end(),
+                                  [](const AnalysisSetup& a) { return a.on && a.type == "JointReaction"; });
+  std::unique_ptr<engine::Engine> e;
+  engine::FrameKinematics all;
+  if (any_jr || !s.coordinates_file.empty()) {
+    e = std::make_unique<engine::Engine>(model);
+    if (opt.external_loads) e->setExternalLoads(*opt.external_loads);
+    all = s.coordinates_file.empty() ? engine::kinematicsFromStates(*e, m.table)
+                                     : engine::kinematicsFromMotion(*e, m.table, m.in_degrees, opt.lowpass_hz);
+  } else {
+    all.time = m.table.time;
+    for (size_t i = 0; i < all.time.size(); ++i) all.row.push_back(static_cast<int>(i));
+  }
   std::optional<engine::PipelineResult> r;
   if (need_pipeline) {
     r = engine::runPipeline(model, m.table, m.in_degrees, opt);
@@ -324,7 +334,7 @@ RunToolResult runAnalyzeTool(const ToolSetup& s, const std::string& dir, const N
     } else if (a.type == "InverseDynamics") {
       tables.push_back({pre + a.name + ".sto", window(r->inverse_dynamics, all, a)});
     } else if (a.type == "JointReaction") {
-      const models::Storage jr = runJointReaction(s, a, model, e, opt, all, so != nullptr, note);
+      const models::Storage jr = runJointReaction(s, a, model, *e, opt, all, so != nullptr, note);
       tables.push_back({pre + a.name + "_ReactionLoads.sto", jr});
     }
   }
