@@ -231,14 +231,17 @@ Assembly::Assembly(const models::Model& model)
     if (!body_index_.count(b.name))
       throw ModelError(file + ": body '" + b.name + "' has no joint connecting it to ground");
   // Static optimization folds a coupler's rows with f'(q_i), which needs u = q̇.
-  for (const auto& cp : model_.couplers)
-    for (const std::string& name : {cp.dependent, cp.independent}) {
+  for (const auto& cp : model_.couplers) {
+    std::vector<std::string> names = cp.independentNames();
+    names.push_back(cp.dependent);
+    for (const std::string& name : names) {
       const int c = findCoordinate(name);
       if (c >= 0 && !coordinates_[size_t(c)].qdot_is_u)
         throw ModelError(file + ": CoordinateCouplerConstraint '" + cp.name + "': coordinate '" + name +
                          "' is a rotation of " + coordinates_[size_t(c)].joint +
                          " (a Ball or Free joint, whose speeds are not the coordinates' rates): unsupported");
     }
+  }
 }
 
 void Assembly::addCoordinate(const models::Coordinate& c, const std::string& jwhere, const std::string& joint,

@@ -44,12 +44,15 @@ size_t findIndex(const std::vector<double>& times, double t) {
 // (more than 1 rad beyond it, or beyond 4π) while the same numbers read as degrees
 // would fit the range (0.2 rad slack) is almost surely in degrees with a wrong
 // or missing inDegrees flag: an error before any work, naming column and amount.
+// Derived coordinates (`skip`: a coupler's dependent, prescribed) are not checked:
+// their columns are not used.
 void checkAngleUnits(const std::string& source, const std::vector<std::string>& names, const std::vector<bool>& rotational,
-                     bool in_degrees, const KinematicsOptions& options, const std::vector<std::vector<double>>& cols) {
+                     bool in_degrees, const KinematicsOptions& options, const std::vector<std::vector<double>>& cols,
+                     const std::vector<bool>& skip) {
   if (in_degrees || options.ranges.size() != names.size()) return;
   constexpr double kDeg = 180.0 / M_PI;
   for (size_t i = 0; i < names.size() && i < cols.size(); ++i) {
-    if (!rotational[i] || cols[i].empty()) continue;
+    if (!rotational[i] || cols[i].empty() || skip[i]) continue;
     const auto [mn, mx] = std::minmax_element(cols[i].begin(), cols[i].end());
     const double lo = *mn, hi = *mx, peak = std::max(std::abs(lo), std::abs(hi));
     const auto [r0, r1] = options.ranges[i];
@@ -158,6 +161,52 @@ CoordinateTrajectories::CoordinateTrajectories(const models::Storage& motion,
   // columns unused (OpenSim's coordinates_file: the filter "does not apply to
   // states_file or speeds_file", and formCompleteStorages differentiates q).
   const bool take_speeds = options.use_speed_columns && !lowpass_hz_;
+  // Derived coordinates: a coupler's dependent (q_d = f(q_i...)) or prescribed (f(t)).
+  std::vector<bool> derived(coordinates.size(), false);
+  auto coordIndex = [&](const std::string& n) {
+    for (size_t j = 0; j < coordinates.size(); ++j)
+      if (coordinates[j] == n) return static_cast<int>(j);
+    return -1;
+  };
+  if (!options.prescribed.empty() && options.prescribed.size() != coordinates.size()) {
+    std::ostringstream msg;
+    msg << source_ << ": " << coordinates.size() << " coordinates but " << options.prescribed.size()
+        << " prescribed-function slots";
+    throw KinematicsError(msg.str());
+  }
+  for (size_t i = 0; i < options.prescribed.size(); ++i)
+    if (options.prescribed[i]) {
+      Derived d;
+      d.coordinate = static_cast<int>(i);
+      d.prescribed = options.prescribed[i];
+      derived_.push_back(d);
+      derived[i] = true;
+    }
+  for (const models::CoordinateCoupler& cp : options.couplers) {
+    const int dc = coordIndex(cp.dependent);
+    if (dc < 0 || derived[static_cast<size_t>(dc)]) continue;  // not analysed, or prescribed (takes precedence)
+    Derived d;
+    d.coordinate = dc;
+    d.coupler = static_cast<int>(couplers_.size());
+    for (const std::string& n : cp.independentNames()) {
+      const int ic = coordIndex(n);
+      if (ic < 0) {
+        std::ostringstream msg;
+        msg << source_ << ": CoordinateCouplerConstraint '" << cp.name << "': independent coordinate '" << n
+            << "' is not among the analysed coordinates";
+        throw KinematicsError(msg.str());
+      }
+      d.independents.push_back(ic);
+    }
+    couplers_.push_back(cp);
+    derived_.push_back(d);
+    derived[static_cast<size_t>(dc)] = true;
+  }
+  // A dependent whose independent is itself derived must come after it.
+  std::stable_sort(derived_.begin(), derived_.end(), [&](const Derived& a, const Derived& b) {
+    return a.coupler < 0 && b.coupler >= 0;
+  });
+  for (const Derived& d : derived_) derived_names_.push_back(coordinates[static_cast<size_t>(d.coordinate)]);
   std::vector<std::vector<double>> cols;
   std::vector<std::optional<std::vector<double>>> speeds(coordinates.size());
   // A motion with none of the coordinates is the wrong file: an error, not defaults.
@@ -166,6 +215,11 @@ CoordinateTrajectories::CoordinateTrajectories(const models::Storage& motion,
   for (size_t i = 0; i < coordinates.size(); ++i) {
     const std::string& name = coordinates[i];
     const int c = coordinateColumn(motion, source_, name, "value");
+    if (derived[i]) {  // values filled in below from f; the motion's column is ignored
+      if (c >= 0) ignored_.push_back(motion.labels[static_cast<size_t>(c)]);
+      cols.emplace_back(n, 0.0);
+      continue;
+    }
     if (c < 0 && i < options.default_values.size() && any_found) {
       // OpenSim's InverseDynamicsTool: "coordinate file does not contain
       // coordinate ... Assuming default value" (a constant function).
@@ -197,7 +251,7 @@ CoordinateTrajectories::CoordinateTrajectories(const models::Storage& motion,
     for (size_t c = 0; c < motion.labels.size(); ++c)
       if (!used[c]) unused_.push_back(motion.labels[c]);
   }
-  checkAngleUnits(source_, coordinates, rotational, in_degrees, options, cols);
+  checkAngleUnits(source_, coordinates, rotational, in_degrees, options, cols, derived);
   speed_from_motion_.resize(coordinates.size());
   for (size_t i = 0; i < coordinates.size(); ++i) speed_from_motion_[i] = speeds[i].has_value();
   times_ = motion.time;
@@ -250,6 +304,22 @@ CoordinateTrajectories::CoordinateTrajectories(const models::Storage& motion,
         if (speeds[i])
           for (double& v : *speeds[i]) v *= kDegToRad;
       }
+
+  // 4b. derived coordinates at the processed samples: couplers' f of the processed
+  // independents (in order, so a chain sees its inner dependents), prescribed f(t).
+  for (const Derived& d : derived_) {
+    std::vector<double>& col = cols[static_cast<size_t>(d.coordinate)];
+    col.resize(times_.size());
+    for (size_t k = 0; k < times_.size(); ++k) {
+      if (d.coupler < 0) {
+        col[k] = d.prescribed->value(times_[k]);
+        continue;
+      }
+      std::vector<double> x;
+      for (int ic : d.independents) x.push_back(cols[static_cast<size_t>(ic)][k]);
+      col[k] = couplers_[static_cast<size_t>(d.coupler)].value(x);
+    }
+  }
 
   // 5. interpolating quintic spline per coordinate
   values_ = std::move(cols);
@@ -320,6 +390,43 @@ void CoordinateTrajectories::evalSpeedSplineAcceleration(double t, Eigen::Vector
   checkInRange(t);
   qdd.resize(size());
   for (int i = 0; i < size(); ++i) qdd[i] = speed_splines_[static_cast<size_t>(i)].eval(t, 1);
+  if (derived_.empty()) return;
+  Eigen::VectorXd q, qd, unused;
+  eval(t, q, qd, unused);
+  applyDerived(t, q, qd, qdd);
+}
+
+// q_d = f(x), q̇_d = Σ_k ∂f/∂x_k ẋ_k, q̈_d = Σ_k ∂f/∂x_k ẍ_k + Σ_kl ∂²f/∂x_k∂x_l ẋ_k ẋ_l
+// (x the independents); prescribed: f(t), f'(t), f''(t).
+void CoordinateTrajectories::applyDerived(double t, Eigen::VectorXd& q, Eigen::VectorXd& qd,
+                                          Eigen::VectorXd& qdd) const {
+  for (const Derived& d : derived_) {
+    const int c = d.coordinate;
+    if (d.coupler < 0) {
+      q[c] = d.prescribed->value(t);
+      qd[c] = d.prescribed->derivative(t, 1);
+      qdd[c] = d.prescribed->derivative(t, 2);
+      continue;
+    }
+    const models::CoordinateCoupler& cp = couplers_[static_cast<size_t>(d.coupler)];
+    const size_t n = d.independents.size();
+    std::vector<double> x(n), xd(n), xdd(n);
+    for (size_t k = 0; k < n; ++k) {
+      x[k] = q[d.independents[k]];
+      xd[k] = qd[d.independents[k]];
+      xdd[k] = qdd[d.independents[k]];
+    }
+    double v = 0, a = 0;
+    for (size_t k = 0; k < n; ++k) {
+      const double g = cp.partial(x, static_cast<int>(k));
+      v += g * xd[k];
+      a += g * xdd[k];
+      for (size_t l = 0; l < n; ++l) a += cp.partial2(x, static_cast<int>(k), static_cast<int>(l)) * xd[k] * xd[l];
+    }
+    q[c] = cp.value(x);
+    qd[c] = v;
+    qdd[c] = a;
+  }
 }
 
 void CoordinateTrajectories::eval(double t, Eigen::VectorXd& q, Eigen::VectorXd& qd,
@@ -342,6 +449,7 @@ void CoordinateTrajectories::eval(double t, Eigen::VectorXd& q, Eigen::VectorXd&
       qdd[i] = s.eval(t, 2);
     }
   }
+  if (!derived_.empty()) applyDerived(t, q, qd, qdd);
 }
 
 }  // namespace sinew::engine

@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <cmath>
 #include <sstream>
 
@@ -80,6 +81,19 @@ CoordinateTrajectories trajectories(const Engine& e, const models::Storage& moti
     kopt.default_values.push_back(c.default_value);
     kopt.ranges.emplace_back(c.range_min, c.range_max);
   }
+  // Couplers' dependents and prescribed coordinates follow f (OpenSim's
+  // Model::assemble in AnalyzeTool), not the motion's columns.
+  kopt.couplers = e.model().couplers;
+  bool any_prescribed = false;
+  std::vector<models::FunctionPtr> prescribed;
+  for (const auto& c : e.assembly().coordinates()) {
+    models::FunctionPtr f;
+    for (const models::Coordinate* mc : e.model().coordinates())
+      if (mc->name == c.name) f = mc->prescribed_function;
+    any_prescribed |= static_cast<bool>(f);
+    prescribed.push_back(f);
+  }
+  if (any_prescribed) kopt.prescribed = std::move(prescribed);
   return CoordinateTrajectories(motion, e.coordinateNames(), rotational, in_degrees, kopt);
 }
 
@@ -152,7 +166,8 @@ std::vector<models::BodyActuator> activeBodyActuators(const models::Model& model
 }
 
 // OpenSim StaticOptimizationTarget: acceleration constraints only for the coordinates
-// that are not constrained (locked or a coupler's dependent). Returns the equation
+// that are not constrained (Coordinate::isConstrained: locked, prescribed or a
+// coupler's dependent). Returns the equation
 // rows (empty when every coordinate is unconstrained).
 std::vector<int> unconstrainedRows(const models::Model& model, const std::vector<std::string>& names) {
   std::vector<bool> constrained(names.size(), false);
@@ -163,7 +178,7 @@ std::vector<int> unconstrainedRows(const models::Model& model, const std::vector
   };
   bool any = false;
   for (const models::Coordinate* c : model.coordinates())
-    if (c->locked && index(c->name) >= 0) constrained[index(c->name)] = any = true;
+    if ((c->locked || c->prescribed_function) && index(c->name) >= 0) constrained[index(c->name)] = any = true;
   for (const auto& cp : model.couplers)
     if (index(cp.dependent) >= 0) constrained[index(cp.dependent)] = any = true;
   std::vector<int> rows;
@@ -173,9 +188,13 @@ std::vector<int> unconstrainedRows(const models::Model& model, const std::vector
   return rows;
 }
 
-// Per frame: each coupler q_d = f(q_i) folds row d into row i with factor f'(q_i)
-// (generalized forces on the constraint manifold). Chains (q_i itself dependent)
-// are ordered outermost dependent first, so its row reaches the final independent.
+}  // namespace
+
+// Per frame: each coupler q_d = f(q_1, ..., q_n) folds row d into each row i_k with
+// factor ∂f/∂q_{i_k} (generalized forces on the constraint manifold: the virtual
+// work τ_d δq_d = τ_d Σ_k ∂f/∂q_{i_k} δq_{i_k}). Chains (an independent itself
+// dependent) are ordered outermost dependent first, so its rows reach the final
+// independents.
 std::vector<SOFrame::Fold> couplerFolds(const models::Model& model, const std::vector<std::string>& names,
                                         const Eigen::VectorXd& q) {
   auto index = [&](const std::string& n) {
@@ -183,28 +202,41 @@ std::vector<SOFrame::Fold> couplerFolds(const models::Model& model, const std::v
       if (names[j] == n) return static_cast<int>(j);
     return -1;
   };
+  // how many couplers lie below coordinate `n` (longest chain; guarded against cycles)
+  std::function<int(const std::string&, size_t)> depthBelow = [&](const std::string& n, size_t guard) -> int {
+    if (guard > model.couplers.size()) return 0;
+    for (const auto& c2 : model.couplers)
+      if (c2.dependent == n) {
+        int d = 0;
+        for (const std::string& m : c2.independentNames()) d = std::max(d, depthBelow(m, guard + 1));
+        return 1 + d;
+      }
+    return 0;
+  };
   struct Item { int depth; SOFrame::Fold fold; };
   std::vector<Item> items;
   for (const auto& cp : model.couplers) {
-    const int d = index(cp.dependent), i = index(cp.independent);
-    if (d < 0 || i < 0 || !cp.function) continue;
-    int depth = 0;  // how many couplers lie below this one's independent coordinate
-    std::string cur = cp.independent;
-    for (size_t guard = 0; guard < model.couplers.size(); ++guard) {
-      const models::CoordinateCoupler* below = nullptr;
-      for (const auto& c2 : model.couplers)
-        if (c2.dependent == cur) below = &c2;
-      if (!below) break;
-      ++depth;
-      cur = below->independent;
+    const std::vector<std::string> ind = cp.independentNames();
+    const int d = index(cp.dependent);
+    std::vector<int> cols;
+    std::vector<double> x;
+    for (const std::string& n : ind) {
+      cols.push_back(index(n));
+      if (cols.back() >= 0) x.push_back(q[cols.back()]);
     }
-    items.push_back({depth, {d, i, cp.function->derivative(q[i], 1)}});
+    if (d < 0 || x.size() != ind.size() || (!cp.function && !cp.multivariate)) continue;
+    int depth = 0;
+    for (const std::string& n : ind) depth = std::max(depth, depthBelow(n, 0));
+    for (size_t k = 0; k < ind.size(); ++k)
+      items.push_back({depth, {d, cols[k], cp.partial(x, static_cast<int>(k))}});
   }
   std::stable_sort(items.begin(), items.end(), [](const Item& a, const Item& b) { return a.depth > b.depth; });
   std::vector<SOFrame::Fold> folds;
   for (const auto& it : items) folds.push_back(it.fold);
   return folds;
 }
+
+namespace {
 
 // Names, activation bounds, reserves (coordinate reserves, then the body actuators),
 // equation rows and exponent; nf frames, filled by pass 1.
@@ -465,6 +497,15 @@ PipelineResult runPipeline(const models::Model& model, const models::Storage& mo
     for (const auto& n : kin.missingCoordinates()) names += (names.empty() ? "" : ", ") + n;
     r.warnings.push_back("the motion has no column for coordinate(s) " + names +
                          ": held at their default values, as OpenSim's inverse dynamics tool does");
+  }
+  if (!kin.ignoredColumns().empty()) {
+    std::string cols, coords;
+    for (const auto& n : kin.ignoredColumns()) cols += (cols.empty() ? "" : ", ") + n;
+    for (const auto& n : kin.derivedCoordinates()) coords += (coords.empty() ? "" : ", ") + n;
+    r.warnings.push_back("coordinate(s) " + coords +
+                         " are set by their CoordinateCouplerConstraint (f of the independent coordinates) or "
+                         "prescribed function, as OpenSim assembles them: the motion's column(s) " + cols +
+                         " are ignored");
   }
   if (!kin.unusedColumns().empty()) {
     const auto& u = kin.unusedColumns();

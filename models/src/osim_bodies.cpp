@@ -113,9 +113,17 @@ Coordinate readCoordinate(XmlContext& ctx, const pugi::xml_node& el) {
   }
   c.clamped = ctx.childBool(el, "clamped", false);
   c.locked = ctx.childBool(el, "locked", false);
+  // OpenSim Coordinate: a <prescribed_function> (of time) makes a PrescribedMotion
+  // constraint, enforced only with <prescribed>true; <prescribed>true without a
+  // function is reset to false ("it cannot be prescribed").
   const pugi::xml_node pf = el.child("prescribed_function");
-  if ((pf && pf.first_child().type() == pugi::node_element) || ctx.childBool(el, "prescribed", false)) {
-    ctx.warn("Coordinate '" + c.name + "': prescribed motion ignored (coordinate treated as free)");
+  const pugi::xml_node pfn = pf ? functionChild(pf) : pugi::xml_node();
+  if (ctx.childBool(el, "prescribed", false)) {
+    if (pfn) {
+      c.prescribed_function = readFunction(ctx, pfn);
+    } else {
+      ctx.warn("Coordinate '" + c.name + "': <prescribed>true without a <prescribed_function>: not prescribed (as OpenSim)");
+    }
   }
   warnUnhandledChildren(ctx, el,
                         {"default_value", "default_speed_value", "initial_value", "range", "clamped", "locked",

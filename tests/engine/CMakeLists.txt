@@ -30,3 +30,6 @@ if(TARGET sinew)
   set_tests_properties(sinew_id_external_loads_missing PROPERTIES
     PASS_REGULAR_EXPRESSION "sinew id: error: .*no_such_grf.xml")
 endif()
+# CoordinateCouplerConstraints of several coordinates, prescribed coordinates, dependent columns (issue 20).
+sinew_add_test(NAME couplers_test SOURCES couplers_test.cpp LIBS sinew_engine)
+target_include_directories(couplers_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)

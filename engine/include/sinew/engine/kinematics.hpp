@@ -29,6 +29,7 @@
 
 #include <Eigen/Core>
 
+#include "sinew/models/model.hpp"
 #include "sinew/models/storage.hpp"
 #include "sinew/error.hpp"
 
@@ -58,6 +59,17 @@ struct KinematicsOptions {
   /// 4π) while the same numbers as degrees fit it is rejected: the unit flag is
   /// then the likely cause (see checkAngleUnits in kinematics_trajectories.cpp).
   std::vector<std::pair<double, double>> ranges{};
+  /// The model's CoordinateCouplerConstraints: a dependent coordinate (when it is
+  /// one of the coordinates) takes q_d = f(q_independent...), q̇_d and q̈_d by the
+  /// chain rule, as OpenSim's AnalyzeTool assembles it (Model::assemble); the
+  /// motion's column for it, if any, is ignored (not unit-checked) and listed in
+  /// ignoredColumns(). Its independent coordinates must be among the coordinates.
+  std::vector<models::CoordinateCoupler> couplers{};
+  /// Per coordinate (same order as the names, or empty): its prescribed function
+  /// of time (models::Coordinate::prescribed_function; null = not prescribed):
+  /// q = f(t), q̇ = f'(t), q̈ = f''(t) (OpenSim's PrescribedMotion, enforced by
+  /// Model::assemble); the motion's column is ignored as for a coupler's dependent.
+  std::vector<models::FunctionPtr> prescribed{};
 };
 
 // ---------------------------------------------------------------------------
@@ -140,6 +152,11 @@ class CoordinateTrajectories {
   /// Motion columns that are neither a coordinate's value nor its speed (e.g.
   /// markers or ground reactions in an IK file): not used; the caller says so once.
   const std::vector<std::string>& unusedColumns() const { return unused_; }
+  /// Motion columns of coupled (dependent) or prescribed coordinates: their values
+  /// come from the coupler's f or the prescribed function, not from the motion.
+  const std::vector<std::string>& ignoredColumns() const { return ignored_; }
+  /// Coordinates whose q is derived (a coupler's dependent, or prescribed).
+  const std::vector<std::string>& derivedCoordinates() const { return derived_names_; }
   std::optional<double> lowpassHz() const;           ///< cutoff actually used (nullopt = none)
   /// Whether coordinate i's q̇ comes from the motion's speed column.
   bool speedFromMotion(int i) const;
@@ -175,6 +192,18 @@ class CoordinateTrajectories {
 
  private:
   void checkInRange(double t) const;  // throws KinematicsError outside the processed range
+  // Overwrites the derived coordinates' q, q̇, q̈ (couplers' chain rule; prescribed f(t)).
+  void applyDerived(double t, Eigen::VectorXd& q, Eigen::VectorXd& qd, Eigen::VectorXd& qdd) const;
+  struct Derived {
+    int coordinate = -1;
+    int coupler = -1;  // index into couplers_ (-1: prescribed)
+    std::vector<int> independents{};
+    models::FunctionPtr prescribed{};
+  };
+  std::vector<models::CoordinateCoupler> couplers_;
+  std::vector<Derived> derived_;
+  std::vector<std::string> derived_names_;
+  std::vector<std::string> ignored_;
 
   std::vector<std::string> names_;
   std::vector<std::string> missing_;

@@ -247,4 +247,11 @@ void setSOMuscleForces(const std::vector<muscles::RigidTendonMuscle>& muscles,
 /// the muscle for curve properties the curves cannot be built from.
 std::vector<muscles::RigidTendonMuscle> rigidTendonMuscles(const models::Model& model);
 
+/// The frame's SOFrame::folds for the model's CoordinateCouplerConstraints at q
+/// (coordinates `names`, q in that order): each coupler q_d = f(q_1..q_n) adds
+/// ∂f/∂q_k (q) times row d to each independent row k, OpenSim's generalized
+/// forces on the constraint manifold (defined in pipeline.cpp).
+std::vector<SOFrame::Fold> couplerFolds(const models::Model& model, const std::vector<std::string>& names,
+                                        const Eigen::VectorXd& q);
+
 }  // namespace sinew::engine

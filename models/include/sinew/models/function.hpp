@@ -47,4 +47,33 @@ FunctionPtr makeGcvSpline(int degree, std::vector<double> x, const std::vector<d
 /// f = scale * inner(x) (OpenSim MultiplierFunction).
 FunctionPtr makeMultiplier(FunctionPtr inner, double scale);
 
+/// OpenSim MultivariatePolynomialFunction f(x_0, ..., x_{n-1}): the coupling
+/// function of a CoordinateCouplerConstraint with several independent
+/// coordinates. Coefficients in OpenSim's order (MultivariatePolynomialFunction.h:
+/// exponent tuples (e_0, ..., e_{n-1}) with sum <= order, e_0 varying slowest,
+/// e_{n-1} fastest; index 0 the constant term). Value, gradient and Hessian exact.
+class MultivariatePolynomial {
+ public:
+  /// Throws std::invalid_argument unless dimension >= 1, order >= 0 and
+  /// coefficients.size() == C(dimension + order, order).
+  MultivariatePolynomial(int dimension, int order, std::vector<double> coefficients);
+  int dimension() const { return dimension_; }
+  int order() const { return order_; }
+  double value(const std::vector<double>& x) const;
+  /// d f / d x_i.
+  double partial(const std::vector<double>& x, int i) const;
+  /// d^2 f / d x_i d x_j.
+  double partial2(const std::vector<double>& x, int i, int j) const;
+  /// The same polynomial times `scale` (a coupler's scale_factor).
+  MultivariatePolynomial scaled(double scale) const;
+
+ private:
+  // term value of exponents `e` with exponent e[i] lowered by di, e[j] by dj
+  double term(const std::vector<double>& x, size_t k, int i, int j) const;
+  int dimension_ = 0, order_ = 0;
+  std::vector<double> coefficients_{};
+  std::vector<std::vector<int>> exponents_{};  // per coefficient
+};
+using MultivariatePolynomialPtr = std::shared_ptr<const MultivariatePolynomial>;
+
 }  // namespace sinew::models

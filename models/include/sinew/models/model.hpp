@@ -16,7 +16,8 @@
 //    Offset frames: 4.0 PhysicalOffsetFrames in the joint's <frames> or a body
 //    directly; older location(_in_parent)/orientation(_in_parent).
 //  * Coordinate: default_value, default_speed_value, range, clamped, locked.
-//  * CoordinateCouplerConstraint (one independent coordinate).
+//  * CoordinateCouplerConstraint (one independent coordinate, or several with a
+//    MultivariatePolynomialFunction).
 //  * Thelen2003Muscle, Millard2012EquilibriumMuscle (with the properties of its
 //    four curves), CoordinateActuator, PointActuator,
 //    TorqueActuator; PathPoint/MusclePoint, ConditionalPathPoint,
@@ -69,6 +70,9 @@ struct Coordinate {
   double range_min = -kUnbounded, range_max = kUnbounded;
   bool clamped = false;
   bool locked = false;
+  /// OpenSim <prescribed>true with a <prescribed_function> of time t [s]:
+  /// q = f(t) (a Simbody PrescribedMotion constraint); null when not prescribed.
+  FunctionPtr prescribed_function{};
 };
 
 // One slot of an OpenSim SpatialTransform (rotation1..3, translation1..3):
@@ -109,11 +113,22 @@ struct Joint {
 };
 
 // OpenSim CoordinateCouplerConstraint: q_dependent = f(q_independent).
+// With several independent coordinates f is a MultivariatePolynomialFunction
+// (OpenSim's function of several variables): `multivariate`, `function` null.
 struct CoordinateCoupler {
   std::string name;
   std::string dependent;     // dependent_coordinate_name
-  std::string independent;   // independent_coordinate_names (exactly one)
-  FunctionPtr function;
+  std::string independent;   // the first of independent_coordinate_names
+  std::vector<std::string> independents{};  // all independent_coordinate_names, file order
+  FunctionPtr function;      // f of one independent coordinate (scale_factor included)
+  MultivariatePolynomialPtr multivariate{};  // f of several (scale_factor included)
+
+  /// Independent coordinate names (`independents`, or {independent} when empty).
+  std::vector<std::string> independentNames() const;
+  /// f(x), d f / d x_i, d^2 f / d x_i d x_j; x per independentNames().
+  double value(const std::vector<double>& x) const;
+  double partial(const std::vector<double>& x, int i) const;
+  double partial2(const std::vector<double>& x, int i, int j) const;
 };
 
 enum class WrapShape { Cylinder, Sphere, Ellipsoid, Torus };
