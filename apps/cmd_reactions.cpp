@@ -58,6 +58,8 @@ int run(int argc, char** argv) {
     return sinew::app::parseFailure(app, e);
   }
   if (states_file.empty() && motion_file.empty()) throw sinew::app::UsageError("one of --states or --motion is required");
+  if (!forces_file.empty() && zero_muscles)
+    throw sinew::app::UsageError("--zero-muscle-forces applies without --forces only");
   if (!states_file.empty() && app.count("--lowpass") && lowpass != "none")
     throw sinew::app::UsageError("--lowpass applies to --motion only (states are used as they are)");
 
@@ -82,8 +84,6 @@ int run(int argc, char** argv) {
                 app.count("--lowpass") ? "" : " (default, as sinew id; --lowpass none for the raw motion)");
     kin = sinew::engine::kinematicsFromMotion(engine, motion, degrees, lp);
   }
-  if (!forces_file.empty() && zero_muscles)
-    throw sinew::app::UsageError("--zero-muscle-forces applies without --forces only");
   sinew::engine::ActuatorForces forces;
   const auto source = zero_muscles ? sinew::engine::MuscleForces::Zero : sinew::engine::MuscleForces::States;
   std::string forces_used = "--forces " + forces_file;
