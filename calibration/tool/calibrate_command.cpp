@@ -222,6 +222,19 @@ void calibrateMuscle(ObstacleSetRun& run, std::size_t mi, const std::set<std::st
   const std::string vtxt = validateMuscle(run, path, prob, ms.best.p, j);
   if (run.opt.compare > 0) j["gradient_comparison"] = compareGradients(run, path, prob);
   printMuscleRow(run, path, prob, ms, vtxt);
+  // A short multi-start can end worse than the model it started from (issue 23):
+  // say so rather than write a worse path silently.
+  if (j.contains("reference_cost_mm2")) {
+    const double n = static_cast<double>(prob.poses.size() * std::max<std::size_t>(1, path.coordinates.size()));
+    const double ref = j["reference_cost_mm2"].get<double>() / n;
+    if (ms.normalized_cost > 1.01 * ref + 1e-6) {  // [mm^2]: not for two zero-cost fits
+      std::printf("  note: %s fits the targets worse than the model's own path (J/(Nm) %.3g > %.3g mm^2) after "
+                  "%d start(s); more starts (--starts) usually find a better path; the written model has the "
+                  "calibrated one\n",
+                  path.muscle.c_str(), ms.normalized_cost, ref, ms.starts_run);
+      j["worse_than_model"] = true;
+    }
+  }
   run.jm.push_back(j);
 }
 

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "spawn.hpp"
 
@@ -150,6 +151,28 @@ TEST(Cli, AMotionInDegreesReadAsRadiansIsCaughtBeforeAnyWork) {
   const auto ok = runSinew(SINEW_EXE, {"id", "--no-so", "--out", out}, out + "-log2");
   EXPECT_EQ(ok.exit_code, 0) << ok.err;
   std::filesystem::remove_all(out);
+}
+
+// Issue 23 (7): a calibration with few starts can end worse than the model's
+// own path; the console says so (and calibration.json marks it).
+TEST(Cli, CalibrationWorseThanTheModelSaysSo) {
+  const std::string data = SINEW_DATA_DIR, dir = scratch("calibrate-worse"), t = dir + "/targets";
+  const auto make = runSinew(SINEW_EXE, {"calibrate", "--model", data + "/arm26/arm26.osim", "--make-targets",
+                                         "24,25", "--out", t}, dir + "-log");
+  ASSERT_EQ(make.exit_code, 0) << make.err;
+  const auto r = runSinew(SINEW_EXE,
+                          {"calibrate", "--model", data + "/arm26/arm26.osim", "--muscle", "TRIlong", "--starts", "1",
+                           "--motion", t + "/calibration_q.mot", "--moment-arms",
+                           t + "/calibration_MuscleAnalysis_MomentArm_r_shoulder_elev.sto",
+                           t + "/calibration_MuscleAnalysis_MomentArm_r_elbow_flex.sto", "--out", dir + "/out"},
+                          dir + "-log");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("note: TRIlong fits the targets worse than the model's own path"), std::string::npos) << r.out;
+  std::ifstream js(dir + "/out/calibration.json");
+  const std::string text((std::istreambuf_iterator<char>(js)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("\"worse_than_model\": true"), std::string::npos);
+  std::filesystem::remove_all(dir);
+  for (const char* ext : {"-log.stdout", "-log.stderr"}) std::filesystem::remove(dir + ext);
 }
 
 }  // namespace
