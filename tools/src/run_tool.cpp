@@ -6,13 +6,12 @@
 #include <sinew/models/errors.hpp>
 #include <sinew/models/external_loads.hpp>
 #include <sinew/models/io.hpp>
+#include <sinew/models/result_set.hpp>
 #include <sinew/models/model.hpp>
 #include <sinew/models/storage.hpp>
 #include <sinew/tools/run_tool.hpp>
 
 #include "tool_detail.hpp"
-
-#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
@@ -30,29 +29,13 @@ namespace detail {
 
 std::vector<std::string> writeTables(const std::string& dir,
                                      const std::vector<std::pair<std::string, models::Storage>>& tables) {
-  const fs::path out(dir);
-  const fs::path tmp = out.string() + ".sinew-tmp-" + std::to_string(::getpid());
-  std::vector<std::string> names;
   try {
-    fs::remove_all(tmp);
-    fs::create_directories(tmp);
-    for (const auto& [name, t] : tables) models::writeStorage(t, (tmp / name).string());
-    fs::create_directories(out);
-    for (const auto& [name, t] : tables) {
-      models::renameIntoPlace((tmp / name).string(), (out / name).string());
-      names.push_back(name);
-    }
-    fs::remove_all(tmp);
+    models::StagedFiles set(dir);
+    for (const auto& [name, t] : tables) models::writeStorage(t, set.path(name));
+    return set.commit();
   } catch (const fs::filesystem_error& e) {
-    std::error_code ec;
-    fs::remove_all(tmp, ec);
-    throw models::WriteError("writing results to '" + out.string() + "': " + e.what());
-  } catch (...) {
-    std::error_code ec;
-    fs::remove_all(tmp, ec);
-    throw;
+    throw models::WriteError("writing results to '" + dir + "': " + e.what());
   }
-  return names;
 }
 
 }  // namespace detail
