@@ -352,6 +352,38 @@ void muscleAnalysis(const Engine& e, const std::vector<muscles::RigidTendonMuscl
   addRow(r.wrapping_diagnostics, t, w.diag);
 }
 
+// OpenSim's MomentArmSolver on a coupled independent coordinate i: the coupling
+// vector C = u/u_i after projectU of u = e_i onto the couplers' velocity
+// constraints u_d = Σ_k g_k u_k (g_k = ∂f/∂q_k; least squares, unit weights), and
+// r = Cᵀ r_raw. For one independent C_d = g_i exactly (any weights): r_i + g_i r_d,
+// -dL/dq_i along the constraint. With several: C_d = g_i/(1 + Σ_{k≠i} g_k²),
+// C_k = -g_k g_i/(1 + Σ_{k≠i} g_k²). Replaces the independents' rows of the frame
+// just added to r.moment_arms; the dependent's row stays -∂L/∂q_d.
+void coupledMomentArms(const std::vector<SOFrame::Fold>& folds, PipelineResult& r) {
+  if (folds.empty() || r.moment_arms.empty() || r.moment_arms[0].data.empty()) return;
+  auto row = [&](int c) -> std::vector<double>& { return r.moment_arms[size_t(c)].data.back(); };
+  std::vector<std::vector<double>> raw;
+  for (const auto& t : r.moment_arms) raw.push_back(t.data.back());
+  // folds of one coupler share `from` (its dependent)
+  for (size_t a = 0; a < folds.size();) {
+    size_t b = a;
+    while (b < folds.size() && folds[b].from == folds[a].from) ++b;
+    double sum_g2 = 0;
+    for (size_t k = a; k < b; ++k) sum_g2 += folds[k].factor * folds[k].factor;
+    for (size_t i = a; i < b; ++i) {
+      const double gi = folds[i].factor, den = 1 + sum_g2 - gi * gi;
+      std::vector<double>& out = row(folds[i].to);
+      for (size_t m = 0; m < out.size(); ++m) {
+        double v = out[m] + gi / den * raw[size_t(folds[i].from)][m];
+        for (size_t k = a; k < b; ++k)
+          if (k != i) v -= folds[k].factor * gi / den * raw[size_t(folds[k].to)][m];
+        out[m] = v;
+      }
+    }
+    a = b;
+  }
+}
+
 FrameStates analyzeFrames(Engine& e, const CoordinateTrajectories& kin, const std::vector<double>& times,
                           const std::vector<muscles::RigidTendonMuscle>& params, const PipelineOptions& opt,
                           SOProblem& so, PipelineResult& r) {
@@ -374,7 +406,10 @@ FrameStates analyzeFrames(Engine& e, const CoordinateTrajectories& kin, const st
         so.frames[k].actuator_columns.col(static_cast<Eigen::Index>(b)) =
             e.bodyActuatorGeneralizedForce(body_actuators[b]);
     }
-    if (!e.model().couplers.empty()) so.frames[k].folds = couplerFolds(e.model(), so.coordinate_names, x.q[k]);
+    if (!e.model().couplers.empty()) {
+      so.frames[k].folds = couplerFolds(e.model(), so.coordinate_names, x.q[k]);
+      coupledMomentArms(so.frames[k].folds, r);
+    }
   }
   return x;
 }

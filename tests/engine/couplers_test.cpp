@@ -295,3 +295,51 @@ TEST(Couplers, RajagopalRealCoordinatesFileRunsWithItsBetaColumns) {
   EXPECT_NE(notice.find("knee_angle_l_beta"), std::string::npos) << notice;
   std::printf("notice: %s\n", notice.c_str());
 }
+
+// OpenSim's MomentArmSolver on an independent coordinate of a coupler: the moment
+// arm along the constraint, -dL/dq_i with q_d = f(q_i) moving too.
+TEST(Couplers, IndependentMomentArmIsTheDerivativeAlongTheConstraint) {
+  sm::Model m = coupledArm();
+  m.couplers[0].independents = {"q_elbow"};
+  m.couplers[0].independent = "q_elbow";
+  m.couplers[0].multivariate.reset();
+  m.couplers[0].function = sm::makePolynomial({0.4, 0.6, -0.1});  // 0.4 q² + 0.6 q − 0.1
+  sm::Muscle wm = m.muscles.back();
+  wm.name = "wristflex";
+  wm.path.resize(2);
+  wm.path[0].body = "lower";
+  wm.path[0].location = {0.02, -0.15, 0.0};
+  wm.path[1].body = "hand";
+  wm.path[1].location = {0.02, -0.03, 0.0};
+  m.muscles.push_back(wm);
+  se::PipelineOptions opt;
+  opt.lowpass_hz = std::nullopt;
+  opt.run_static_optimization = false;
+  opt.reactions.clear();
+  const sm::Storage motion = coupledMotion();
+  const se::PipelineResult r = se::runPipeline(m, motion, false, opt);
+  se::Engine e(m);
+  const se::CoordinateTrajectories kin(motion, e.coordinateNames(), rotationalOf(e), false, optionsFor(e, m));
+  const int ie = e.assembly().findCoordinate("q_elbow"), iw = e.assembly().findCoordinate("q_wrist");
+  const sm::Storage& ma = r.moment_arms[size_t(ie)];
+  const int col = ma.columnIndex("wristflex");
+  ASSERT_GE(col, 0);
+  const double h = 1e-6;
+  double worst = 0, largest = 0;
+  for (size_t k = 10; k < ma.rows(); k += 20) {
+    Eigen::VectorXd q, qd, qdd;
+    kin.eval(ma.time[k], q, qd, qdd);
+    auto length = [&](double qe) {
+      Eigen::VectorXd p = q;
+      p[ie] = qe;
+      p[iw] = m.couplers[0].function->value(qe);
+      e.setFrame(ma.time[k], p, Eigen::VectorXd::Zero(q.size()), true);
+      return e.muscleLengths()[e.numMuscles() - 1];
+    };
+    const double fd = -(length(q[ie] + h) - length(q[ie] - h)) / (2 * h);
+    worst = std::max(worst, std::abs(ma.data[k][size_t(col)] - fd));
+    largest = std::max(largest, std::abs(fd));
+  }
+  EXPECT_LT(worst, 1e-7) << "reported moment arm vs -dL/dq_elbow along the coupler";
+  EXPECT_GT(largest, 1e-3);
+}
