@@ -109,7 +109,11 @@ function surfaceObject(s) {
   } else if (s.shape === 'sphere') geo = new THREE.SphereBufferGeometry(P.radius, 24, 16);
   else if (s.shape === 'ellipsoid') { geo = new THREE.SphereBufferGeometry(1, 24, 16); geo.scale(P.radii[0], P.radii[1], P.radii[2]); }
   else if (s.shape === 'torus') geo = new THREE.TorusBufferGeometry(P.major_radius, P.minor_radius, 16, 48);
-  else if (s.shape === 'elliptic_torus') { geo = new THREE.TorusBufferGeometry(P.major_radius, 1, 16, 48); }
+  else if (s.shape === 'elliptic_torus') {  // tube radii a (in the torus plane) and b (along its axis)
+    const R = P.major_radius, ta = P.tube_radii[0], tb = P.tube_radii[1];
+    geo = new THREE.ParametricBufferGeometry((u, v, p) => { const U = 2 * Math.PI * u, W = 2 * Math.PI * v;
+      p.set((R + ta * Math.cos(W)) * Math.cos(U), (R + ta * Math.cos(W)) * Math.sin(U), tb * Math.sin(W)); }, 48, 16);
+  }
   if (geo) {
     o.add(new THREE.Mesh(geo, wrapMat));
     o.add(new THREE.LineSegments(new THREE.WireframeGeometry(geo), wireMat));
