@@ -8,6 +8,8 @@ sinew_add_test(NAME wrapping_convex_release_test SOURCES convex_release_test.cpp
 sinew_add_test(NAME wrapping_opensim_cylinder_test SOURCES opensim_cylinder_test.cpp LIBS sinew_wrapping)
 sinew_add_test(NAME wrapping_degenerate_start_test SOURCES degenerate_start_test.cpp LIBS sinew_wrapping)
 sinew_add_test(NAME wrapping_cold_start_rule_test SOURCES cold_start_rule_test.cpp LIBS sinew_wrapping)
+# Hinted sides kept on an S-shaped path (issue 20).
+sinew_add_test(NAME wrapping_hinted_sides_test SOURCES hinted_sides_test.cpp LIBS sinew_wrapping)
 # The `sinew wrap` example without its hint: the line crosses the cylinder's axis.
 add_test(NAME wrap_cli_cold_start_through_axis
          COMMAND ${CMAKE_COMMAND} -DSINEW=$<TARGET_FILE:sinew>

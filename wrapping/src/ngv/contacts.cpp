@@ -38,6 +38,50 @@ Eigen::Vector3d deepestPoint(const Obstacle& o, const Eigen::Vector3d& A_G, cons
   return A_G + lambda * (B_G - A_G);
 }
 
+// Hinted sides. A hint only chooses the side of a contact (Obstacle::hint_G): from
+// the point c of the local segment A -> B deepest inside the obstacle (depth
+// -d > 0), the anchor lies along v, the outward normal at the hint's projection
+// onto the surface less its component along B - A. This keeps c's position along
+// the surface (e.g. its height on a cylinder, whatever the hint's height). The
+// anchor is c + (-d) v when its projection onto the surface lies on the hinted
+// side (normal . v > 0; the original rule, unchanged there), else the point where
+// the ray c + t v leaves the solid (t bisected to 1e-12 of the depth): stepping by
+// the depth stays on c's side of a cylinder's axis when the segment passes more
+// than R/2 off the axis on the side opposite the hint, and the projection then
+// silently dropped the hint.
+bool hintedAnchor(const Obstacle& o, const Eigen::Vector3d& A_G, const Eigen::Vector3d& B_G,
+                  const Eigen::Vector3d& c_G, Eigen::Vector3d& anchor_G) {
+  if (!o.hint_G) return false;
+  const Surface& S = *o.surface;
+  const Eigen::Isometry3d X_SG = o.X_GS.inverse();
+  const Eigen::Vector3d c = X_SG * c_G;
+  const double depth = -S.signedDistance(c);
+  if (!(depth > 0)) return false;
+  Eigen::Vector3d u = X_SG.linear() * (B_G - A_G);
+  if (u.norm() > 0) u.normalize();
+  Eigen::Vector3d v = S.normal(S.projectToSurface(X_SG * *o.hint_G));
+  v -= v.dot(u) * u;
+  if (!(v.norm() > 1e-9)) return false;
+  v.normalize();
+  const Eigen::Vector3d step = c + depth * v;
+  if (S.normal(S.projectToSurface(step)).dot(v) > 0) {
+    anchor_G = o.X_GS * step;
+    return true;
+  }
+  double lo = 0, hi = depth;
+  for (int k = 0; !(S.signedDistance(c + hi * v) > 0); ++k) {
+    if (k > 40) return false;  // the ray never leaves (unbounded solid along v)
+    lo = hi;
+    hi *= 2;
+  }
+  for (int it = 0; it < 80 && hi - lo > 1e-12 * depth; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (S.signedDistance(c + mid * v) > 0 ? hi : lo) = mid;
+  }
+  anchor_G = o.X_GS * (c + hi * v);
+  return anchor_G.allFinite();
+}
+
 GeodesicParams makeContactGeodesic(const Obstacle& o, const Eigen::Vector3d& A_G,
                                    const Eigen::Vector3d& B_G, const Eigen::Vector3d& anchor_G) {
   const Eigen::Isometry3d X_SG = o.X_GS.inverse();

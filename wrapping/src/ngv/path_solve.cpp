@@ -73,6 +73,7 @@ struct SolveState {
   int local_fixes = 0;         // contacts repaired one at a time
   std::vector<char> unforced;  // forced obstacles released in this solve: not forced again
   bool recovering = false;     // after a repair: allow the full iteration count
+  bool hinted_set_tried = false;  // the cold start with the hinted contact set was run
 };
 
 // What to do after a round's Newton run.
@@ -127,14 +128,34 @@ int runNewtonRound(SolveState& st, detail::NewtonOutcome& nout, int& iterations)
   return cap;
 }
 
+// A hinted cold start that did not give a path on the hinted sides (no convergence,
+// a repair that would drop the hints, or a hinted side lost): once per solve, a cold
+// start with hints whose hinted contacts are placed from their neighbours' anchors
+// (coldStart with hinted_set, docs/wrapping_surfaces.md "Hinted sides"), before the
+// cold start without hints. False if already tried or no unforced obstacle has a hint.
+bool restartWithHintedSet(SolveState& st, const std::string& why) {
+  bool any = false;
+  for (const Obstacle& o : st.pb.obstacles) any = any || (o.hint_G && !o.forced);
+  if (st.hinted_set_tried || !any) return false;
+  st.hinted_set_tried = true;
+  appendMessage(st.msg, why + ": restarted with each hinted contact placed from its neighbours");
+  appendMessage(st.msg, coldStart(st.pb, st.warm, st.tol.len, true, st.ws.cold_rules, pinsOf(st.ws), true));
+  st.restarts = 1;
+  st.local_fixes = 0;
+  st.cold = st.recovering = true;
+  return true;
+}
+
 // ---- Phase 3b: after Newton: restart from a cold start, stop, or go on ------
 RoundVerdict judgeNewtonRound(SolveState& st, const detail::NewtonOutcome& nout, int cap, int round,
                               int max_rounds) {
   const PathProblem& pb = st.pb;
   if (st.cold && !nout.converged && st.restarts <= 1 && round < max_rounds) {
-    // A cold start that did not converge: retry once from the straight line
-    // without hints (the side the line passes), then give up.
-    const bool used_hints = st.restarts == 0;
+    // A cold start that did not converge: retry once with the hinted contact set,
+    // then once from the straight line without hints (the side the line passes),
+    // then give up.
+    if (restartWithHintedSet(st, "no convergence from the hinted start")) return RoundVerdict::Rerun;
+    const bool used_hints = st.restarts == 0 || st.hinted_set_tried;
     bool any_hint = false;
     for (const auto& o : pb.obstacles) any_hint = any_hint || o.hint_G.has_value();
     if (used_hints && any_hint) {
@@ -331,6 +352,8 @@ bool repairContact(SolveState& st, int bad, const std::string& why) {
     appendMessage(st.msg, coldStart(pb, warm, st.tol.len, true, ws.cold_rules, pinsOf(ws)));
     st.restarts = 1;
     st.cold = changed = true;
+  } else if (st.restarts <= 1 && restartWithHintedSet(st, why + " at " + who)) {
+    changed = true;
   } else if (st.restarts <= 1) {
     appendMessage(st.msg, why + " at " + who + ": restarted from the straight line without hints");
     appendMessage(st.msg, coldStart(pb, warm, st.tol.len, false, ws.cold_rules, pinsOf(ws)));
@@ -381,6 +404,36 @@ detail::NewtonOutcome solveContactRounds(SolveState& st, int& iterations) {
   return nout;
 }
 
+// ---- Phase 3e: hinted sides (docs/wrapping_surfaces.md, "Hinted sides") ------
+// A path from a cold start that converged with a hinted contact on the other side:
+// solve again from the hinted contact set (restartWithHintedSet) and keep that path
+// if it converges with every hinted side; else keep the first path. Either way a
+// side that is not kept is named in the message, never switched silently.
+detail::NewtonOutcome keepHintedSides(SolveState& st, const detail::NewtonOutcome& first, int& iterations) {
+  std::string lost = hintedSidesLost(st.pb, st.ws);
+  if (lost.empty()) return first;
+  const std::vector<GeodesicParams> geodesics = st.warm.geodesics;
+  const std::vector<bool> in_contact = st.warm.in_contact;
+  const std::vector<ContactEvent> events = st.ws.events;
+  const std::vector<ColdStartRule> rules = st.ws.cold_rules;
+  const std::string msg = st.msg;
+  if (restartWithHintedSet(st, "hinted side lost at " + lost)) {
+    const detail::NewtonOutcome again = solveContactRounds(st, iterations);
+    const std::string lost_again = again.converged ? hintedSidesLost(st.pb, st.ws) : lost;
+    if (again.converged && lost_again.empty()) return again;
+    st.warm.geodesics = geodesics;  // the retry is no better: back to the first path
+    st.warm.in_contact = in_contact;
+    st.ws.events = events;
+    st.ws.cold_rules = rules;
+    st.msg = msg;
+    loadActive(st.warm, st.ws);
+    detail::evaluate(st.pb, st.ws, false, false);
+  }
+  appendMessage(st.msg, "no locally shortest path found on the hinted side of " + lost +
+                            ": it ended on the other side");
+  return first;
+}
+
 // ---- Phase 4: status, failure fallback, outputs -------------------------------
 SolveStatus statusOf(const detail::NewtonOutcome& nout) {
   if (nout.converged) return SolveStatus::Converged;
@@ -429,7 +482,8 @@ PathSolution solvePathUnguarded(const PathProblem& pb, WarmStart& warm, const So
   const bool had_previous = initialGuess(pb, warm, ws, tol, sol.message);  // phase 2
   if (!had_previous) sol.iterations += settleNearEnds(pb, warm, ws, opt);
   SolveState st{pb, opt, warm, ws, sol.message, tol, !had_previous, 0, 0, std::vector<char>(n, 0), false};
-  const detail::NewtonOutcome nout = solveContactRounds(st, sol.iterations);  // phase 3
+  detail::NewtonOutcome nout = solveContactRounds(st, sol.iterations);  // phase 3
+  if (st.cold && nout.converged) nout = keepHintedSides(st, nout, sol.iterations);
   sol.status = statusOf(nout);                                   // phase 4
   if (sol.status == SolveStatus::Failed) fallBackAfterFailure(pb, warm, ws, had_previous, sol.message);
   writeFiniteOutputs(pb, warm, ws, sol);

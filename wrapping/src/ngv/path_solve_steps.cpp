@@ -257,6 +257,93 @@ GeodesicParams endGeodesic(const Obstacle& o, const Eigen::Vector3d& A_G, const 
   return g;
 }
 
+// After the hinted contact set: block Gauss-Seidel on the contacts (the "tangent
+// points with the neighbours' positions"). Each contact alone is solved by NGV
+// Newton (Scholz2015 Eq. 63) as a one-obstacle path between its neighbours' current
+// end points (the previous contact's Q or O, the next contact's P or I), in path
+// order, three sweeps; a contact keeps its new geodesic only if that solve
+// converged with a positive length. The whole path's Newton then starts from
+// geodesics that are each tangent to their neighbours on the hinted sides, where
+// from the anchors alone it could wander to the other side or not converge.
+void relaxContacts(const PathProblem& pb, WarmStart& warm) {
+  const std::size_t n = pb.obstacles.size();
+  std::vector<std::size_t> on;
+  for (std::size_t i = 0; i < n; ++i)
+    if (warm.in_contact[i]) on.push_back(i);
+  if (on.size() < 2) return;
+  auto endPoint = [&](std::size_t i, bool at_Q) {
+    const Obstacle& o = pb.obstacles[i];
+    GeodesicParams g = warm.geodesics[i];
+    if (!at_Q) return Eigen::Vector3d(o.X_GS * g.p_S);
+    GeodesicEnds e;
+    o.surface->shoot(g, e, nullptr);
+    return Eigen::Vector3d(o.X_GS * e.Q.x);
+  };
+  Workspace sub;
+  sub.reserve(1);
+  SolverOptions opt;
+  for (int sweep = 0; sweep < 3; ++sweep)
+    for (std::size_t k = 0; k < on.size(); ++k) {
+      PathProblem one;
+      one.origin_G = k == 0 ? pb.origin_G : endPoint(on[k - 1], true);
+      one.insertion_G = k + 1 < on.size() ? endPoint(on[k + 1], false) : pb.insertion_G;
+      one.obstacles = {pb.obstacles[on[k]]};
+      sub.active.assign(1, 0);
+      sub.params[0] = warm.geodesics[on[k]];
+      const NewtonOutcome out = runNewton(one, sub, 20, opt);
+      if (out.converged && sub.params[0].length > 0 && sub.params[0].p_S.allFinite())
+        warm.geodesics[on[k]] = sub.params[0];
+    }
+}
+
+// Hinted contact set of a cold start (docs/wrapping_surfaces.md, "Hinted sides").
+// The straight line O -> I decides which obstacles it touches, but a path held on
+// its hinted sides does not follow that line: e.g. an S-shaped path over the top
+// of a sphere and under the following cylinder reaches the cylinder although the
+// line misses it, and the sphere alone (without the cylinder) has no locally
+// shortest path on its hinted side, so Newton on the line's contact set drifts to
+// the other side. So each hinted, unforced obstacle is decided again from the
+// segment between its neighbours' anchors (the previous and next contacts' anchors,
+// or O and I): in contact if that segment enters it, anchored on its hinted side
+// (hintedAnchor), else not in contact. Two Gauss-Seidel sweeps in path order (the
+// second sees the first's anchors); the geodesics are then built from the anchors
+// as before (makeContactGeodesic: the tangent directions from the neighbours).
+void hintedContactSet(const PathProblem& pb, double tol, std::vector<bool>& in_contact,
+                      std::vector<Eigen::Vector3d>& anchor, std::vector<ColdStartRule>& rules) {
+  const std::size_t n = pb.obstacles.size();
+  bool any = false;
+  for (const Obstacle& o : pb.obstacles) any = any || (o.hint_G && !o.forced);
+  if (!any) return;
+  for (int sweep = 0; sweep < 2; ++sweep)
+    for (std::size_t i = 0; i < n; ++i) {
+      const Obstacle& o = pb.obstacles[i];
+      if (!o.hint_G || o.forced) continue;
+      Eigen::Vector3d A = pb.origin_G, B = pb.insertion_G;
+      for (std::size_t j = i; j-- > 0;)
+        if (in_contact[j]) {
+          A = anchor[j];
+          break;
+        }
+      for (std::size_t j = i + 1; j < n; ++j)
+        if (in_contact[j]) {
+          B = anchor[j];
+          break;
+        }
+      double d = 0;
+      const Eigen::Vector3d c = detail::deepestPoint(o, A, B, d);
+      const bool was = in_contact[i];
+      in_contact[i] = d < -tol;
+      if (!in_contact[i]) {
+        rules[i] = ColdStartRule::None;
+      } else if (detail::hintedAnchor(o, A, B, c, anchor[i])) {
+        rules[i] = ColdStartRule::Hint;
+      } else if (!was) {  // no usable hint direction: the side the segment passes
+        anchor[i] = c;
+        rules[i] = ColdStartRule::StraightLine;
+      }  // else: keep the straight line's anchor and rule (e.g. nearest-perpendicular)
+    }
+}
+
 }  // namespace
 
 // Cold start from the straight line O -> I: every obstacle the line penetrates is
@@ -268,7 +355,7 @@ GeodesicParams endGeodesic(const Obstacle& o, const Eigen::Vector3d& A_G, const 
 // no-preferred-side rule decided (empty otherwise); rules[i] says which rule
 // placed obstacle i's contact (ColdStartRule::None: no contact).
 std::string coldStart(const PathProblem& pb, WarmStart& warm, double tol, bool use_hints,
-                      std::vector<ColdStartRule>& rules, const EndPins& pins) {
+                      std::vector<ColdStartRule>& rules, const EndPins& pins, bool hinted_set) {
   const std::size_t n = pb.obstacles.size();
   warm.geodesics.assign(n, GeodesicParams{});
   warm.in_contact.assign(n, false);
@@ -288,21 +375,10 @@ std::string coldStart(const PathProblem& pb, WarmStart& warm, double tol, bool u
       warm.in_contact[i] = true;
       anchor[i] = c;
       rules[i] = ColdStartRule::StraightLine;
-      if (use_hints && pb.obstacles[i].hint_G) {
-        // The hint only chooses the side: from the deepest point c, step by the
-        // penetration depth along the surface normal at the hint's projection
-        // (less its component along the line). This keeps c's position along the
-        // surface, e.g. its height on a cylinder, whatever the hint's height.
-        const Obstacle& o = pb.obstacles[i];
-        const Eigen::Vector3d u = (pb.insertion_G - pb.origin_G).normalized();
-        const Eigen::Vector3d h_S = o.X_GS.inverse() * *o.hint_G;
-        Eigen::Vector3d v = o.X_GS.linear() * o.surface->normal(o.surface->projectToSurface(h_S));
-        v -= v.dot(u) * u;
-        if (v.norm() > 1e-9) {
-          anchor[i] = c + (-d) * v.normalized();
-          sided = true;
-          rules[i] = ColdStartRule::Hint;
-        }
+      // The hint only chooses the side (contacts.cpp, "Hinted sides").
+      if (use_hints && detail::hintedAnchor(pb.obstacles[i], pb.origin_G, pb.insertion_G, c, anchor[i])) {
+        sided = true;
+        rules[i] = ColdStartRule::Hint;
       }
     }
     std::string why;
@@ -314,6 +390,7 @@ std::string coldStart(const PathProblem& pb, WarmStart& warm, double tol, bool u
                               "nearest-perpendicular rule: " + why);
     }
   }
+  if (use_hints && hinted_set) hintedContactSet(pb, tol, warm.in_contact, anchor, rules);
   Eigen::Vector3d A = pb.origin_G;
   bool first = true;
   for (std::size_t i = 0; i < n; ++i) {
@@ -333,6 +410,7 @@ std::string coldStart(const PathProblem& pb, WarmStart& warm, double tol, bool u
     A = anchor[i];
     first = false;
   }
+  if (use_hints && hinted_set) relaxContacts(pb, warm);
   warm.valid = true;
   return note;
 }
@@ -466,6 +544,38 @@ void writeOutputs(const PathProblem& pb, const Workspace& ws, PathSolution& sol)
   sol.length_dot = Ldot;
   const int m4 = 4 * ws.m();
   sol.path_error = m4 == 0 ? 0.0 : ws.eps.head(m4).lpNorm<Eigen::Infinity>();
+}
+
+// The side of a hinted contact (contacts.cpp, "Hinted sides"): the outward normal
+// at the geodesic's mid-point and the normal at the hint's projection, each less
+// its component along the segment A -> B between the neighbouring path points,
+// point the same way. (Along that segment the side is undefined, e.g. the height on
+// a cylinder.) Checked after a cold start: a hinted side must not be lost silently.
+std::string hintedSidesLost(const PathProblem& pb, const Workspace& ws) {
+  std::string lost;
+  const std::size_t m = ws.active.size();
+  for (std::size_t k = 0; k < m; ++k) {
+    const std::size_t i = std::size_t(ws.active[k]);
+    const Obstacle& o = pb.obstacles[i];
+    if (!o.hint_G || o.forced) continue;
+    const Eigen::Vector3d A = k == 0 ? pb.origin_G : ws.geos[k - 1].Q.x;
+    const Eigen::Vector3d B = k + 1 < m ? ws.geos[k + 1].P.x : pb.insertion_G;
+    Eigen::Vector3d u = B - A;
+    if (u.norm() > 0) u.normalize();
+    GeodesicParams half = ws.params[k];
+    half.length *= 0.5;
+    GeodesicEnds e;
+    o.surface->shoot(half, e, nullptr);
+    if (!e.Q.x.allFinite()) continue;
+    Eigen::Vector3d n_mid = o.X_GS.linear() * o.surface->normal(e.Q.x);
+    Eigen::Vector3d n_hint =
+        o.X_GS.linear() * o.surface->normal(o.surface->projectToSurface(o.X_GS.inverse() * *o.hint_G));
+    n_mid -= n_mid.dot(u) * u;
+    n_hint -= n_hint.dot(u) * u;
+    if (!(n_hint.norm() > 1e-9) || !(n_mid.norm() > 1e-9)) continue;
+    if (n_mid.dot(n_hint) < 0) lost += (lost.empty() ? "" : ", ") + obstacleLabel(pb, i);
+  }
+  return lost;
 }
 
 // Jacobi's criterion, contact by contact: with the neighbouring segment ends A

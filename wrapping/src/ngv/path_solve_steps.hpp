@@ -40,9 +40,15 @@ void storeActive(WarmStart& warm, const Workspace& ws);
 void reprojectWarmStart(const PathProblem& pb, WarmStart& warm, double tol);
 /// Cold start from the straight line origin -> insertion (hints fix the side; a
 /// start with no preferred side is decided by a fixed rule, named in the returned
-/// note). `rules` receives, per obstacle, the rule that placed its contact.
+/// note). `rules` receives, per obstacle, the rule that placed its contact. With
+/// hinted_set (and use_hints), each hinted obstacle's contact is decided from the
+/// segment between its neighbours' anchors instead of the line ("Hinted sides").
 std::string coldStart(const PathProblem& pb, WarmStart& warm, double tol, bool use_hints,
-                      std::vector<ColdStartRule>& rules, const EndPins& pins);
+                      std::vector<ColdStartRule>& rules, const EndPins& pins, bool hinted_set = false);
+/// Hinted obstacles (unforced, in contact) whose contact lies on the side opposite
+/// their hint (the geodesic's mid-point normal against the hint's normal, both
+/// less their components along the neighbours' segment): their labels, or "".
+std::string hintedSidesLost(const PathProblem& pb, const Workspace& ws);
 /// After a cold start: a contact whose end point is near (not on) its surface is
 /// first solved pinned to it, then moved to the tangent point. Returns iterations.
 int settleNearEnds(const PathProblem& pb, WarmStart& warm, Workspace& ws, const SolverOptions& opt);
