@@ -41,6 +41,11 @@ const fs::path& idFolder() {
     run(std::string("\"") + SINEW_CLI + "\" id --model " + kData + "arm26.osim --motion " + kData +
         "arm26_InverseKinematics.mot --start " + std::to_string(kStart) + " --end " + std::to_string(kEnd) +
         " --out " + d.string());
+    static const fs::path* const kept = new fs::path(d);  // outlives the static being built
+    std::atexit([] {
+      std::error_code ec;
+      fs::remove_all(*kept, ec);
+    });
     return d;
   }();
   return dir;
@@ -235,4 +240,35 @@ TEST(ViewData, PageInlinesThreeJsAndTheData) {
   EXPECT_NE(page.find("\"format\":\"sinew-view-1\""), std::string::npos);
   EXPECT_EQ(page.find("<script src"), std::string::npos);  // nothing fetched
   EXPECT_EQ(page.find("__DATA__"), std::string::npos);
+}
+
+TEST(ViewData, BatchTopFolderSaysToViewATrial) {
+  const fs::path dir = tempDir("batchtop");
+  fs::create_directories(dir);
+  std::ofstream(dir / "summary.json") << "{\"trials\": [], \"total\": 0}";
+  try {
+    viewer::openResultFolder(dir.string());
+    ADD_FAILURE() << "no error";
+  } catch (const viewer::ViewerError& e) {
+    EXPECT_NE(std::string(e.what()).find("<trial>"), std::string::npos) << e.what();
+  }
+  fs::remove_all(dir);
+}
+
+TEST(ViewData, GaitSkeletonReachesTheKnee) {
+  // gait2392's knee puts the tibia by its translation functions (location_in_parent
+  // is 0): the femur's capsule must still reach the knee, about 0.4 m down.
+  const std::string g = std::string(SINEW_DATA_DIR) + "/gait/gait2392/";
+  const fs::path dir = tempDir("gait");
+  run(std::string("\"") + SINEW_CLI + "\" id --model " + g + "subject01_simbody.osim --motion " + g +
+      "subject01_walk1_ik.mot --no-so --start 0.5 --end 0.6 --out " + dir.string());
+  const viewer::ViewData d = viewer::extractViewData(viewer::openResultFolder(dir.string()));
+  const int femur = bodyIndex(d, "femur_r");
+  ASSERT_GE(femur, 0);
+  ASSERT_EQ(d.bodies[size_t(femur)].solids.size(), 1u);
+  const auto& b = d.bodies[size_t(femur)].solids[0].b;
+  EXPECT_GT(std::hypot(b[0], b[1], b[2]), 0.3);
+  EXPECT_EQ(d.muscles.size(), 92u);
+  EXPECT_EQ(d.colour_by, "none");  // --no-so: no activations or forces
+  fs::remove_all(dir);
 }
