@@ -58,8 +58,8 @@ const extent = Math.max(box.getSize(new THREE.Vector3()).length(), 0.05);
 const camera = new THREE.PerspectiveCamera(40, innerWidth / innerHeight, extent / 200, extent * 50);
 camera.up.copy(UP);
 const side = Math.abs(UP.z) < 0.9 ? new THREE.Vector3(0, 0, 1) : new THREE.Vector3(1, 0, 0);
-camera.position.copy(centre).addScaledVector(side, 2.3 * extent).addScaledVector(UP, 0.4 * extent)
-  .addScaledVector(new THREE.Vector3().crossVectors(UP, side), 0.8 * extent);
+camera.position.copy(centre).addScaledVector(side, 1.7 * extent).addScaledVector(UP, 0.3 * extent)
+  .addScaledVector(new THREE.Vector3().crossVectors(UP, side), 0.6 * extent);
 const controls = new THREE.OrbitControls(camera, renderer.domElement);
 controls.target.copy(centre);
 controls.update();
