@@ -17,9 +17,9 @@ cppcheck --quiet --std=c++17 --language=c++ --enable=warning,performance,portabi
   --inline-suppr --suppressions-list=.cppcheck-suppressions --error-exitcode=1 -j "$JOBS" \
   -I core/include -I wrapping/include -I muscles/include -I models/include -I engine/include \
   -I forward/include -I batch/include -I report/include -I calibration/include -I calibration/tool \
-  -I bench/include -I tools/include -I apps \
+  -I bench/include -I tools/include -I viewer/include -I apps \
   wrapping/src muscles/src models/src engine/src forward/src batch/src report/src calibration/src \
-  calibration/tool bench/src tools/src apps
+  calibration/tool bench/src tools/src viewer/src apps
 echo "cppcheck: clean ($((SECONDS - t0)) s)"
 
 t0=$SECONDS
@@ -32,7 +32,7 @@ files=(wrapping/src/*/*.cpp muscles/src/*.cpp models/src/*.cpp batch/src/records
 if [ "${1:-}" != "--no-simbody" ]; then
   files=(wrapping/src/*/*.cpp muscles/src/*.cpp models/src/*.cpp engine/src/*.cpp forward/src/*.cpp
          batch/src/*/*.cpp batch/src/run/mpi/*.cpp report/src/*.cpp calibration/src/*.cpp calibration/tool/*.cpp
-         bench/src/*.cpp tools/src/*.cpp apps/*.cpp)
+         bench/src/*.cpp tools/src/*.cpp viewer/src/*.cpp apps/*.cpp)
 fi
 # clang-tidy exits non-zero on a finding; the log decides (under pipefail a
 # `... | grep && exit 1` would let a failing clang-tidy hide its findings).
