@@ -70,31 +70,7 @@ void recordEngineSetUp(const models::Model& model, const Engine& e, PipelineResu
 // file and column).
 CoordinateTrajectories trajectories(const Engine& e, const models::Storage& motion, bool in_degrees,
                                     const PipelineOptions& opt) {
-  std::vector<bool> rotational;
-  for (const auto& c : e.assembly().coordinates()) rotational.push_back(c.rotational);
-  KinematicsOptions kopt;
-  kopt.lowpass_hz = opt.lowpass_hz;
-  // A states file's speeds of Ball / Free rotations are OpenSim's u (angular
-  // velocity), not q̇: differentiate the coordinates instead (Engine maps q̇ to u).
-  kopt.use_speed_columns = e.assembly().qdotIsU();
-  for (const auto& c : e.assembly().coordinates()) {
-    kopt.default_values.push_back(c.default_value);
-    kopt.ranges.emplace_back(c.range_min, c.range_max);
-  }
-  // Couplers' dependents and prescribed coordinates follow f (OpenSim's
-  // Model::assemble in AnalyzeTool), not the motion's columns.
-  kopt.couplers = e.model().couplers;
-  bool any_prescribed = false;
-  std::vector<models::FunctionPtr> prescribed;
-  for (const auto& c : e.assembly().coordinates()) {
-    models::FunctionPtr f;
-    for (const models::Coordinate* mc : e.model().coordinates())
-      if (mc->name == c.name) f = mc->prescribed_function;
-    any_prescribed |= static_cast<bool>(f);
-    prescribed.push_back(f);
-  }
-  if (any_prescribed) kopt.prescribed = std::move(prescribed);
-  return CoordinateTrajectories(motion, e.coordinateNames(), rotational, in_degrees, kopt);
+  return motionTrajectories(e, motion, in_degrees, opt.lowpass_hz);
 }
 
 // The analysed frames: the motion's sample times, within [start_time, end_time]
@@ -564,6 +540,35 @@ PipelineResult runPipeline(const models::Model& model, const models::Storage& mo
   jointReactions(e, reactions, times, x, so, muscle_force, opt, r);        // pass 2
   r.timing.total = since(t_total);
   return r;
+}
+
+CoordinateTrajectories motionTrajectories(const Engine& e, const models::Storage& motion, bool in_degrees,
+                                          std::optional<double> lowpass_hz) {
+  std::vector<bool> rotational;
+  for (const auto& c : e.assembly().coordinates()) rotational.push_back(c.rotational);
+  KinematicsOptions kopt;
+  kopt.lowpass_hz = lowpass_hz;
+  // A states file's speeds of Ball / Free rotations are OpenSim's u (angular
+  // velocity), not q̇: differentiate the coordinates instead (Engine maps q̇ to u).
+  kopt.use_speed_columns = e.assembly().qdotIsU();
+  for (const auto& c : e.assembly().coordinates()) {
+    kopt.default_values.push_back(c.default_value);
+    kopt.ranges.emplace_back(c.range_min, c.range_max);
+  }
+  // Couplers' dependents and prescribed coordinates follow f (OpenSim's
+  // Model::assemble in AnalyzeTool), not the motion's columns.
+  kopt.couplers = e.model().couplers;
+  bool any_prescribed = false;
+  std::vector<models::FunctionPtr> prescribed;
+  for (const auto& c : e.assembly().coordinates()) {
+    models::FunctionPtr f;
+    for (const models::Coordinate* mc : e.model().coordinates())
+      if (mc->name == c.name) f = mc->prescribed_function;
+    any_prescribed |= static_cast<bool>(f);
+    prescribed.push_back(f);
+  }
+  if (any_prescribed) kopt.prescribed = std::move(prescribed);
+  return CoordinateTrajectories(motion, e.coordinateNames(), rotational, in_degrees, kopt);
 }
 
 }  // namespace sinew::engine

@@ -93,14 +93,8 @@ FrameKinematics kinematicsFromStates(const Engine& engine, const models::Storage
 
 FrameKinematics kinematicsFromMotion(const Engine& engine, const models::Storage& motion, bool in_degrees,
                                      std::optional<double> lowpass_hz) {
-  std::vector<bool> rotational;
-  for (const auto& c : engine.assembly().coordinates()) rotational.push_back(c.rotational);
-  KinematicsOptions opt;
-  opt.lowpass_hz = lowpass_hz;
-  opt.use_speed_columns = engine.assembly().qdotIsU();  // Ball / Free: a states file's speeds are u, not q̇
-  for (const auto& c : engine.assembly().coordinates()) opt.ranges.emplace_back(c.range_min, c.range_max);
   // Throws KinematicsError naming the motion file and the missing column.
-  const CoordinateTrajectories kin(motion, engine.coordinateNames(), rotational, in_degrees, opt);
+  const CoordinateTrajectories kin = motionTrajectories(engine, motion, in_degrees, lowpass_hz);
   FrameKinematics k;
   Eigen::VectorXd q, qd, qdd;
   // The processed rows inside the motion, as OpenSim's AnalyzeTool steps through the

@@ -339,10 +339,8 @@ py::tuple kinematics(PyModel& m, const py::object& motion, const py::object& low
   std::vector<Eigen::VectorXd> q, qd, qdd;
   {
     py::gil_scoped_release nogil;
-    engine::KinematicsOptions kopt;  // as engine/src/pipeline.cpp trajectories()
-    kopt.lowpass_hz = lp;
-    kopt.default_values = m.defaultQ();
-    const engine::CoordinateTrajectories kin(mo.m.table, m.coordinates(), m.rotational(), mo.m.in_degrees, kopt);
+    EnginePool::Lease e = m.pool().acquire();  // the preprocessing of sinew id (engine::motionTrajectories)
+    const engine::CoordinateTrajectories kin = engine::motionTrajectories(*e, mo.m.table, mo.m.in_degrees, lp);
     if (t0 || t1) {  // as pipeline.cpp frameTimes()
       const double a = t0.value_or(kin.startTime()), b = t1.value_or(kin.endTime());
       constexpr double kSlack = 1e-9;  // [s] tolerance on printed time stamps

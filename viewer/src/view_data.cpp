@@ -206,16 +206,10 @@ void idKinematics(const engine::Engine& e, const ResultFolder& f, std::vector<do
       s.contains("in_degrees") && s["in_degrees"].is_boolean() ? std::optional<bool>(s["in_degrees"].get<bool>())
                                                                : std::nullopt;
   const models::Motion m = models::readMotion(f.motion_file, deg);
-  engine::KinematicsOptions kopt;
   const nlohmann::json lp = s.value("lowpass_hz", nlohmann::json(6.0));
-  kopt.lowpass_hz = lp.is_number() ? std::optional<double>(lp.get<double>()) : std::nullopt;
-  std::vector<bool> rotational;
-  for (const auto& c : e.assembly().coordinates()) {
-    rotational.push_back(c.rotational);
-    kopt.default_values.push_back(c.default_value);
-    kopt.ranges.emplace_back(c.range_min, c.range_max);
-  }
-  const engine::CoordinateTrajectories kin(m.table, e.coordinateNames(), rotational, m.in_degrees, kopt);
+  // The preprocessing of sinew id itself (couplers, prescribed coordinates, ...).
+  const engine::CoordinateTrajectories kin = engine::motionTrajectories(
+      e, m.table, m.in_degrees, lp.is_number() ? std::optional<double>(lp.get<double>()) : std::nullopt);
   times = models::readStorage((fs::path(f.dir) / "inverse_dynamics.sto").string()).time;
   Eigen::VectorXd qk, uk, ak;
   for (double t : times) {

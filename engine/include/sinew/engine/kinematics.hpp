@@ -218,4 +218,16 @@ class CoordinateTrajectories {
   std::vector<bool> speed_from_motion_;       // per coordinate: speed_splines_ fit the motion's speed column
 };
 
+class Engine;
+
+/// The trajectories of `motion` for the coordinates of `e`, preprocessed as
+/// every Sinew tool does (the one place that builds KinematicsOptions from a
+/// model): default values for absent columns, range checks (the unit check),
+/// couplers' dependents and prescribed coordinates from their functions, a
+/// states file's speeds unless the model has Ball/Free rotations (their u is not
+/// q̇), the given low-pass (nullopt: none). Throws KinematicsError naming the
+/// motion file and column. Defined in pipeline.cpp.
+CoordinateTrajectories motionTrajectories(const Engine& e, const models::Storage& motion, bool in_degrees,
+                                          std::optional<double> lowpass_hz);
+
 }  // namespace sinew::engine
