@@ -41,12 +41,12 @@
 namespace sinew::wrapping {
 namespace {
 
-constexpr double kR = 0.02;  // [m] both radii
 constexpr double kTol = 1e-10;
 
 struct Scene {
   Eigen::Vector3d O{-0.12, 0.02, 0.03}, I{0.12, 0, 0};
   Eigen::Vector3d cs{-0.01, -0.01, 0}, cc{0.04, 0, 0};
+  double rs = 0.02, rc = 0.02;  // [m] sphere and cylinder radii
 };
 
 PathProblem problem(const Scene& sc, bool hints) {
@@ -54,15 +54,15 @@ PathProblem problem(const Scene& sc, bool hints) {
   pb.origin_G = sc.O;
   pb.insertion_G = sc.I;
   Obstacle s, c;
-  s.surface = std::make_shared<SphereSurface>(kR);
+  s.surface = std::make_shared<SphereSurface>(sc.rs);
   s.X_GS.translation() = sc.cs;
   s.name = "sphere";
-  c.surface = std::make_shared<CylinderSurface>(kR);
+  c.surface = std::make_shared<CylinderSurface>(sc.rc);
   c.X_GS.translation() = sc.cc;
   c.name = "cylinder";
   if (hints) {
-    s.hint_G = sc.cs + Eigen::Vector3d(0, 2 * kR, 0);
-    c.hint_G = sc.cc + Eigen::Vector3d(0, -2 * kR, 0);
+    s.hint_G = sc.cs + Eigen::Vector3d(0, 2 * sc.rs, 0);
+    c.hint_G = sc.cc + Eigen::Vector3d(0, -2 * sc.rc, 0);
   }
   pb.obstacles = {s, c};
   return pb;
@@ -85,19 +85,19 @@ bool onHintedSides(const PathSolution& s, const Scene& sc) {
 // helix (same turning direction as a short arc) between each pair.
 double curveLength(const Scene& sc, const Eigen::Vector3d* Y) {
   const Eigen::Vector3d a = (Y[0] - sc.cs).normalized(), b = (Y[1] - sc.cs).normalized();
-  const double sphere = kR * std::atan2(a.cross(b).norm(), a.dot(b));
+  const double sphere = sc.rs * std::atan2(a.cross(b).norm(), a.dot(b));
   const double fp = std::atan2(Y[2].y() - sc.cc.y(), Y[2].x() - sc.cc.x());
   const double fq = std::atan2(Y[3].y() - sc.cc.y(), Y[3].x() - sc.cc.x());
-  const double cyl = std::hypot(kR * std::remainder(fq - fp, 2 * M_PI), Y[3].z() - Y[2].z());
+  const double cyl = std::hypot(sc.rc * std::remainder(fq - fp, 2 * M_PI), Y[3].z() - Y[2].z());
   return (Y[0] - sc.O).norm() + sphere + (Y[2] - Y[1]).norm() + cyl + (sc.I - Y[3]).norm();
 }
 
 Eigen::Vector3d ontoSurface(const Scene& sc, int k, const Eigen::Vector3d& p) {
-  if (k < 2) return sc.cs + kR * (p - sc.cs).normalized();
+  if (k < 2) return sc.cs + sc.rs * (p - sc.cs).normalized();
   Eigen::Vector3d d = p - sc.cc;
   const double z = d.z();
   d.z() = 0;
-  return sc.cc + kR * d.normalized() + Eigen::Vector3d(0, 0, z);
+  return sc.cc + sc.rc * d.normalized() + Eigen::Vector3d(0, 0, z);
 }
 
 // Smallest eigenvalue of the Hessian of curveLength over binormal moves [1/m].
@@ -130,8 +130,8 @@ double binormalHessianMin(const Scene& sc, const PathSolution& s) {
   return Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d>(0.5 * (H + H.transpose())).eigenvalues()[0];
 }
 
-TEST(WrapHintedSides, SPathSphereThenCylinderKeepsBothHintedSides) {
-  const Scene sc;
+// The checks of the header on one scene.
+void checkKeepsHintedSides(const Scene& sc, double min_eig) {
   WarmStart warm, warm_unhinted;
   const PathProblem pb = problem(sc, true);
   const PathSolution s = solvePath(pb, warm);
@@ -148,7 +148,7 @@ TEST(WrapHintedSides, SPathSphereThenCylinderKeepsBothHintedSides) {
 
   // Local minimum: the binormal Hessian is positive definite ...
   const double eig = binormalHessianMin(sc, s);
-  EXPECT_GT(eig, 1.0) << "binormal Hessian of the S path's length, smallest eigenvalue [1/m]";
+  EXPECT_GT(eig, min_eig) << "binormal Hessian of the S path's length, smallest eigenvalue [1/m]";
   // ... and no feasible perturbation of the contact points is shorter.
   const Eigen::Vector3d X[4] = {s.obstacles[0].P_G, s.obstacles[0].Q_G, s.obstacles[1].P_G, s.obstacles[1].Q_G};
   const double L0 = curveLength(sc, X);
@@ -172,6 +172,22 @@ TEST(WrapHintedSides, SPathSphereThenCylinderKeepsBothHintedSides) {
     EXPECT_GE(curveLength(sc, Y), L0 - 1e-12) << "perturbation " << trial << " shortens the S path";
   }
   EXPECT_GT(feasible, 50) << "too few feasible perturbations to test";
+}
+
+// The scene file's S path (sphere contact near its top, slightly on the +y side;
+// smallest binormal eigenvalue 13.8 /m).
+TEST(WrapHintedSides, SPathSphereThenCylinderKeepsBothHintedSides) { checkKeepsHintedSides(Scene{}, 1.0); }
+
+// A pronounced S: the contacts' mid-points 0.71 R on the sphere's +y side and 0.94 R
+// on the thin cylinder's -y side (eigenvalue 2.6 /m); before the fix also "no
+// convergence from the hinted start: restarted without hints".
+TEST(WrapHintedSides, PronouncedSPathKeepsBothHintedSides) {
+  Scene sc;
+  sc.O = {-0.12, 0.04, -0.03};
+  sc.I = {0.12, -0.02, 0.03};
+  sc.cs = {-0.01, 0, 0};
+  sc.rc = 0.005;
+  checkKeepsHintedSides(sc, 1.0);
 }
 
 TEST(WrapHintedSides, SweepOfTheSpherePositionIsContinuous) {
