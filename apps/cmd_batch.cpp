@@ -79,7 +79,7 @@ int run(int argc, char** argv) {
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   bool force = false, quiet = false, in_process = false, no_report = false;
   app.add_option("--manifest", manifest, "manifest CSV (trial,model,motion,reserves,start,end,lowpass,criterion,exponent)");
-  app.add_option("--model", model, "model (.osim) for --motions");
+  app.add_option("model,--model", model, "model (.osim) for --motions, positional or --model");
   app.add_option("--motions", motions, "glob of motion files, e.g. 'dir/*.mot' (quote it)");
   app.add_option("--reserves", reserves, "reserve actuators for --motions");
   app.add_option("--start", start, "first time [s] (--motions)");

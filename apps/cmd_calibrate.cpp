@@ -32,7 +32,7 @@ struct CalibrateArgs {
 };
 
 void addOptions(CLI::App& app, CalibrateArgs& a) {
-  app.add_option("--model", a.o.model_file, "OpenSim model (.osim)")->required();
+  app.add_option("model,--model", a.o.model_file, "OpenSim model (.osim), positional or --model")->required();
   app.add_option("--muscle", a.o.muscles, "muscle name, comma list or 'all'")->capture_default_str();
   app.add_option("--motion", a.o.motion_file, "configurations (.mot/.sto), one row per target");
   app.add_option("--moment-arms", a.o.arm_files, "MuscleAnalysis MomentArm_<coord>.sto files (one per coordinate)");

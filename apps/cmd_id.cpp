@@ -225,7 +225,7 @@ int run(int argc, char** argv) {
                "total, wall} (--json only, not in summary.json), files, out",
                argv[0]);
   IdArgs a;
-  app.add_option("--model", a.model_file, "OpenSim model (.osim)")->capture_default_str();
+  app.add_option("model,--model", a.model_file, "OpenSim model (.osim), positional or --model")->capture_default_str();
   app.add_option("--motion", a.motion_file, "coordinates (.mot/.sto)")->capture_default_str();
   app.add_option("--reserves", a.reserves_file, "reserve CoordinateActuators (e.g. arm26_Reserve_Actuators.xml)");
   app.add_option("--external-loads", a.external_loads_file,

@@ -127,7 +127,7 @@ int run(int argc, char** argv) {
   std::string file;
   std::string actuator_file;
   bool json = false;
-  app.add_option("file", file, "OpenSim model (.osim), format versions 10901 ... 40000")->required();
+  app.add_option("file,--model", file, "OpenSim model (.osim), format versions 10901 ... 40000; positional or --model")->required();
   app.add_option("--actuators", actuator_file, "separate actuator file (e.g. arm26_Reserve_Actuators.xml) to add");
   app.add_flag("--json", json, "print JSON (bodies, joints, coordinates, muscles, wrap_objects, ...)");
   try {

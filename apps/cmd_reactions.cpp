@@ -33,7 +33,7 @@ int run(int argc, char** argv) {
                argv[0]);
   std::string model_file, states_file, motion_file, forces_file, reserves_file, in_degrees;
   std::string joints = "all", on = "child", in = "ground", lowpass = "6", out_dir = "sinew_reactions_results";
-  app.add_option("--model", model_file, "OpenSim model (.osim)")->required();
+  app.add_option("model,--model", model_file, "OpenSim model (.osim), positional or --model")->required();
   auto* st = app.add_option("--states", states_file, "states (.sto): coordinate values and speeds");
   auto* mo = app.add_option("--motion", motion_file, "coordinates (.mot/.sto)");
   st->excludes(mo);

@@ -152,7 +152,7 @@ int run(int argc, char** argv) {
   double start = 0;
   bool activations = false, so_model = false, so_passive = false, fiber_from_states = false;
   std::string reserve_forces, reserves;
-  app.add_option("scene", scene, "scene JSON file");
+  app.add_option("scene,--scene", scene, "scene JSON file (or an .osim model: the same as --model)");
   app.add_option("--model", model, "muscle-driven run: .osim model");
   app.add_option("--controls", controls, "excitations: .sto (one column per muscle) or OpenSim ControlSet .xml");
   app.add_option("--initial-states", initial, "initial q, u, activations (.sto; InitialStates or a motion)");
@@ -176,6 +176,8 @@ int run(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return sinew::app::parseFailure(app, e);
   }
+  // The model positionally too, as every command takes it (issue 23).
+  if (model.empty() && scene.size() > 5 && scene.compare(scene.size() - 5, 5, ".osim") == 0) std::swap(model, scene);
   // One writer per output folder (issue 24).
   const std::string& out_dir = out;
   const sinew::models::OutputDirLock lock(out_dir);

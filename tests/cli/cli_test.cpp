@@ -175,4 +175,24 @@ TEST(Cli, CalibrationWorseThanTheModelSaysSo) {
   for (const char* ext : {"-log.stdout", "-log.stderr"}) std::filesystem::remove(dir + ext);
 }
 
+// Issue 23 (4): `sinew model` took the model positionally while `sinew id`
+// needed --model; every command now takes both forms.
+TEST(Cli, TheModelIsAcceptedPositionallyAndAsModelEverywhere) {
+  const std::string data = SINEW_DATA_DIR, dir = scratch("model-forms");
+  const std::string osim = data + "/arm26/arm26.osim", mot = data + "/arm26/arm26_InverseKinematics.mot";
+  const auto a = runSinew(SINEW_EXE, {"model", "--model", osim}, dir + "-a");
+  EXPECT_EQ(a.exit_code, 0) << a.err;
+  const auto b = runSinew(SINEW_EXE, {"id", osim, "--motion", mot, "--no-so", "--end", "0.1", "--out", dir + "/id"},
+                          dir + "-b");
+  EXPECT_EQ(b.exit_code, 0) << b.err;
+  const auto c = runSinew(SINEW_EXE, {"reactions", osim, "--motion", mot, "--out", dir + "/rx"}, dir + "-c");
+  EXPECT_EQ(c.exit_code, 0) << c.err;
+  const auto d = runSinew(SINEW_EXE, {"id", osim, "--model", data + "/gait/gait2392/subject01_simbody.osim",
+                                      "--motion", mot, "--out", dir + "/twice"}, dir + "-d");
+  EXPECT_EQ(d.exit_code, 2) << "two models given: a usage error";
+  std::filesystem::remove_all(dir);
+  for (const char* k : {"-a", "-b", "-c", "-d"})
+    for (const char* ext : {".stdout", ".stderr"}) std::filesystem::remove(dir + k + ext);
+}
+
 }  // namespace
