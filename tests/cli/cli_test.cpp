@@ -195,4 +195,37 @@ TEST(Cli, TheModelIsAcceptedPositionallyAndAsModelEverywhere) {
     for (const char* ext : {".stdout", ".stderr"}) std::filesystem::remove(dir + k + ext);
 }
 
+// Issue 23 (6): `sinew bench wrapping` wrote ./results/bench/*.csv as a side
+// effect; benches write only where asked. And (7): the batch ETA said 0 s with
+// most of the work left when the first trials were resumed ones.
+TEST(Cli, BenchWritesNothingUnaskedAndBatchEtaIgnoresResumedTrials) {
+  const std::string data = SINEW_DATA_DIR, dir = scratch("bench-eta");
+  std::filesystem::create_directories(dir + "/cwd");
+  sinew::reliability::RunLimits in_cwd;
+  in_cwd.cwd = dir + "/cwd";
+  const auto b = runSinew(SINEW_EXE, {"bench", "wrapping", "--quick"}, dir + "-b", in_cwd);
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  EXPECT_TRUE(std::filesystem::is_empty(dir + "/cwd")) << "sinew bench wrapping wrote into the current folder";
+  EXPECT_NE(b.out.find("not written (--csv PATH)"), std::string::npos) << b.out;
+
+  const std::string bd = data + "/arm26/batch/";
+  { std::ofstream(dir + "/m.csv") << "trial,model,motion,reserves,start,end,lowpass,criterion,exponent\n"
+                                  << "a," << bd << "../arm26.osim," << bd << "shm40_el010_090_f050.mot,,0,0.2,6,physiological,2\n"
+                                  << "b," << bd << "../arm26.osim," << bd << "shm40_el010_090_f075.mot,,0,0.2,6,physiological,2\n"; }
+  const std::vector<std::string> args = {"batch", "--manifest", dir + "/m.csv", "--out", dir + "/out", "--in-process"};
+  ASSERT_EQ(runSinew(SINEW_EXE, args, dir + "-c").exit_code, 0);
+  std::filesystem::remove_all(dir + "/out/b");  // a resumed, then a running trial
+  const auto r = runSinew(SINEW_EXE, args, dir + "-d");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("1/2 done, 0 failed, 1 skipped"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("ETA unknown until a trial finishes"), std::string::npos) << r.err;
+  const size_t line = r.err.find("[batch] 1/2 done");
+  ASSERT_NE(line, std::string::npos) << r.err;
+  const std::string first = r.err.substr(line, r.err.find('\n', line) - line);
+  EXPECT_EQ(first.find("ETA 0 s"), std::string::npos) << first;
+  std::filesystem::remove_all(dir);
+  for (const char* k : {"-b", "-c", "-d"})
+    for (const char* ext : {".stdout", ".stderr"}) std::filesystem::remove(dir + k + ext);
+}
+
 }  // namespace
