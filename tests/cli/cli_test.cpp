@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -226,6 +227,32 @@ TEST(Cli, BenchWritesNothingUnaskedAndBatchEtaIgnoresResumedTrials) {
   std::filesystem::remove_all(dir);
   for (const char* k : {"-b", "-c", "-d"})
     for (const char* ext : {".stdout", ".stderr"}) std::filesystem::remove(dir + k + ext);
+}
+
+// Issue 23 (7): summary.json lacked the `files` key that `sinew id --help`
+// lists. It now names exactly the files of the result set.
+TEST(Cli, IdSummaryListsItsFiles) {
+  const std::string data = SINEW_DATA_DIR, dir = scratch("summary-files");
+  const auto r = runSinew(SINEW_EXE, {"id", "--model", data + "/arm26/arm26.osim", "--motion",
+                                      data + "/arm26/arm26_InverseKinematics.mot", "--end", "0.1", "--out", dir + "/out"},
+                          dir + "-log");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream js(dir + "/out/summary.json");
+  const std::string text((std::istreambuf_iterator<char>(js)), std::istreambuf_iterator<char>());
+  const size_t k = text.find("\"files\": [");
+  ASSERT_NE(k, std::string::npos) << "summary.json has no files key";
+  const std::string list = text.substr(k, text.find(']', k) - k);
+  size_t listed = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir + "/out")) {
+    const std::string n = e.path().filename().string();
+    if (n[0] == '.') continue;  // the lock, while a run holds it
+    ++listed;
+    EXPECT_NE(list.find("\"" + n + "\""), std::string::npos) << n << " not listed in summary.json files";
+  }
+  EXPECT_GE(listed, 12u);
+  EXPECT_EQ(static_cast<size_t>(std::count(list.begin(), list.end(), ',')) + 1, listed);
+  std::filesystem::remove_all(dir);
+  for (const char* ext : {"-log.stdout", "-log.stderr"}) std::filesystem::remove(dir + ext);
 }
 
 }  // namespace
