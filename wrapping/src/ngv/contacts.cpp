@@ -43,14 +43,19 @@ Eigen::Vector3d deepestPoint(const Obstacle& o, const Eigen::Vector3d& A_G, cons
 // -d > 0), the anchor lies along v, the outward normal at the hint's projection
 // onto the surface less its component along B - A. This keeps c's position along
 // the surface (e.g. its height on a cylinder, whatever the hint's height). The
-// anchor is c + (-d) v when its projection onto the surface lies on the hinted
-// side (normal . v > 0; the original rule, unchanged there), else the point where
-// the ray c + t v leaves the solid (t bisected to 1e-12 of the depth): stepping by
-// the depth stays on c's side of a cylinder's axis when the segment passes more
-// than R/2 off the axis on the side opposite the hint, and the projection then
-// silently dropped the hint.
+// anchor is c + (-d) v (the original rule). With reach_side, when that point's
+// projection onto the surface is not on the hinted side (normal . v <= 0), the
+// anchor is instead the point where the ray c + t v leaves the solid (t bisected
+// to 1e-12 of the depth): stepping by the depth stays on c's side of a cylinder's
+// axis when the segment passes more than R/2 off the axis on the side opposite the
+// hint, and the projection then silently dropped the hint. reach_side is used only
+// by the hinted contact set (path_solve_steps.cpp, hintedContactSet); the
+// straight-line cold start keeps the original rule, on which the arm26 paths with
+// OpenSim's quadrant hints depend (Arm26Validation.OneSidedTrilongglenWraps...,
+// ObstacleSet.TrilongWithoutIdleEllipsoidMatchesEngine: the reached side there
+// starts Newton on another branch).
 bool hintedAnchor(const Obstacle& o, const Eigen::Vector3d& A_G, const Eigen::Vector3d& B_G,
-                  const Eigen::Vector3d& c_G, Eigen::Vector3d& anchor_G) {
+                  const Eigen::Vector3d& c_G, Eigen::Vector3d& anchor_G, bool reach_side) {
   if (!o.hint_G) return false;
   const Surface& S = *o.surface;
   const Eigen::Isometry3d X_SG = o.X_GS.inverse();
@@ -64,7 +69,7 @@ bool hintedAnchor(const Obstacle& o, const Eigen::Vector3d& A_G, const Eigen::Ve
   if (!(v.norm() > 1e-9)) return false;
   v.normalize();
   const Eigen::Vector3d step = c + depth * v;
-  if (S.normal(S.projectToSurface(step)).dot(v) > 0) {
+  if (!reach_side || S.normal(S.projectToSurface(step)).dot(v) > 0) {
     anchor_G = o.X_GS * step;
     return true;
   }

@@ -409,6 +409,13 @@ detail::NewtonOutcome solveContactRounds(SolveState& st, int& iterations) {
 // solve again from the hinted contact set (restartWithHintedSet) and keep that path
 // if it converges with every hinted side; else keep the first path. Either way a
 // side that is not kept is named in the message, never switched silently.
+// Not solved again when the first path has one contact and the hinted set has the
+// same contacts: the retry would then differ from the first start only by the anchor
+// reaching the hinted side (hintedAnchor's reach_side), and a single wrap that Newton
+// took to the other side is the path a warm start follows there (arm26 TRIlongglen
+// with OpenSim's quadrant as a start hint: ObstacleSet.TrilongWithoutIdleEllipsoid...,
+// cold and warm engine paths agree). The S paths this retry is for have two contacts
+// or a contact set the straight line does not give.
 detail::NewtonOutcome keepHintedSides(SolveState& st, const detail::NewtonOutcome& first, int& iterations) {
   std::string lost = hintedSidesLost(st.pb, st.ws);
   if (lost.empty()) return first;
@@ -417,17 +424,26 @@ detail::NewtonOutcome keepHintedSides(SolveState& st, const detail::NewtonOutcom
   const std::vector<ContactEvent> events = st.ws.events;
   const std::vector<ColdStartRule> rules = st.ws.cold_rules;
   const std::string msg = st.msg;
-  if (restartWithHintedSet(st, "hinted side lost at " + lost)) {
-    const detail::NewtonOutcome again = solveContactRounds(st, iterations);
-    const std::string lost_again = again.converged ? hintedSidesLost(st.pb, st.ws) : lost;
-    if (again.converged && lost_again.empty()) return again;
-    st.warm.geodesics = geodesics;  // the retry is no better: back to the first path
+  auto restoreFirst = [&] {
+    st.warm.geodesics = geodesics;
     st.warm.in_contact = in_contact;
     st.ws.events = events;
     st.ws.cold_rules = rules;
     st.msg = msg;
     loadActive(st.warm, st.ws);
     detail::evaluate(st.pb, st.ws, false, false);
+  };
+  if (restartWithHintedSet(st, "hinted side lost at " + lost)) {
+    if (std::count(in_contact.begin(), in_contact.end(), true) <= 1 && st.warm.in_contact == in_contact) {
+      restoreFirst();
+      appendMessage(st.msg, "the path ended on the other side of the hint at " + lost +
+                                " (one contact, the hinted start has the same contact: not solved again)");
+      return first;
+    }
+    const detail::NewtonOutcome again = solveContactRounds(st, iterations);
+    const std::string lost_again = again.converged ? hintedSidesLost(st.pb, st.ws) : lost;
+    if (again.converged && lost_again.empty()) return again;
+    restoreFirst();  // the retry is no better: back to the first path
   }
   appendMessage(st.msg, "no locally shortest path found on the hinted side of " + lost +
                             ": it ended on the other side");

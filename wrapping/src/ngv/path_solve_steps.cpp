@@ -335,7 +335,7 @@ void hintedContactSet(const PathProblem& pb, double tol, std::vector<bool>& in_c
       in_contact[i] = d < -tol;
       if (!in_contact[i]) {
         rules[i] = ColdStartRule::None;
-      } else if (detail::hintedAnchor(o, A, B, c, anchor[i])) {
+      } else if (detail::hintedAnchor(o, A, B, c, anchor[i], true)) {
         rules[i] = ColdStartRule::Hint;
       } else if (!was) {  // no usable hint direction: the side the segment passes
         anchor[i] = c;
@@ -376,7 +376,8 @@ std::string coldStart(const PathProblem& pb, WarmStart& warm, double tol, bool u
       anchor[i] = c;
       rules[i] = ColdStartRule::StraightLine;
       // The hint only chooses the side (contacts.cpp, "Hinted sides").
-      if (use_hints && detail::hintedAnchor(pb.obstacles[i], pb.origin_G, pb.insertion_G, c, anchor[i])) {
+      const Obstacle& o = pb.obstacles[i];
+      if (use_hints && detail::hintedAnchor(o, pb.origin_G, pb.insertion_G, c, anchor[i], false)) {
         sided = true;
         rules[i] = ColdStartRule::Hint;
       }

@@ -66,8 +66,10 @@ GeodesicParams makeContactGeodesic(const Obstacle& o, const Eigen::Vector3d& A_G
 /// A hinted obstacle's anchor on its hint's side, for a path locally running
 /// A_G -> B_G whose point c_G (deepestPoint of A-B) lies inside o (contacts.cpp,
 /// "Hinted sides"). False (anchor_G unchanged) without a usable hint direction.
+/// reach_side: where the depth step does not reach the hinted side, the anchor is
+/// where the ray along the hint direction leaves o (else the depth step as is).
 bool hintedAnchor(const Obstacle& o, const Eigen::Vector3d& A_G, const Eigen::Vector3d& B_G,
-                  const Eigen::Vector3d& c_G, Eigen::Vector3d& anchor_G);
+                  const Eigen::Vector3d& c_G, Eigen::Vector3d& anchor_G, bool reach_side);
 
 /// Anchor for a touch-down: the point of segment A-B deepest in (or nearest to) o.
 Eigen::Vector3d deepestPoint(const Obstacle& o, const Eigen::Vector3d& A_G, const Eigen::Vector3d& B_G,
