@@ -237,7 +237,10 @@ void readCustomJoint(XmlContext& ctx, const pugi::xml_node& el, const std::vecto
     const bool rotational = simple < 3;
     // Only the driven axis must be unit: the constant-0 axes carry no motion
     // (arm26's rotation3 axes are unit only to 2.6e-6); used as given.
-    requireUnitAxis(ctx, axes[size_t(simple)].el.child("axis"), axes[size_t(simple)].axis.axis);
+    // |axis| within kAxisNormaliseTolerance of 1 is normalised with a warning
+    // (OpenSim hands the axis to Simbody, which makes it a UnitVec3): leg6dof9musc's
+    // ankle_r axis '-0.105 -0.174 0.979' has |axis| = 0.99987. Farther off fails.
+    normaliseNearUnitAxis(ctx, axes[size_t(simple)].el.child("axis"), axes[size_t(simple)].axis.axis, joint.name);
     checkMotionType(ctx, coord_els[0], rotational);
     Coordinate c = readCoordinate(ctx, coord_els[0]);
     c.rotational = rotational;
@@ -498,15 +501,23 @@ void orderJoints(const XmlContext& ctx, std::vector<JointDraft>& drafts, const s
 
 }  // namespace
 
-void requireUnitAxis(const XmlContext& ctx, const pugi::xml_node& el, const Vec3& a) {
+void normaliseNearUnitAxis(XmlContext& ctx, const pugi::xml_node& el, Vec3& a, const std::string& joint) {
   const double norm = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
-  if (std::abs(norm - 1.0) > kAxisUnitTolerance) {
+  if (std::abs(norm - 1.0) <= kAxisUnitTolerance) return;
+  if (!std::isfinite(norm) || std::abs(norm - 1.0) > kAxisNormaliseTolerance) {
     std::ostringstream ss;
-    ss << "expected a unit axis (|axis| = 1 within " << kAxisUnitTolerance << "), got '" << ctx.toText(el) << "' with |axis| = ";
+    ss << "expected a unit axis (|axis| = 1 within " << kAxisNormaliseTolerance << "), got '" << ctx.toText(el)
+       << "' with |axis| = ";
     ss.precision(12);
     ss << norm;
     ctx.fail(el, ss.str());
   }
+  for (int k = 0; k < 3; ++k) a[size_t(k)] /= norm;
+  std::ostringstream ss;
+  ss.precision(9);
+  ss << "joint '" << joint << "': axis '" << ctx.toText(el) << "' has |axis| = " << norm
+     << ", normalised to unit length (as OpenSim/Simbody do)";
+  ctx.warn(ss.str());
 }
 
 void requireNonNegative(const XmlContext& ctx, const pugi::xml_node& el, double v, bool strictly_positive,

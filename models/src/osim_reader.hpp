@@ -14,6 +14,9 @@ namespace sinew::models::detail {
 
 // Unit-length tolerance for joint axes (arm26's axes are unit to ~5e-9).
 constexpr double kAxisUnitTolerance = 1e-6;
+// A Pin/Slider axis off unit length by at most this is normalised with a
+// warning (leg6dof9musc-family ankle_r: 1.3e-4); farther off is an error.
+constexpr double kAxisNormaliseTolerance = 1e-3;
 
 // Reads <Ground>, <BodySet> (with each body's WrapObjectSet) and the joints
 // (4.0 <JointSet>, or pre-4.0 joints nested in each body). Fills
@@ -50,8 +53,9 @@ std::string resolveBody(const XmlContext& ctx, const pugi::xml_node& el, const s
 // True if `name` is the ground or one of the model's bodies.
 bool isBodyOrGround(const Model& model, const std::string& name);
 
-// Fails at `el` unless |axis| = 1 within kAxisUnitTolerance.
-void requireUnitAxis(const XmlContext& ctx, const pugi::xml_node& el, const Vec3& axis);
+// |a| within kAxisUnitTolerance of 1: unchanged. Within kAxisNormaliseTolerance:
+// normalised, with a warning naming `joint` and |a|. Otherwise fails at `el`.
+void normaliseNearUnitAxis(XmlContext& ctx, const pugi::xml_node& el, Vec3& a, const std::string& joint);
 
 // Fails at `el` unless every element is finite and >= 0 (or > 0 if strict).
 void requireNonNegative(const XmlContext& ctx, const pugi::xml_node& el, double v, bool strictly_positive,

@@ -2,6 +2,7 @@
 // file, the line, the XML element path and what was expected.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -106,6 +107,33 @@ TEST(OsimBadInput, NonUnitAxis) {
                    "expected a unit axis", "|axis| = 1.08"});
   // Just inside the tolerance is accepted.
   EXPECT_NO_THROW(sm::readOsimString(replaced(kTinyOld, "<axis>0.6 0 0.8</axis>", "<axis>0.6 0 0.8000005</axis>"), "x.osim"));
+}
+
+// opensim-models leg6dof9musc, leg39, Jumper, SoccerKick: ankle_r's axis
+// '-0.105 -0.174 0.979' has |axis| = 0.99987. OpenSim loads them (Simbody makes
+// the axis a UnitVec3); sinew normalises it with a warning naming the joint.
+TEST(OsimBadInput, NearUnitPinAxisIsNormalisedWithAWarning) {
+  const sm::Model m = sm::readOsimString(replaced(kTinyOld, "<axis>0.6 0 0.8</axis>", "<axis>-0.105 -0.174 0.979</axis>"), "x.osim");
+  const sm::Joint* hinge = nullptr;
+  for (const auto& j : m.joints) if (j.name == "hinge") hinge = &j;
+  ASSERT_NE(hinge, nullptr);
+  ASSERT_EQ(hinge->type, sm::JointType::Pin);
+  const double n0 = std::sqrt(0.105 * 0.105 + 0.174 * 0.174 + 0.979 * 0.979);
+  EXPECT_GT(std::abs(n0 - 1.0), 1e-6);  // the input really is off unit length
+  const auto& a = hinge->axis;
+  EXPECT_NEAR(std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]), 1.0, 1e-12);
+  EXPECT_NEAR(a[0], -0.105 / n0, 1e-12);
+  EXPECT_NEAR(a[1], -0.174 / n0, 1e-12);
+  EXPECT_NEAR(a[2], 0.979 / n0, 1e-12);
+  bool warned = false;
+  for (const auto& w : m.warnings) {
+    warned = warned || (w.find("hinge") != std::string::npos && w.find("normalised") != std::string::npos &&
+                        w.find("0.99987") != std::string::npos);
+  }
+  EXPECT_TRUE(warned) << (m.warnings.empty() ? std::string("no warnings") : m.warnings.front());
+  // Beyond the normalisation tolerance (|axis| = 1.002) it is still an error.
+  expectOsimError(replaced(kTinyOld, "<axis>0.6 0 0.8</axis>", "<axis>0.6 0 0.8016</axis>"),
+                  {"TransformAxis[@name='rotation3']/axis", "expected a unit axis", "|axis| = 1.00"});
 }
 
 TEST(OsimBadInput, NonNumericAndNonFiniteValues) {
