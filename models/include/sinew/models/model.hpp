@@ -31,6 +31,7 @@
 #pragma once
 
 #include <sinew/models/function.hpp>
+#include <sinew/muscles/millard2012.hpp>
 
 #include <array>
 #include <optional>
@@ -178,40 +179,9 @@ enum class MuscleType { Thelen2003, Millard2012Equilibrium, Thelen2003Deprecated
 // Millard2012EquilibriumMuscle curve properties as the file gives them, OpenSim 4
 // defaults otherwise; the optional ones (FiberForceLengthCurve stiffnesses and
 // curviness, TendonForceLengthCurve stiffness, toe force and curviness) as
-// OpenSim computes them from the strains when the file sets none. Same names
-// and layout as sinew::muscles::MillardCurveParams (muscles/millard2012.hpp).
-struct MillardCurveProperties {
-  struct ActiveForceLength {
-    double min_norm_active_fiber_length = 0.47 - 0.0259;
-    double transition_norm_fiber_length = 0.73;
-    double max_norm_active_fiber_length = 1.8123;
-    double shallow_ascending_slope = 0.8616;
-    double minimum_value = 0.1;
-  } active_force_length;
-  struct ForceVelocity {
-    double concentric_slope_at_vmax = 0.0;
-    double concentric_slope_near_vmax = 0.25;
-    double isometric_slope = 5.0;
-    double eccentric_slope_at_vmax = 0.0;
-    double eccentric_slope_near_vmax = 0.15;
-    double max_eccentric_velocity_force_multiplier = 1.4;
-    double concentric_curviness = 0.6;
-    double eccentric_curviness = 0.9;
-  } force_velocity;
-  struct FiberForceLength {
-    double strain_at_zero_force = 0.0;
-    double strain_at_one_norm_force = 0.7;
-    double stiffness_at_low_force = 0.2;
-    double stiffness_at_one_norm_force = 2.0 / 0.7;  // 2 / (strain_at_one_norm_force - strain_at_zero_force)
-    double curviness = 0.75;
-  } fiber_force_length;
-  struct TendonForceLength {
-    double strain_at_one_norm_force = 0.049;
-    double stiffness_at_one_norm_force = 1.375 / 0.049;  // 1.375 / strain_at_one_norm_force
-    double norm_force_at_toe_end = 2.0 / 3.0;
-    double curviness = 0.5;
-  } tendon_force_length;
-};
+// OpenSim computes them from the strains when the file sets none. One struct
+// with the muscles module (muscles/millard2012.hpp), which holds the defaults.
+using MillardCurveProperties = muscles::MillardCurveParams;
 
 // Hill muscle parameters; defaults are OpenSim 4.x class defaults
 // (docs/arm26_model.md §5) used when the file omits a property.

@@ -19,8 +19,8 @@
 //
 // Notation as thelen2003.hpp: l̃ = l_f / l_opt, ṽ = v_f / (l_opt v_max)
 // (+ lengthening), tendon strain ε = l_t / l_ts − 1. Units SI.
-// std only: no Simbody, no file formats (the reader in models/ fills the same
-// field names; millardParamsFrom copies them across).
+// std only: no Simbody, no file formats (the reader in models/ fills
+// MillardCurveParams; millardParamsFrom copies a models::MuscleParams across).
 #pragma once
 
 #include <sinew/muscles/quintic_bezier.hpp>
@@ -111,8 +111,8 @@ struct MillardParams {
   MillardCurveParams curves;
 };
 
-/// Copies a struct with MillardParams' member names (sinew::models::MuscleParams:
-/// its `millard` member has MillardCurveParams' layout and names).
+/// Copies a struct with MillardParams' member names (sinew::models::MuscleParams,
+/// whose `millard` member is a MillardCurveParams).
 template <class P>
 MillardParams millardParamsFrom(const P& mp) {
   MillardParams p;
@@ -124,20 +124,7 @@ MillardParams millardParamsFrom(const P& mp) {
   p.maximum_pennation_angle = mp.maximum_pennation_angle;
   p.minimum_activation = mp.minimum_activation;
   p.fiber_damping = mp.fiber_damping;
-  const auto& a = mp.millard.active_force_length;
-  p.curves.active_force_length = {a.min_norm_active_fiber_length, a.transition_norm_fiber_length,
-                                  a.max_norm_active_fiber_length, a.shallow_ascending_slope, a.minimum_value};
-  const auto& v = mp.millard.force_velocity;
-  p.curves.force_velocity = {v.concentric_slope_at_vmax,  v.concentric_slope_near_vmax,
-                             v.isometric_slope,           v.eccentric_slope_at_vmax,
-                             v.eccentric_slope_near_vmax, v.max_eccentric_velocity_force_multiplier,
-                             v.concentric_curviness,      v.eccentric_curviness};
-  const auto& f = mp.millard.fiber_force_length;
-  p.curves.fiber_force_length = {f.strain_at_zero_force, f.strain_at_one_norm_force, f.stiffness_at_low_force,
-                                 f.stiffness_at_one_norm_force, f.curviness};
-  const auto& t = mp.millard.tendon_force_length;
-  p.curves.tendon_force_length = {t.strain_at_one_norm_force, t.stiffness_at_one_norm_force,
-                                  t.norm_force_at_toe_end, t.curviness};
+  p.curves = mp.millard;
   return p;
 }
 
