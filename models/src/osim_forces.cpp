@@ -216,13 +216,26 @@ void readMillardCurves(XmlContext& ctx, const pugi::xml_node& el, const std::str
     if (n && !n.attribute("name") && n.child(curve)) n = n.child(curve);
     return n;
   };
+  // OpenSim's optional properties (FiberForceLengthCurve's and
+  // TendonForceLengthCurve's stiffnesses, toe force and curviness): an empty
+  // element is a property with no value, as OpenSim writes an unset optional
+  // property (<stiffness_at_one_norm_force />), i.e. absent.
+  auto given = [](const pugi::xml_node& n, const char* prop) {
+    const pugi::xml_node v = n.child(prop);
+    if (!v) return false;
+    const std::string text = v.text().get();
+    const bool blank = text.find_first_not_of(" \t\r\n") == std::string::npos;
+    const std::string p = prop;
+    return !(blank && (p == "stiffness_at_low_force" || p == "stiffness_at_one_norm_force" || p == "curviness" ||
+                       p == "norm_force_at_toe_end"));
+  };
   // Reads the listed properties of `curve`; warns about any other child.
   auto readCurve = [&](const char* curve, std::initializer_list<std::pair<const char*, double*>> props) {
     const pugi::xml_node n = curveNode(curve);
     std::set<std::string> names;
     for (const auto& [name, target] : props) {
       names.insert(name);
-      if (const pugi::xml_node v = n.child(name)) *target = ctx.toDouble(v);
+      if (given(n, name)) *target = ctx.toDouble(n.child(name));
     }
     if (n) warnUnhandledChildren(ctx, n, names, owner + " " + curve);
     return n;
@@ -294,12 +307,13 @@ void readMillardCurves(XmlContext& ctx, const pugi::xml_node& el, const std::str
   need(f.strain_at_one_norm_force > f.strain_at_zero_force, fn, F, "strain_at_one_norm_force",
        "> strain_at_zero_force (" + fmt(f.strain_at_zero_force) + ")", f.strain_at_one_norm_force);
   // FiberForceLengthCurve::ensureCurveUpToDate: the optional properties all or none.
-  const int f_given = int(bool(fn.child("stiffness_at_low_force"))) + int(bool(fn.child("stiffness_at_one_norm_force"))) +
-                      int(bool(fn.child("curviness")));
+  const int f_given = int(given(fn, "stiffness_at_low_force")) + int(given(fn, "stiffness_at_one_norm_force")) +
+                      int(given(fn, "curviness"));
   if (f_given == 0) {
-    f.stiffness_at_one_norm_force = 2.0 / (f.strain_at_one_norm_force - f.strain_at_zero_force);
-    f.stiffness_at_low_force = 0.2;
-    f.curviness = 0.75;
+    f.stiffness_at_one_norm_force =
+        muscles::defaultFiberStiffnessAtOneNormForce(f.strain_at_zero_force, f.strain_at_one_norm_force);
+    f.stiffness_at_low_force = muscles::kDefaultFiberStiffnessAtLowForce;
+    f.curviness = muscles::kDefaultFiberCurviness;
   } else if (f_given != 3) {
     ctx.fail(fn, owner + " " + F + ": expected stiffness_at_low_force, stiffness_at_one_norm_force and curviness "
                  "all given or all absent (OpenSim computes them from the strains), got " + std::to_string(f_given) + " of 3");
@@ -317,13 +331,13 @@ void readMillardCurves(XmlContext& ctx, const pugi::xml_node& el, const std::str
                                           {"stiffness_at_one_norm_force", &t.stiffness_at_one_norm_force},
                                           {"norm_force_at_toe_end", &t.norm_force_at_toe_end},
                                           {"curviness", &t.curviness}});
-  const int t_given = int(bool(tn.child("stiffness_at_one_norm_force"))) + int(bool(tn.child("norm_force_at_toe_end"))) +
-                      int(bool(tn.child("curviness")));
+  const int t_given = int(given(tn, "stiffness_at_one_norm_force")) + int(given(tn, "norm_force_at_toe_end")) +
+                      int(given(tn, "curviness"));
   need(t.strain_at_one_norm_force > 0, tn, T, "strain_at_one_norm_force", "> 0", t.strain_at_one_norm_force);
   if (t_given == 0) {  // TendonForceLengthCurve::ensureCurveUpToDate
-    t.stiffness_at_one_norm_force = 1.375 / t.strain_at_one_norm_force;
-    t.norm_force_at_toe_end = 2.0 / 3.0;
-    t.curviness = 0.5;
+    t.stiffness_at_one_norm_force = muscles::defaultTendonStiffnessAtOneNormForce(t.strain_at_one_norm_force);
+    t.norm_force_at_toe_end = muscles::kDefaultTendonNormForceAtToeEnd;
+    t.curviness = muscles::kDefaultTendonCurviness;
   } else if (t_given != 3) {
     ctx.fail(tn, owner + " " + T + ": expected stiffness_at_one_norm_force, norm_force_at_toe_end and curviness "
                  "all given or all absent (OpenSim computes them from the strain), got " + std::to_string(t_given) + " of 3");

@@ -5,6 +5,7 @@
 // properties reaching the forces, and bad properties named.
 #include "sinew/muscles/millard2012.hpp"
 
+#include "sinew/models/errors.hpp"
 #include "sinew/models/model.hpp"
 
 #include <cmath>
@@ -384,4 +385,28 @@ TEST(Millard2012FromFile, OpenSim3WrapperElementAndAllOptionalProperties) {
   const m::Millard2012Muscle mu(m::millardParamsFrom(m.muscles[0].params), "mus");
   EXPECT_NEAR(mu.fiberForceLength().derivative(1.6), 5.0, 1e-9);
   EXPECT_NEAR(mu.tendonForceLength().value(1 + 0.049 - 0.5 / 30.0), 0.5, 1e-12);
+}
+
+// OpenSim writes an unset optional property as an empty element
+// (opensim-models' Tug_of_War_Millard.osim: <stiffness_at_one_norm_force />):
+// it is absent, and the optional properties are computed from the strains.
+TEST(Millard2012FromFile, EmptyOptionalPropertiesAreAbsent) {
+  const sinew::models::Model m = sinew::models::readOsimString(
+      millardOsim("<FiberForceLengthCurve name=\"f\"><strain_at_one_norm_force>0.5</strain_at_one_norm_force>"
+                  "<stiffness_at_low_force></stiffness_at_low_force><stiffness_at_one_norm_force />"
+                  "<curviness> </curviness></FiberForceLengthCurve>"
+                  "<TendonForceLengthCurve name=\"t\"><strain_at_one_norm_force>0.06</strain_at_one_norm_force>"
+                  "<stiffness_at_one_norm_force/><norm_force_at_toe_end/><curviness/></TendonForceLengthCurve>"),
+      "tiny.osim");
+  const auto& c = m.muscles.at(0).params.millard;
+  EXPECT_DOUBLE_EQ(c.fiber_force_length.stiffness_at_one_norm_force, 2.0 / 0.5);
+  EXPECT_DOUBLE_EQ(c.fiber_force_length.stiffness_at_low_force, 0.2);
+  EXPECT_DOUBLE_EQ(c.fiber_force_length.curviness, 0.75);
+  EXPECT_DOUBLE_EQ(c.tendon_force_length.stiffness_at_one_norm_force, 1.375 / 0.06);
+  EXPECT_DOUBLE_EQ(c.tendon_force_length.norm_force_at_toe_end, 2.0 / 3.0);
+  // A required property left empty is still an error naming it.
+  EXPECT_THROW(sinew::models::readOsimString(
+                   millardOsim("<FiberForceLengthCurve name=\"f\"><strain_at_one_norm_force /></FiberForceLengthCurve>"),
+                   "tiny.osim"),
+               sinew::models::ParseError);
 }
