@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <sstream>
+#include <regex>
 #include <fstream>
 #include <iterator>
 
@@ -251,6 +253,38 @@ TEST(Cli, IdSummaryListsItsFiles) {
   }
   EXPECT_GE(listed, 12u);
   EXPECT_EQ(static_cast<size_t>(std::count(list.begin(), list.end(), ',')) + 1, listed);
+  std::filesystem::remove_all(dir);
+  for (const char* ext : {"-log.stdout", "-log.stderr"}) std::filesystem::remove(dir + ext);
+}
+
+// Issue 23 (7): the batch report's mean ± 1 SD activation bands went below 0
+// (24 shipped trials); they are clipped to [0, 1]. Checked in the SVG: no band
+// point lies below the chart's 0 grid line.
+TEST(Cli, BatchReportActivationBandsStayAboveZero) {
+  const std::string data = SINEW_DATA_DIR, dir = scratch("sd-bands");
+  const auto r = runSinew(SINEW_EXE, {"batch", "--manifest", data + "/arm26/batch/manifest.csv", "--out", dir + "/out",
+                                      "--in-process", "--quiet"}, dir + "-log");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(dir + "/out/report.html");
+  const std::string h((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  int charts = 0;
+  for (size_t p = h.find("data-kind=\"activation\""); p != std::string::npos;
+       p = h.find("data-kind=\"activation\"", p + 1)) {
+    const std::string svg = h.substr(p, h.find("</svg>", p) - p);
+    std::smatch zero, band;
+    // The grid line drawn just before the "0.0" tick label.
+    ASSERT_TRUE(std::regex_search(svg, zero, std::regex("y1=\"([-0-9.]+)\" x2=\"[-0-9.]+\" y2=\"[-0-9.]+\" "
+                                                        "stroke=\"#e3e3e3\"/><text [^>]*>0(\\.0*)?</text>")));
+    ASSERT_TRUE(std::regex_search(svg, band, std::regex("<g class=\"band\"[^>]*><polygon points=\"([^\"]*)\"")));
+    const double y_zero = std::stod(zero[1]);
+    std::istringstream pts(band[1].str());
+    std::string xy;
+    double lowest = -1e9;  // largest y pixel = lowest point
+    while (pts >> xy) lowest = std::max(lowest, std::stod(xy.substr(xy.find(',') + 1)));
+    EXPECT_LE(lowest, y_zero + 0.05) << "an activation band goes below 0 (chart " << charts << ")";
+    ++charts;
+  }
+  EXPECT_EQ(charts, 6);
   std::filesystem::remove_all(dir);
   for (const char* ext : {"-log.stdout", "-log.stderr"}) std::filesystem::remove(dir + ext);
 }
