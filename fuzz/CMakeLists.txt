@@ -1,6 +1,6 @@
 # libFuzzer targets (configure with clang and -DSINEW_FUZZ=ON; docs/reliability.md):
 #   CC=clang CXX=clang++ cmake -S . -B build-fuzz -DSINEW_FUZZ=ON
-# Only the parser libraries are built (sinew_models, sinew_wrapping,
+# Only the parser libraries are built (sinew_models with sinew_muscles, sinew_wrapping,
 # sinew_batch_records) plus the scene parser sources of forward/; every TU is
 # instrumented for coverage (fuzzer-no-link) and ASan + UBSan.
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
@@ -12,6 +12,7 @@ add_link_options(${SINEW_FUZZ_SAN})
 
 add_subdirectory(${PROJECT_SOURCE_DIR}/core ${CMAKE_BINARY_DIR}/core)
 add_subdirectory(${PROJECT_SOURCE_DIR}/wrapping ${CMAKE_BINARY_DIR}/wrapping)
+add_subdirectory(${PROJECT_SOURCE_DIR}/muscles ${CMAKE_BINARY_DIR}/muscles)  # models uses its Millard curve struct
 add_subdirectory(${PROJECT_SOURCE_DIR}/models ${CMAKE_BINARY_DIR}/models)
 # The Simbody-free half of batch/ (manifest, metrics and summary files).
 file(GLOB SINEW_FUZZ_BATCH_RECORDS ${PROJECT_SOURCE_DIR}/batch/src/records/*.cpp)
