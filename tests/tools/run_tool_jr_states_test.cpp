@@ -19,6 +19,8 @@
 #include <sinew/tools/setup.hpp>
 
 #include <gtest/gtest.h>
+
+#include "stage.hpp"
 #include <unistd.h>
 
 #include <algorithm>
@@ -33,26 +35,7 @@ namespace fs = std::filesystem;
 using sinew::models::Storage;
 const std::string kData = SINEW_DATA_DIR;
 
-struct Stage {
-  fs::path dir;
-  explicit Stage(const std::string& tag) {
-    dir = fs::temp_directory_path() / ("sinew-jr-states-" + tag + "-" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  ~Stage() {
-    std::error_code ec;
-    fs::remove_all(dir, ec);
-  }
-  std::string put(const std::string& from, const std::string& to) const {
-    fs::copy_file(kData + "/" + from, dir / to, fs::copy_options::overwrite_existing);
-    return (dir / to).string();
-  }
-  std::string write(const std::string& to, const std::string& text) const {
-    std::ofstream(dir / to) << text;
-    return (dir / to).string();
-  }
-};
+using sinew::tools::test::Stage;
 
 // An arm26 AnalyzeTool with one JointReaction over [0.1, 0.3] s of the tutorial
 // motion (6 Hz), optionally naming a forces_file.

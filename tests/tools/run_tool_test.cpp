@@ -10,6 +10,8 @@
 #include <sinew/tools/setup.hpp>
 
 #include <gtest/gtest.h>
+
+#include "stage.hpp"
 #include <unistd.h>
 
 #include <algorithm>
@@ -24,31 +26,7 @@ namespace fs = std::filesystem;
 using sinew::models::Storage;
 const std::string kData = SINEW_DATA_DIR;
 
-// A fresh temporary folder; files copied into it under the names a setup expects.
-struct Stage {
-  fs::path dir;
-  explicit Stage(const std::string& tag) {
-    dir = fs::temp_directory_path() / ("sinew-run-tool-" + tag + "-" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  ~Stage() {
-    std::error_code ec;
-    fs::remove_all(dir, ec);
-  }
-  std::string put(const std::string& from, const std::string& to) const {
-    const fs::path p = dir / to;
-    fs::create_directories(p.parent_path());
-    fs::copy_file(kData + "/" + from, p, fs::copy_options::overwrite_existing);
-    return p.string();
-  }
-  std::string write(const std::string& to, const std::string& text) const {
-    const fs::path p = dir / to;
-    fs::create_directories(p.parent_path());
-    std::ofstream(p) << text;
-    return p.string();
-  }
-};
+using sinew::tools::test::Stage;
 
 int column(const Storage& s, const std::string& label) {
   const auto it = std::find(s.labels.begin(), s.labels.end(), label);
