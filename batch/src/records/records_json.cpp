@@ -98,12 +98,6 @@ std::string csvCell(std::string s) {
 
 }  // namespace
 
-void writeBatchSummary(const BatchSummary& s, const std::string& dir) {
-  models::StagedFiles set(dir);
-  writeBatchSummary(s, set);
-  set.commit();
-}
-
 void writeBatchSummary(const BatchSummary& s, models::StagedFiles& set) {
   std::ostringstream csv;
   csv << "trial,status,joint,reaction,peak_force_N,peak_force_time_s,peak_force_per_distal_weight,mean_force_N,"

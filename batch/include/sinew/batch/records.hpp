@@ -93,8 +93,6 @@ std::string metricsJson(const TrialResult& res);
 /// Reads a batch_metrics.json file into res (frames, failure counts, joints). Throws BatchError.
 void readMetrics(const std::string& path, TrialResult& res);
 
-/// Writes summary.csv / summary.json of `s` into dir, both or neither.
-void writeBatchSummary(const BatchSummary& s, const std::string& dir);
 /// Stages summary.csv / summary.json of `s` in `set` (committed by the caller
 /// together with the report).
 void writeBatchSummary(const BatchSummary& s, models::StagedFiles& set);
