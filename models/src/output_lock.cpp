@@ -37,8 +37,6 @@ LockOwner readOwner(const std::string& path) {
   return o;
 }
 
-bool running(long pid) { return pid > 0 && (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM); }
-
 // Creates the lock file exclusively; false if it exists already.
 bool tryCreate(const std::string& path) {
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0644);
@@ -63,6 +61,8 @@ bool tryCreate(const std::string& path) {
 
 }  // namespace
 
+bool processRunning(long pid) { return pid > 0 && (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM); }
+
 OutputDirLock::OutputDirLock(const std::string& dir) : path_((std::filesystem::path(dir) / kLockName).string()) {
   std::error_code ec;
   created_dir_ = !std::filesystem::exists(std::filesystem::symlink_status(dir, ec));
@@ -76,7 +76,7 @@ OutputDirLock::OutputDirLock(const std::string& dir) : path_((std::filesystem::p
       ::usleep(100000);
       continue;
     }
-    if (running(owner.pid))
+    if (processRunning(owner.pid))
       throw WriteError(dir + ": in use by another sinew (pid " + std::to_string(owner.pid) + ", since " +
                        owner.since + "); wait for it to finish or choose another --out (lock file " + path_ + ")");
     // Stale: move it aside first, so that of two processes taking it over only

@@ -1,8 +1,8 @@
 // Result sets written all or nothing (result_set.hpp).
 #include <sinew/models/errors.hpp>
+#include <sinew/models/output_lock.hpp>
 #include <sinew/models/result_set.hpp>
 
-#include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -22,8 +22,6 @@ constexpr const char* kStagePrefix = ".sinew-tmp-";
 constexpr const char* kAsidePrefix = ".sinew-old-";
 
 std::string pidText() { return std::to_string(static_cast<long>(::getpid())); }
-
-bool processRunning(long pid) { return pid > 0 && (::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM); }
 
 // Staging and set-aside folders left in `dir` by runs that were killed.
 void removeStaleStages(const fs::path& dir) {

@@ -9,6 +9,10 @@
 
 namespace sinew::models {
 
+/// Whether process `pid` is running (kill(pid, 0); EPERM counts as running):
+/// the staleness rule of locks and of staging folders (result_set.hpp).
+bool processRunning(long pid);
+
 class OutputDirLock {
  public:
   /// Creates `dir` if needed and takes its lock. Throws WriteError
