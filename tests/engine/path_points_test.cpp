@@ -12,7 +12,6 @@
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
 
 using namespace sinew::engine;
 namespace models = sinew::models;
@@ -245,8 +244,7 @@ TEST(PathPoints, UnknownCoordinateIsAModelError) {
 }
 
 TEST(PathPoints, Gait10dof18muscKneeMuscles) {
-  const std::string file = "/work/shared/data/gait/gait10dof18musc/subject01.osim";
-  if (!std::filesystem::exists(file)) GTEST_SKIP() << "gait model not present";
+  const std::string file = std::string(SINEW_DATA_DIR) + "/gait/gait10dof18musc/subject01.osim";
   Engine e(models::readOsim(file));
   const int knee = e.assembly().findCoordinate("knee_angle_r");
   ASSERT_GE(knee, 0);

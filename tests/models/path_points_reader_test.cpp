@@ -5,7 +5,6 @@
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
 
 using fixtures::expectOsimError;
 using fixtures::kTiny4;
@@ -133,9 +132,8 @@ TEST(PathPointsReader, BadInput) {
 }
 
 TEST(PathPointsReader, GaitModels) {
-  const std::string g2392 = "/work/shared/data/gait/gait2392/OutputReference/subject01_simbody.osim";
-  const std::string g1018 = "/work/shared/data/gait/gait10dof18musc/subject01.osim";
-  if (!std::filesystem::exists(g2392) || !std::filesystem::exists(g1018)) GTEST_SKIP() << "gait models not present";
+  const std::string g2392 = std::string(SINEW_DATA_DIR) + "/gait/gait2392/subject01_simbody.osim";
+  const std::string g1018 = std::string(SINEW_DATA_DIR) + "/gait/gait10dof18musc/subject01.osim";
   const Model a = readOsim(g2392);
   EXPECT_EQ(count(a, true), 26);
   EXPECT_EQ(count(a, false), 8);
